@@ -1,0 +1,16 @@
+# The command-line program. Its commands live in a library so that tests can run them.
+add_library(contextslam_cli STATIC)
+add_library(contextslam::cli ALIAS contextslam_cli)
+target_sources(contextslam_cli PRIVATE
+  map_command.cc
+  map_config.cc
+  progress_bar.cc
+)
+target_link_libraries(contextslam_cli
+  PUBLIC contextslam::eval CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE ${CONTEXTSLAM_YAML_TARGET})
+contextslam_target_options(contextslam_cli)
+
+add_executable(contextslam main.cc)
+target_link_libraries(contextslam PRIVATE contextslam::cli)
+contextslam_target_options(contextslam)

@@ -1,0 +1,23 @@
+// contextslam: context maps of stores from laser, odometry and text (see README.md).
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/map_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"contextslam: occupancy maps annotated with text landmarks, from CARMEN logs"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "contextslam 0.1.0");
+
+  contextslam::apps::MapCommandOptions map_options;
+  CLI::App* map = contextslam::apps::AddMapCommand(app, &map_options);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (map->parsed()) return contextslam::apps::RunMapCommand(map_options);
+  return 1;
+}

@@ -1,0 +1,171 @@
+#include "apps/map_command.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/map_config.h"
+#include "apps/progress_bar.h"
+#include "frontend/file_io.h"
+#include "frontend/sensor_frames.h"
+#include "frontend/trajectory_io.h"
+#include "mapping/dead_reckoning_mapper.h"
+#include "mapping/grid_image.h"
+#include "mapping/map_picture.h"
+
+namespace contextslam::apps {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double PeakMemoryMb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+int Fail(const std::string& reason) {
+  std::cerr << "contextslam map: " << reason << "\n";
+  return 1;
+}
+
+nlohmann::json ReadReportJson(const frontend::CarmenReadReport& r) {
+  nlohmann::json bad = nlohmann::json::array();
+  for (const auto& b : r.bad_lines) bad.push_back({{"line", b.line}, {"reason", b.reason}});
+  return {{"lines", r.lines},
+          {"comment_lines", r.comment_lines},
+          {"blank_lines", r.blank_lines},
+          {"messages", r.message_counts},
+          {"skipped_message_types", r.skipped_types},
+          {"bad_line_count", r.bad_lines.size()},
+          {"bad_lines", bad},
+          {"backward_jumps", r.backward_jumps},
+          {"max_backward_jump_s", r.max_backward_jump_s},
+          {"reordered_messages", r.reordered_messages}};
+}
+
+frontend::Result<MapConfig> EffectiveConfig(const MapCommandOptions& options) {
+  MapConfig config;
+  if (!options.config_path.empty()) {
+    auto loaded = LoadMapConfig(options.config_path, config);
+    if (!loaded) return loaded.error();
+    config = loaded.value();
+  }
+  if (options.skip_bad_lines) config.log.skip_bad_lines = true;
+  if (options.file_order) config.log.file_order = true;
+  if (options.strict) config.log.strict = true;
+  if (options.reorder_window_s) config.log.reorder_window_s = *options.reorder_window_s;
+  if (options.max_range_m) config.log.laser.max_range_m = *options.max_range_m;
+  if (options.resolution_m) config.grid.resolution_m = *options.resolution_m;
+  if (const std::string invalid = ValidateMapConfig(config); !invalid.empty()) {
+    return frontend::InputError{"command line", 0, invalid};
+  }
+  return config;
+}
+
+}  // namespace
+
+CLI::App* AddMapCommand(CLI::App& app, MapCommandOptions* o) {
+  CLI::App* map = app.add_subcommand("map", "Build a map from a CARMEN log (plain or .gz)");
+  map->add_option("LOG", o->log_path, "CARMEN log file")->check(CLI::ExistingFile);
+  map->add_option("-o,--output", o->output_dir, "Output folder (created if needed)");
+  map->add_option("--config", o->config_path, "YAML configuration (see --print-config)")->check(CLI::ExistingFile);
+  map->add_option("--method", o->method, "Mapping method")
+      ->check(CLI::IsMember({"odometry"}))
+      ->capture_default_str();
+  map->add_option("--threads", o->threads, "Worker threads")->check(CLI::PositiveNumber)->capture_default_str();
+  map->add_option("--seed", o->seed, "Random seed")->capture_default_str();
+  map->add_flag("--print-config", o->print_config, "Print the effective configuration as YAML and exit");
+  map->add_flag("--skip-bad-lines", o->skip_bad_lines, "Skip bad log lines (listed in report.json) instead of stopping");
+  map->add_flag("--file-order", o->file_order, "Keep the file's message order (no time reordering)");
+  map->add_flag("--strict", o->strict, "Treat any backward timestamp step as a bad line");
+  map->add_option("--reorder-window", o->reorder_window_s, "Reorder window in seconds (log.reorder_window_s)");
+  map->add_option("--max-range", o->max_range_m, "Ranges at or beyond this are no-returns, metres (log.max_range_m)");
+  map->add_option("--resolution", o->resolution_m, "Grid cell size in metres (grid.resolution_m)");
+  return map;
+}
+
+int RunMapCommand(const MapCommandOptions& options) {
+  const auto start = Clock::now();
+  auto config_or_error = EffectiveConfig(options);
+  if (!config_or_error) return Fail(config_or_error.error().ToString());
+  const MapConfig& config = config_or_error.value();
+  if (options.print_config) {
+    std::cout << MapConfigToYaml(config);
+    return 0;
+  }
+  if (options.log_path.empty()) return Fail("LOG is required (see --help)");
+  if (options.output_dir.empty()) return Fail("-o DIR is required (see --help)");
+
+  auto log_or_error = frontend::ReadCarmenLog(options.log_path, config.log);
+  if (!log_or_error) return Fail(log_or_error.error().ToString());
+  const frontend::CarmenLog& log = log_or_error.value();
+  const std::vector<frontend::SensorFrame> frames = frontend::BuildSensorFrames(log);
+  if (frames.empty()) return Fail(options.log_path + ": holds no laser scan to map");
+  const double read_s = SecondsSince(start);
+
+  const auto mapping_start = Clock::now();
+  mapping::MappingResult result;
+  {
+    ProgressBar bar("mapping");
+    result = mapping::MapByDeadReckoning(frames, config.grid, config.insertion,
+                                         [&](std::size_t done, std::size_t total) { bar.Update(done, total); });
+  }
+  const double mapping_s = SecondsSince(mapping_start);
+
+  const auto output_start = Clock::now();
+  const mapping::GridImage image = mapping::RenderGridImage(result.grid, config.map_image);
+  std::vector<frontend::Pose2> poses;
+  poses.reserve(result.trajectory.size());
+  for (const auto& p : result.trajectory) poses.push_back(p.pose);
+  const std::string png = mapping::RenderMapPng(
+      image, {{poses, {30, 100, 220}, options.method}},
+      std::filesystem::path(options.log_path).filename().string());
+
+  nlohmann::json report = {
+      {"input", options.log_path},
+      {"method", options.method},
+      {"seed", options.seed},
+      {"threads", options.threads},
+      {"scans", frames.size()},
+      {"log_duration_s", frames.back().timestamp_s - frames.front().timestamp_s},
+      {"log", ReadReportJson(log.report)},
+      {"map", {{"width", image.width}, {"height", image.height}, {"resolution_m", image.resolution_m},
+               {"origin_m", {image.origin_m.x(), image.origin_m.y()}}}},
+      {"config", MapConfigToJson(config)},
+  };
+
+  std::error_code ec;
+  std::filesystem::create_directories(options.output_dir, ec);
+  if (ec) return Fail(options.output_dir + ": cannot create folder: " + ec.message());
+  const std::filesystem::path dir(options.output_dir);
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"map.pgm", mapping::FormatPgm(image)},
+      {"map.yaml", mapping::FormatMapYaml(image, "map.pgm", config.map_image)},
+      {"trajectory.tum", frontend::FormatTum(result.trajectory)},
+      {"map.png", png},
+  };
+  for (const auto& [name, content] : files) {
+    auto written = frontend::WriteFileAtomically((dir / name).string(), content);
+    if (!written) return Fail(written.error().ToString());
+  }
+  // The report goes last, so a folder with a report.json is a complete run.
+  report["wall_time_s"] = {{"read", read_s}, {"mapping", mapping_s},
+                           {"output", SecondsSince(output_start)}, {"total", SecondsSince(start)}};
+  report["peak_memory_mb"] = PeakMemoryMb();
+  auto written = frontend::WriteFileAtomically((dir / "report.json").string(), report.dump(2) + "\n");
+  if (!written) return Fail(written.error().ToString());
+  std::cerr << "contextslam map: " << frames.size() << " scans -> " << options.output_dir << " ("
+            << image.width << "x" << image.height << " cells, " << SecondsSince(start) << " s)\n";
+  return 0;
+}
+
+}  // namespace contextslam::apps

@@ -1,0 +1,36 @@
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "frontend/carmen_log_reader.h"
+#include "frontend/input_error.h"
+#include "mapping/grid_image.h"
+#include "mapping/occupancy_grid.h"
+#include "mapping/scan_inserter.h"
+
+namespace contextslam::apps {
+
+// Every tunable of `contextslam map`, grouped by the class that uses it. The defaults are the
+// option structs' own; a YAML file given with --config overrides any of them.
+struct MapConfig {
+  frontend::CarmenReadOptions log;
+  mapping::OccupancyGridOptions grid;
+  mapping::ScanInsertionOptions insertion;
+  mapping::GridImageOptions map_image;
+};
+
+// Reads a YAML configuration over 'defaults'. Unknown sections or keys, wrong types and
+// out-of-range values are errors naming the file, line and key.
+frontend::Result<MapConfig> LoadMapConfig(const std::string& path, const MapConfig& defaults);
+
+// Checks values that no configuration may hold (a zero resolution, a negative window ...).
+// Returns an empty string when 'config' is valid, else the reason.
+std::string ValidateMapConfig(const MapConfig& config);
+
+// The effective configuration as YAML (what --print-config prints, and what LoadMapConfig reads).
+std::string MapConfigToYaml(const MapConfig& config);
+nlohmann::json MapConfigToJson(const MapConfig& config);
+
+}  // namespace contextslam::apps

@@ -1,0 +1,171 @@
+#include "frontend/carmen_log_reader.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+
+#include "frontend/file_io.h"
+
+namespace contextslam::frontend {
+namespace {
+
+struct TimedMessage {
+  CarmenMessage message;
+  std::size_t line = 0;
+};
+
+std::string Seconds(double s) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3f", s);
+  return buffer;
+}
+
+// Gives every RAWLASER its robot pose, interpolated in time between the ODOM messages around it
+// (held at the first/last ODOM outside their span).
+std::optional<InputError> InterpolateRawLaserPoses(std::vector<TimedMessage>& messages,
+                                                   const std::string& name) {
+  std::vector<const Odometry*> odometry;
+  for (const auto& m : messages) {
+    if (const auto* o = std::get_if<CarmenOdometry>(&m.message)) odometry.push_back(&o->odometry);
+  }
+  std::stable_sort(odometry.begin(), odometry.end(), [](const Odometry* a, const Odometry* b) {
+    return a->timestamp_s < b->timestamp_s;
+  });
+  for (auto& m : messages) {
+    auto* laser = std::get_if<CarmenLaser>(&m.message);
+    if (laser == nullptr || laser->type != LaserMessageType::kRawLaser) continue;
+    if (odometry.empty()) {
+      return InputError{name, m.line, "RAWLASER has no pose and the log has no ODOM to take it from"};
+    }
+    const double t = laser->stamp.timestamp_s;
+    const auto after = std::lower_bound(odometry.begin(), odometry.end(), t,
+                                        [](const Odometry* o, double time) { return o->timestamp_s < time; });
+    if (after == odometry.begin()) {
+      laser->robot_pose = odometry.front()->pose;
+    } else if (after == odometry.end()) {
+      laser->robot_pose = odometry.back()->pose;
+    } else {
+      const Odometry& a = **(after - 1);
+      const Odometry& b = **after;
+      const double span = b.timestamp_s - a.timestamp_s;
+      laser->robot_pose = Interpolate(a.pose, b.pose, span > 0.0 ? (t - a.timestamp_s) / span : 0.0);
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
+                                 const CarmenReadOptions& options) {
+  if (text.empty()) return InputError{name, 0, "file is empty"};
+  if (text.find('\0') != std::string_view::npos) {
+    return InputError{name, 0, "file holds binary data, not a CARMEN text log"};
+  }
+  CarmenLog log;
+  CarmenReadReport& report = log.report;
+  std::vector<TimedMessage> messages;
+  std::map<std::string, double> last_time_by_name;
+  double newest_time = -std::numeric_limits<double>::infinity();
+
+  // Returns an error to stop with, or nothing when the line may be skipped.
+  auto bad_line = [&](std::size_t line, std::string reason) -> std::optional<InputError> {
+    if (!options.skip_bad_lines) return InputError{name, line, std::move(reason)};
+    report.bad_lines.push_back({line, std::move(reason)});
+    return std::nullopt;
+  };
+
+  std::size_t line_number = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    const std::string_view line = text.substr(start, end - start);
+    start = end + 1;
+    ++line_number;
+
+    auto parsed_or_reason = ParseCarmenLine(line, options.laser);
+    if (auto* reason = std::get_if<std::string>(&parsed_or_reason)) {
+      if (auto error = bad_line(line_number, std::move(*reason))) return *error;
+      continue;
+    }
+    ParsedLine& parsed = std::get<ParsedLine>(parsed_or_reason);
+    switch (parsed.kind) {
+      case ParsedLine::Kind::kBlank: ++report.blank_lines; continue;
+      case ParsedLine::Kind::kComment: ++report.comment_lines; continue;
+      case ParsedLine::Kind::kUnusedType: ++report.skipped_types[parsed.name]; continue;
+      case ParsedLine::Kind::kParam:
+        ++report.message_counts[parsed.name];
+        log.params.push_back(std::move(parsed.param));
+        continue;
+      case ParsedLine::Kind::kMessage: break;
+    }
+
+    const double time = MessageTime(parsed.message);
+    if (!options.file_order && time < newest_time - options.reorder_window_s) {
+      if (auto error = bad_line(line_number, "timestamp is " + Seconds(newest_time - time) +
+                                                 " s older than an earlier line, beyond the " +
+                                                 Seconds(options.reorder_window_s) +
+                                                 " s reorder window")) {
+        return *error;
+      }
+      continue;
+    }
+    const auto last = last_time_by_name.find(parsed.name);
+    if (last != last_time_by_name.end() && time < last->second) {
+      const double step = last->second - time;
+      if (options.strict) {
+        if (auto error = bad_line(line_number, parsed.name + " timestamp goes back by " +
+                                                   Seconds(step) + " s (--strict)")) {
+          return *error;
+        }
+        continue;
+      }
+      ++report.backward_jumps[parsed.name];
+      double& largest = report.max_backward_jump_s[parsed.name];
+      largest = std::max(largest, step);
+    }
+    last_time_by_name[parsed.name] = time;
+    newest_time = std::max(newest_time, time);
+    ++report.message_counts[parsed.name];
+    messages.push_back({std::move(parsed.message), line_number});
+  }
+  report.lines = line_number;
+
+  if (messages.empty()) {
+    return InputError{name, 0, report.bad_lines.empty()
+                                   ? "holds no ODOM, laser, TRUEPOS or CONTEXT message"
+                                   : "every message line is bad"};
+  }
+
+  if (!options.file_order) {
+    // Every message is within the window of all that came before it, so a stable sort gives
+    // what a bounded reorder buffer would emit: time order, ties in file order.
+    std::vector<std::size_t> order(messages.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return MessageTime(messages[a].message) < MessageTime(messages[b].message);
+    });
+    std::vector<TimedMessage> sorted;
+    sorted.reserve(messages.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      if (order[i] != i) ++report.reordered_messages;
+      sorted.push_back(std::move(messages[order[i]]));
+    }
+    messages = std::move(sorted);
+  }
+  if (auto error = InterpolateRawLaserPoses(messages, name)) return *error;
+
+  log.messages.reserve(messages.size());
+  for (auto& m : messages) log.messages.push_back(std::move(m.message));
+  return log;
+}
+
+Result<CarmenLog> ReadCarmenLog(const std::string& path, const CarmenReadOptions& options) {
+  Result<std::string> text = ReadWholeFile(path);
+  if (!text) return text.error();
+  return ParseCarmenLog(text.value(), path, options);
+}
+
+}  // namespace contextslam::frontend

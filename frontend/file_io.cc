@@ -1,0 +1,81 @@
+#include "frontend/file_io.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+
+#include <zlib.h>
+
+namespace contextslam::frontend {
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string TemporaryNameFor(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(getpid())))
+      .string();
+}
+
+}  // namespace
+
+Result<std::string> ReadWholeFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return InputError{path, 0, "no such file"};
+  if (std::filesystem::is_directory(path, ec)) return InputError{path, 0, "is a folder, not a file"};
+  gzFile file = gzopen(path.c_str(), "rb");
+  if (file == nullptr) return InputError{path, 0, std::string("cannot open: ") + std::strerror(errno)};
+  gzbuffer(file, 1 << 17);
+  std::string content;
+  char buffer[1 << 16];
+  for (;;) {
+    const int n = gzread(file, buffer, sizeof buffer);
+    if (n < 0) {
+      int code = 0;
+      std::string reason = gzerror(file, &code);
+      gzclose(file);
+      return InputError{path, 0, "read error: " + reason};
+    }
+    if (n == 0) break;
+    content.append(buffer, static_cast<std::size_t>(n));
+  }
+  // gzread stops quietly at a truncated gzip stream; gzclose_r reports it.
+  if (gzclose_r(file) != Z_OK) return InputError{path, 0, "compressed data is truncated or corrupt"};
+  return content;
+}
+
+Result<bool> WriteFileAtomically(const std::string& path, const std::string& content) {
+  const std::string temporary = TemporaryNameFor(path);
+  bool written = false;
+  if (EndsWith(path, ".gz")) {
+    gzFile file = gzopen(temporary.c_str(), "wb6");
+    if (file != nullptr) {
+      written = content.empty() ||
+                gzwrite(file, content.data(), static_cast<unsigned>(content.size())) ==
+                    static_cast<int>(content.size());
+      written = (gzclose(file) == Z_OK) && written;
+    }
+  } else {
+    std::FILE* file = std::fopen(temporary.c_str(), "wb");
+    if (file != nullptr) {
+      written = std::fwrite(content.data(), 1, content.size(), file) == content.size();
+      written = (std::fclose(file) == 0) && written;
+    }
+  }
+  if (!written) {
+    std::remove(temporary.c_str());
+    return InputError{path, 0, std::string("cannot write: ") + std::strerror(errno)};
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    return InputError{path, 0, std::string("cannot rename into place: ") + std::strerror(errno)};
+  }
+  return true;
+}
+
+}  // namespace contextslam::frontend

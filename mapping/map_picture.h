@@ -1,0 +1,26 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "frontend/pose2.h"
+#include "mapping/grid_image.h"
+
+namespace contextslam::mapping {
+
+// A trajectory to draw over a map, in world coordinates.
+struct PictureTrajectory {
+  std::vector<frontend::Pose2> poses;
+  std::array<std::uint8_t, 3> rgb = {30, 100, 220};
+  std::string label;
+};
+
+// The map as a person looks at it: walls black, free space white, unknown grey, each
+// trajectory a coloured line (start green dot, end red dot), a legend and a scale bar.
+// Small maps are enlarged so details stay visible. Returns the PNG file's bytes.
+std::string RenderMapPng(const GridImage& image, const std::vector<PictureTrajectory>& trajectories,
+                         const std::string& title);
+
+}  // namespace contextslam::mapping

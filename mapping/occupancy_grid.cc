@@ -1,0 +1,136 @@
+#include "mapping/occupancy_grid.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace contextslam::mapping {
+namespace {
+
+// Floor division by the tile size, correct for negative cell indices.
+int TileOf(int cell) { return cell >> OccupancyGrid::kTileSizeLog2; }
+int OffsetInTile(int cell) { return cell & (OccupancyGrid::kTileSize - 1); }
+
+}  // namespace
+
+OccupancyGrid::OccupancyGrid(const OccupancyGridOptions& options) : options_(options) {
+  assert(options_.resolution_m > 0.0);
+}
+
+CellIndex OccupancyGrid::WorldToCell(const Eigen::Vector2d& p) const {
+  return {static_cast<int>(std::floor(p.x() / options_.resolution_m)),
+          static_cast<int>(std::floor(p.y() / options_.resolution_m))};
+}
+
+Eigen::Vector2d OccupancyGrid::CellCenter(const CellIndex& cell) const {
+  return {(cell.x + 0.5) * options_.resolution_m, (cell.y + 0.5) * options_.resolution_m};
+}
+
+long OccupancyGrid::TileSlot(int tx, int ty) const {
+  const int col = tx - tile_min_x_;
+  const int row = ty - tile_min_y_;
+  if (col < 0 || row < 0 || col >= tiles_wide_ || row >= tiles_high_) return -1;
+  return static_cast<long>(row) * tiles_wide_ + col;
+}
+
+float OccupancyGrid::LogOdds(const CellIndex& cell) const {
+  const long slot = TileSlot(TileOf(cell.x), TileOf(cell.y));
+  if (slot < 0 || !tiles_[slot]) return 0.0f;
+  return (*tiles_[slot])[OffsetInTile(cell.y) * kTileSize + OffsetInTile(cell.x)];
+}
+
+double OccupancyGrid::Probability(const CellIndex& cell) const {
+  return 1.0 - 1.0 / (1.0 + std::exp(static_cast<double>(LogOdds(cell))));
+}
+
+void OccupancyGrid::GrowToInclude(int tx, int ty) {
+  if (TileSlot(tx, ty) >= 0) return;
+  int min_x = tile_min_x_, min_y = tile_min_y_;
+  int max_x = tile_min_x_ + tiles_wide_ - 1, max_y = tile_min_y_ + tiles_high_ - 1;
+  if (tiles_.empty()) {
+    min_x = max_x = tx;
+    min_y = max_y = ty;
+  }
+  // Grow by at least a quarter of the current size, so a growing map reallocates rarely.
+  const int margin_x = std::max(1, tiles_wide_ / 4);
+  const int margin_y = std::max(1, tiles_high_ / 4);
+  if (tx < min_x) min_x = tx - margin_x;
+  if (tx > max_x) max_x = tx + margin_x;
+  if (ty < min_y) min_y = ty - margin_y;
+  if (ty > max_y) max_y = ty + margin_y;
+  const int wide = max_x - min_x + 1;
+  const int high = max_y - min_y + 1;
+  std::vector<std::shared_ptr<Tile>> grown(static_cast<std::size_t>(wide) * high);
+  for (int row = 0; row < tiles_high_; ++row) {
+    for (int col = 0; col < tiles_wide_; ++col) {
+      const int new_col = tile_min_x_ + col - min_x;
+      const int new_row = tile_min_y_ + row - min_y;
+      grown[static_cast<std::size_t>(new_row) * wide + new_col] =
+          std::move(tiles_[static_cast<std::size_t>(row) * tiles_wide_ + col]);
+    }
+  }
+  tiles_ = std::move(grown);
+  tile_min_x_ = min_x;
+  tile_min_y_ = min_y;
+  tiles_wide_ = wide;
+  tiles_high_ = high;
+}
+
+OccupancyGrid::Tile& OccupancyGrid::MutableTile(int tx, int ty) {
+  GrowToInclude(tx, ty);
+  std::shared_ptr<Tile>& tile = tiles_[TileSlot(tx, ty)];
+  if (!tile) {
+    tile = std::make_shared<Tile>();
+    tile->fill(0.0f);
+  } else if (tile.use_count() > 1) {
+    tile = std::make_shared<Tile>(*tile);  // copy on write
+  }
+  return *tile;
+}
+
+void OccupancyGrid::AddLogOdds(const CellIndex& cell, float delta) {
+  Tile& tile = MutableTile(TileOf(cell.x), TileOf(cell.y));
+  float& value = tile[OffsetInTile(cell.y) * kTileSize + OffsetInTile(cell.x)];
+  value = std::clamp(value + delta, options_.log_odds_min, options_.log_odds_max);
+}
+
+CellBox OccupancyGrid::KnownBounds() const {
+  CellBox box;
+  for (int row = 0; row < tiles_high_; ++row) {
+    for (int col = 0; col < tiles_wide_; ++col) {
+      const auto& tile = tiles_[static_cast<std::size_t>(row) * tiles_wide_ + col];
+      if (!tile) continue;
+      for (int j = 0; j < kTileSize; ++j) {
+        for (int i = 0; i < kTileSize; ++i) {
+          if ((*tile)[j * kTileSize + i] == 0.0f) continue;
+          const CellIndex cell{(tile_min_x_ + col) * kTileSize + i,
+                               (tile_min_y_ + row) * kTileSize + j};
+          if (box.empty) {
+            box.min = box.max = cell;
+            box.empty = false;
+          } else {
+            box.min.x = std::min(box.min.x, cell.x);
+            box.min.y = std::min(box.min.y, cell.y);
+            box.max.x = std::max(box.max.x, cell.x);
+            box.max.y = std::max(box.max.y, cell.y);
+          }
+        }
+      }
+    }
+  }
+  return box;
+}
+
+std::size_t OccupancyGrid::TileCount() const {
+  return static_cast<std::size_t>(
+      std::count_if(tiles_.begin(), tiles_.end(), [](const auto& t) { return t != nullptr; }));
+}
+
+bool OccupancyGrid::SharesTileWith(const OccupancyGrid& other, const CellIndex& cell) const {
+  const long mine = TileSlot(TileOf(cell.x), TileOf(cell.y));
+  const long theirs = other.TileSlot(TileOf(cell.x), TileOf(cell.y));
+  if (mine < 0 || theirs < 0) return false;
+  return tiles_[mine] != nullptr && tiles_[mine] == other.tiles_[theirs];
+}
+
+}  // namespace contextslam::mapping

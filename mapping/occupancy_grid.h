@@ -1,0 +1,97 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace contextslam::mapping {
+
+// Integer coordinates of a grid cell. Cell (i, j) covers the world square
+// [i·r, (i+1)·r) × [j·r, (j+1)·r) for resolution r, so indices are global and never shift when
+// the grid grows.
+struct CellIndex {
+  int x = 0;
+  int y = 0;
+  bool operator==(const CellIndex& o) const { return x == o.x && y == o.y; }
+  bool operator!=(const CellIndex& o) const { return !(*this == o); }
+};
+
+// An inclusive rectangle of cells.
+struct CellBox {
+  CellIndex min;
+  CellIndex max;
+  bool empty = true;
+  int Width() const { return empty ? 0 : max.x - min.x + 1; }
+  int Height() const { return empty ? 0 : max.y - min.y + 1; }
+};
+
+struct OccupancyGridOptions {
+  double resolution_m = 0.05;
+  // Log-odds added when a beam ends in a cell (p = 0.7) and when it passes through (p = 0.4).
+  float log_odds_hit = 0.847f;
+  float log_odds_miss = -0.405f;
+  // Clamp, so that a cell seen often can still change when the world does (p ≈ 0.007 .. 0.993).
+  float log_odds_min = -5.0f;
+  float log_odds_max = 5.0f;
+};
+
+// A 2D occupancy grid in log-odds (0 = unknown) that grows as needed and is built for a particle
+// filter: cells live in square tiles held by shared pointers, copying a grid copies only the
+// pointers (O(number of tiles)), and a tile is copied the first time a grid that shares it is
+// written (copy on write). Particles thus share every tile they have not changed.
+class OccupancyGrid {
+ public:
+  static constexpr int kTileSizeLog2 = 6;
+  static constexpr int kTileSize = 1 << kTileSizeLog2;  // 64 × 64 cells
+
+  explicit OccupancyGrid(const OccupancyGridOptions& options = {});
+
+  double resolution() const { return options_.resolution_m; }
+  const OccupancyGridOptions& options() const { return options_; }
+
+  // The cell that holds world point 'p' (metres).
+  CellIndex WorldToCell(const Eigen::Vector2d& p) const;
+  // The world position (metres) of the centre of 'cell'.
+  Eigen::Vector2d CellCenter(const CellIndex& cell) const;
+
+  // Log-odds of 'cell'; 0 for cells never written.
+  float LogOdds(const CellIndex& cell) const;
+  // Occupancy probability of 'cell'; 0.5 for cells never written.
+  double Probability(const CellIndex& cell) const;
+  bool IsKnown(const CellIndex& cell) const { return LogOdds(cell) != 0.0f; }
+
+  // Adds 'delta' to the log-odds of 'cell', clamped to the options' bounds; grows the grid and
+  // copies a shared tile first.
+  void AddLogOdds(const CellIndex& cell, float delta);
+
+  // The smallest box holding every cell with non-zero log-odds.
+  CellBox KnownBounds() const;
+
+  // Number of tiles allocated, and whether 'cell' of this grid and of 'other' are stored in the
+  // very same tile (shared, not yet copied).
+  std::size_t TileCount() const;
+  bool SharesTileWith(const OccupancyGrid& other, const CellIndex& cell) const;
+
+ private:
+  using Tile = std::array<float, kTileSize * kTileSize>;
+
+  // Index into tiles_ of the tile holding tile coordinates (tx, ty), or -1 outside.
+  long TileSlot(int tx, int ty) const;
+  // Makes tile (tx, ty) exist and be owned by this grid alone; returns it.
+  Tile& MutableTile(int tx, int ty);
+  void GrowToInclude(int tx, int ty);
+
+  OccupancyGridOptions options_;
+  // Dense window of tile pointers covering tile coordinates [tile_min_x_, tile_min_x_ +
+  // tiles_wide_) × [tile_min_y_, tile_min_y_ + tiles_high_); null = never written.
+  std::vector<std::shared_ptr<Tile>> tiles_;
+  int tile_min_x_ = 0;
+  int tile_min_y_ = 0;
+  int tiles_wide_ = 0;
+  int tiles_high_ = 0;
+};
+
+}  // namespace contextslam::mapping

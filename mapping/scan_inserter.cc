@@ -1,0 +1,31 @@
+#include "mapping/scan_inserter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace contextslam::mapping {
+
+void InsertScan(const frontend::Pose2& robot_pose, const frontend::LaserScan& scan,
+                const ScanInsertionOptions& options, OccupancyGrid* grid) {
+  const frontend::Pose2 laser_pose = robot_pose.Compose(scan.laser_offset);
+  const CellIndex origin = grid->WorldToCell(laser_pose.Translation());
+  const float miss = grid->options().log_odds_miss;
+  const float hit = grid->options().log_odds_hit;
+  for (std::size_t i = 0; i < scan.size(); ++i) {
+    if (!scan.IsValid(i) || scan.StaticWeight(i) < options.min_static_weight) continue;
+    const bool no_return = scan.IsNoReturn(i);
+    const double range = scan.ranges_m[i];
+    const bool obstacle = !no_return && range <= options.max_usable_range_m;
+    const double free_length = no_return ? options.no_return_clear_range_m
+                                         : std::min(range, options.max_usable_range_m);
+    const double angle = laser_pose.theta_rad + scan.BeamAngle(i);
+    const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
+    const CellIndex end = grid->WorldToCell(laser_pose.Translation() + free_length * direction);
+    TraceLine(origin, end, [&](const CellIndex& cell) {
+      if (cell != end) grid->AddLogOdds(cell, miss);
+    });
+    grid->AddLogOdds(end, obstacle ? hit : miss);
+  }
+}
+
+}  // namespace contextslam::mapping
