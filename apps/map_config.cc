@@ -37,9 +37,9 @@ std::string ValidateMapConfig(const MapConfig& c) {
   if (!(c.grid.resolution_m > 0.0)) return "grid.resolution_m must be positive";
   if (!(c.log.laser.max_range_m > c.log.laser.min_range_m)) return "log.max_range_m must exceed log.min_range_m";
   if (!(c.log.reorder_window_s >= 0.0)) return "log.reorder_window_s must not be negative";
-  if (!(c.grid.log_odds_hit > 0.0f)) return "grid.log_odds_hit must be positive";
-  if (!(c.grid.log_odds_miss < 0.0f)) return "grid.log_odds_miss must be negative";
-  if (!(c.grid.log_odds_min < 0.0f && c.grid.log_odds_max > 0.0f)) return "grid.log_odds_min must be negative and grid.log_odds_max positive";
+  if (!(c.grid.log_odds_hit > 0.0)) return "grid.log_odds_hit must be positive";
+  if (!(c.grid.log_odds_miss < 0.0)) return "grid.log_odds_miss must be negative";
+  if (!(c.grid.log_odds_min < 0.0 && c.grid.log_odds_max > 0.0)) return "grid.log_odds_min must be negative and grid.log_odds_max positive";
   if (!(c.insertion.max_usable_range_m > 0.0)) return "insertion.max_usable_range_m must be positive";
   if (!(c.insertion.no_return_clear_range_m >= 0.0)) return "insertion.no_return_clear_range_m must not be negative";
   if (!(c.map_image.free_threshold < c.map_image.occupied_threshold)) return "map_image.free_threshold must be below map_image.occupied_threshold";
@@ -83,7 +83,11 @@ frontend::Result<MapConfig> LoadMapConfig(const std::string& path, const MapConf
   std::optional<frontend::InputError> error;
   VisitFields(config, [&](const char* section, const char* key, auto& field) {
     if (error) return;
-    const YAML::Node node = root[section] ? root[section][key] : YAML::Node();
+    // Const lookups: yaml-cpp's non-const operator[] inserts missing keys.
+    const YAML::Node& const_root = root;
+    const YAML::Node section_node = const_root[section];
+    if (!section_node) return;
+    const YAML::Node node = section_node[key];
     if (!node) return;
     try {
       field = node.template as<std::decay_t<decltype(field)>>();

@@ -271,16 +271,15 @@ CarmenContext ParseContext(FieldCursor& f) {
   return m;
 }
 
-// PARAM name value [timestamp host logger_timestamp]
+// PARAM name value [anything, usually timestamp host logger_timestamp]
 CarmenParam ParseParam(FieldCursor& f) {
   CarmenParam m;
-  if (f.Remaining() != 2 && f.Remaining() != 5) {
-    throw LineError("PARAM line needs 'name value' and optionally a stamp; found " +
-                    std::to_string(f.Remaining()) + " fields");
-  }
   m.name = std::string(f.Token("name"));
   m.value = std::string(f.Token("value"));
-  if (f.Remaining() == 3) m.stamp = f.Stamp();
+  while (f.Remaining() > 0) {
+    if (!m.trailing.empty()) m.trailing += ' ';
+    m.trailing += f.Token("trailing field");
+  }
   return m;
 }
 

@@ -2,7 +2,6 @@
 
 #include <cstddef>
 #include <map>
-#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -71,11 +70,13 @@ struct CarmenContext {
   std::vector<ContextObservation> observations;  // each with timestamp_s == stamp.timestamp_s
 };
 
-// PARAM name value [stamp]: configuration, not time-ordered data.
+// PARAM name value [...]: configuration, not time-ordered data. What follows the value is
+// usually a stamp, but real logs also hold values with spaces and stamps without a time, so it
+// is kept verbatim.
 struct CarmenParam {
   std::string name;
   std::string value;
-  std::optional<MessageStamp> stamp;
+  std::string trailing;  // the fields after the value, separated by single spaces
 };
 
 using CarmenMessage = std::variant<CarmenOdometry, CarmenLaser, CarmenTruePose, CarmenContext>;

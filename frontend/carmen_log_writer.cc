@@ -105,7 +105,7 @@ std::string FormatCarmenLog(const CarmenLog& log) {
   for (const auto& p : log.params) {
     LineBuilder line("PARAM");
     line.AddText(p.name).AddText(p.value);
-    if (p.stamp) line.Add(*p.stamp);
+    if (!p.trailing.empty()) line.AddText(p.trailing);
     text += line.Take();
     text += '\n';
   }

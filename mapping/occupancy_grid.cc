@@ -91,7 +91,8 @@ OccupancyGrid::Tile& OccupancyGrid::MutableTile(int tx, int ty) {
 void OccupancyGrid::AddLogOdds(const CellIndex& cell, float delta) {
   Tile& tile = MutableTile(TileOf(cell.x), TileOf(cell.y));
   float& value = tile[OffsetInTile(cell.y) * kTileSize + OffsetInTile(cell.x)];
-  value = std::clamp(value + delta, options_.log_odds_min, options_.log_odds_max);
+  value = std::clamp(value + delta, static_cast<float>(options_.log_odds_min),
+                     static_cast<float>(options_.log_odds_max));
 }
 
 CellBox OccupancyGrid::KnownBounds() const {

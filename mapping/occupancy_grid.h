@@ -31,11 +31,11 @@ struct CellBox {
 struct OccupancyGridOptions {
   double resolution_m = 0.05;
   // Log-odds added when a beam ends in a cell (p = 0.7) and when it passes through (p = 0.4).
-  float log_odds_hit = 0.847f;
-  float log_odds_miss = -0.405f;
+  double log_odds_hit = 0.847;
+  double log_odds_miss = -0.405;
   // Clamp, so that a cell seen often can still change when the world does (p ≈ 0.007 .. 0.993).
-  float log_odds_min = -5.0f;
-  float log_odds_max = 5.0f;
+  double log_odds_min = -5.0;
+  double log_odds_max = 5.0;
 };
 
 // A 2D occupancy grid in log-odds (0 = unknown) that grows as needed and is built for a particle

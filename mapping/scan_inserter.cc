@@ -9,8 +9,8 @@ void InsertScan(const frontend::Pose2& robot_pose, const frontend::LaserScan& sc
                 const ScanInsertionOptions& options, OccupancyGrid* grid) {
   const frontend::Pose2 laser_pose = robot_pose.Compose(scan.laser_offset);
   const CellIndex origin = grid->WorldToCell(laser_pose.Translation());
-  const float miss = grid->options().log_odds_miss;
-  const float hit = grid->options().log_odds_hit;
+  const auto miss = static_cast<float>(grid->options().log_odds_miss);
+  const auto hit = static_cast<float>(grid->options().log_odds_hit);
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (!scan.IsValid(i) || scan.StaticWeight(i) < options.min_static_weight) continue;
     const bool no_return = scan.IsNoReturn(i);

@@ -16,7 +16,7 @@ struct ScanInsertionOptions {
   // it clears free space this far along the beam and never marks an obstacle.
   double no_return_clear_range_m = 5.0;
   // Beams whose static weight is below this (they hit a moving person) are not integrated.
-  float min_static_weight = 0.5f;
+  double min_static_weight = 0.5;
 };
 
 // Integrates 'scan' taken at 'robot_pose' (world frame; the scan's laser_offset places the laser

@@ -1,0 +1,125 @@
+// End-to-end: the contextslam program as a user runs it.
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "frontend/file_io.h"
+#include "frontend/trajectory_io.h"
+#include "tests/testing/temp_dir.h"
+
+namespace contextslam::apps {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+RunResult RunContextslam(const std::string& arguments) {
+  RunResult result;
+  const std::string command = std::string(CONTEXTSLAM_BINARY) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+const std::string kSample = std::string(CONTEXTSLAM_SOURCE_DIR) + "/data/samples/intel-excerpt.clf.gz";
+
+TEST(MapCommandTest, MapsTheSampleLogIntoEveryOutput) {
+  testing::TempDir dir;
+  const std::string out = dir.File("out");
+  const RunResult run = RunContextslam("map " + kSample + " -o " + out + " --method odometry");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* name : {"map.pgm", "map.yaml", "trajectory.tum", "map.png", "report.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + name)) << name;
+  }
+  // One pose per scan of the excerpt (1,000), in time order.
+  auto trajectory = frontend::ParseTum(frontend::ReadWholeFile(out + "/trajectory.tum").value(), "t");
+  ASSERT_TRUE(trajectory.ok());
+  ASSERT_EQ(trajectory.value().size(), 1000u);
+  for (std::size_t i = 1; i < trajectory.value().size(); ++i) {
+    ASSERT_LE(trajectory.value()[i - 1].timestamp_s, trajectory.value()[i].timestamp_s);
+  }
+  const auto report = nlohmann::json::parse(frontend::ReadWholeFile(out + "/report.json").value());
+  EXPECT_EQ(report["scans"], 1000);
+  EXPECT_EQ(report["log"]["messages"]["FLASER"], 1000);
+  EXPECT_EQ(report["method"], "odometry");
+  EXPECT_DOUBLE_EQ(report["config"]["grid"]["resolution_m"].get<double>(), 0.05);
+  EXPECT_GT(report["wall_time_s"]["total"].get<double>(), 0.0);
+  // The PGM's size matches the YAML's and the report's.
+  const std::string pgm = frontend::ReadWholeFile(out + "/map.pgm").value();
+  const std::string header = "P5\n# contextslam occupancy map\n" + std::to_string(report["map"]["width"].get<int>()) +
+                             " " + std::to_string(report["map"]["height"].get<int>()) + "\n255\n";
+  EXPECT_EQ(pgm.rfind(header, 0), 0u);
+  EXPECT_EQ(pgm.size(), header.size() + report["map"]["width"].get<std::size_t>() * report["map"]["height"].get<std::size_t>());
+  // Same input, same output.
+  const std::string again = dir.File("again");
+  ASSERT_EQ(RunContextslam("map " + kSample + " -o " + again).exit_code, 0);
+  EXPECT_EQ(frontend::ReadWholeFile(again + "/map.pgm").value(), pgm);
+  EXPECT_EQ(frontend::ReadWholeFile(again + "/trajectory.tum").value(),
+            frontend::ReadWholeFile(out + "/trajectory.tum").value());
+}
+
+TEST(MapCommandTest, BadLogStopsWithFileLineReasonAndWritesNothing) {
+  testing::TempDir dir;
+  const std::string log = dir.Write("bad.log",
+                                    "ODOM 0 0 0 0 0 0 1 h 1\nFLASER 2 1 nan 0 0 0 0 0 0 2 h 2\n"
+                                    "FLASER 2 1 1.5 0 0 0 0 0 0 3 h 3\n");
+  const RunResult run = RunContextslam("map " + log + " -o " + dir.File("out"));
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_THAT(run.output, HasSubstr(log + ":2: FLASER reading 1 is 'nan'"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("out")));
+
+  // Leniently, the bad line is skipped and listed.
+  const RunResult lenient = RunContextslam("map " + log + " -o " + dir.File("out") + " --skip-bad-lines");
+  ASSERT_EQ(lenient.exit_code, 0) << lenient.output;
+  const auto report = nlohmann::json::parse(frontend::ReadWholeFile(dir.File("out/report.json")).value());
+  EXPECT_EQ(report["log"]["bad_line_count"], 1);
+  EXPECT_EQ(report["log"]["bad_lines"][0]["line"], 2);
+}
+
+TEST(MapCommandTest, LogWithoutScansIsAnError) {
+  testing::TempDir dir;
+  const std::string log = dir.Write("odom.log", "ODOM 0 0 0 0 0 0 1 h 1\n");
+  const RunResult run = RunContextslam("map " + log + " -o " + dir.File("out"));
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_THAT(run.output, HasSubstr("no laser scan"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("out")));
+}
+
+TEST(MapCommandTest, MissingAndEmptyFilesAreErrors) {
+  testing::TempDir dir;
+  EXPECT_NE(RunContextslam("map " + dir.File("absent.log") + " -o " + dir.File("out")).exit_code, 0);
+  const RunResult empty = RunContextslam("map " + dir.Write("empty.log", "") + " -o " + dir.File("out"));
+  EXPECT_NE(empty.exit_code, 0);
+  EXPECT_THAT(empty.output, HasSubstr("empty.log: file is empty"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("out")));
+}
+
+TEST(MapCommandTest, HelpAndPrintConfig) {
+  const RunResult help = RunContextslam("map --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_THAT(help.output, HasSubstr("--skip-bad-lines"));
+  EXPECT_EQ(RunContextslam("--help").exit_code, 0);
+  const RunResult config = RunContextslam("map --print-config --resolution 0.1");
+  EXPECT_EQ(config.exit_code, 0);
+  EXPECT_THAT(config.output, HasSubstr("resolution_m: 0.1"));
+  EXPECT_THAT(config.output, HasSubstr("reorder_window_s: 2"));
+  EXPECT_NE(RunContextslam("map " + kSample + " -o /tmp/x --method nonsense").exit_code, 0);
+  EXPECT_NE(RunContextslam("frobnicate").exit_code, 0);
+}
+
+}  // namespace
+}  // namespace contextslam::apps

@@ -1,0 +1,60 @@
+#include "apps/map_config.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/testing/temp_dir.h"
+
+namespace contextslam::apps {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(MapConfigTest, PrintedConfigurationReadsBackUnchanged) {
+  MapConfig changed;
+  changed.grid.resolution_m = 0.1;
+  changed.log.skip_bad_lines = true;
+  changed.map_image.margin_cells = 3;
+  testing::TempDir dir;
+  const std::string path = dir.Write("c.yaml", MapConfigToYaml(changed));
+  auto loaded = LoadMapConfig(path, MapConfig{});
+  ASSERT_TRUE(loaded.ok()) << loaded.error().ToString();
+  EXPECT_EQ(MapConfigToYaml(loaded.value()), MapConfigToYaml(changed));
+  EXPECT_DOUBLE_EQ(loaded.value().grid.resolution_m, 0.1);
+}
+
+TEST(MapConfigTest, OverridesOnlyTheKeysGiven) {
+  testing::TempDir dir;
+  auto loaded = LoadMapConfig(dir.Write("c.yaml", "grid:\n  resolution_m: 0.025\n"), MapConfig{});
+  ASSERT_TRUE(loaded.ok());
+  EXPECT_DOUBLE_EQ(loaded.value().grid.resolution_m, 0.025);
+  EXPECT_DOUBLE_EQ(loaded.value().log.reorder_window_s, 2.0);
+}
+
+TEST(MapConfigTest, RejectsUnknownKeysByNameWithTheirLine) {
+  testing::TempDir dir;
+  auto key = LoadMapConfig(dir.Write("c.yaml", "grid:\n  resolution_m: 0.1\n  resolutoin: 3\n"), MapConfig{});
+  ASSERT_FALSE(key.ok());
+  EXPECT_EQ(key.error().line, 3u);
+  EXPECT_THAT(key.error().reason, HasSubstr("'grid.resolutoin'"));
+  auto section = LoadMapConfig(dir.Write("s.yaml", "particles:\n  count: 3\n"), MapConfig{});
+  ASSERT_FALSE(section.ok());
+  EXPECT_THAT(section.error().reason, HasSubstr("section 'particles'"));
+}
+
+TEST(MapConfigTest, RejectsWrongTypesAndInvalidValues) {
+  testing::TempDir dir;
+  auto type = LoadMapConfig(dir.Write("t.yaml", "log:\n  strict: maybe\n"), MapConfig{});
+  ASSERT_FALSE(type.ok());
+  EXPECT_EQ(type.error().line, 2u);
+  EXPECT_THAT(type.error().reason, HasSubstr("wrong type: 'maybe'"));
+  auto value = LoadMapConfig(dir.Write("v.yaml", "grid:\n  resolution_m: -0.05\n"), MapConfig{});
+  ASSERT_FALSE(value.ok());
+  EXPECT_THAT(value.error().reason, HasSubstr("resolution_m must be positive"));
+  auto syntax = LoadMapConfig(dir.Write("y.yaml", "grid: [unclosed\n"), MapConfig{});
+  ASSERT_FALSE(syntax.ok());
+  EXPECT_THAT(syntax.error().reason, HasSubstr("not valid YAML"));
+}
+
+}  // namespace
+}  // namespace contextslam::apps

@@ -1,0 +1,12 @@
+contextslam_add_test(frontend_tests
+  SOURCES
+    carmen_line_parser_test.cc
+    carmen_log_reader_test.cc
+    carmen_log_writer_test.cc
+    file_io_test.cc
+    percent_encoding_test.cc
+    pose2_test.cc
+    real_carmen_logs_test.cc
+    sensor_frames_test.cc
+    trajectory_io_test.cc
+  LIBS contextslam::frontend ZLIB::ZLIB)

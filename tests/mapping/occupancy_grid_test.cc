@@ -1,0 +1,88 @@
+#include "mapping/occupancy_grid.h"
+
+#include <gtest/gtest.h>
+
+namespace contextslam::mapping {
+namespace {
+
+TEST(OccupancyGridTest, UnwrittenCellsAreUnknown) {
+  OccupancyGrid grid;
+  EXPECT_EQ(grid.LogOdds({12, -7}), 0.0f);
+  EXPECT_DOUBLE_EQ(grid.Probability({12, -7}), 0.5);
+  EXPECT_FALSE(grid.IsKnown({12, -7}));
+  EXPECT_TRUE(grid.KnownBounds().empty);
+  EXPECT_EQ(grid.TileCount(), 0u);
+}
+
+TEST(OccupancyGridTest, WorldToCellUsesFloorAndCellCentres) {
+  OccupancyGrid grid;  // 0.05 m
+  EXPECT_EQ(grid.WorldToCell({0.0, 0.0}), (CellIndex{0, 0}));
+  EXPECT_EQ(grid.WorldToCell({0.049, 0.051}), (CellIndex{0, 1}));
+  EXPECT_EQ(grid.WorldToCell({-0.001, -0.05}), (CellIndex{-1, -1}));
+  EXPECT_NEAR(grid.CellCenter({-1, 2}).x(), -0.025, 1e-12);
+  EXPECT_NEAR(grid.CellCenter({-1, 2}).y(), 0.125, 1e-12);
+}
+
+TEST(OccupancyGridTest, AddsAndClampsLogOdds) {
+  OccupancyGridOptions options;
+  options.log_odds_max = 2.0;
+  OccupancyGrid grid(options);
+  grid.AddLogOdds({3, 4}, 1.5f);
+  EXPECT_FLOAT_EQ(grid.LogOdds({3, 4}), 1.5f);
+  EXPECT_NEAR(grid.Probability({3, 4}), 1.0 / (1.0 + std::exp(-1.5)), 1e-6);
+  grid.AddLogOdds({3, 4}, 1.5f);
+  EXPECT_FLOAT_EQ(grid.LogOdds({3, 4}), 2.0f);
+}
+
+TEST(OccupancyGridTest, GrowthInEveryDirectionKeepsCoordinates) {
+  OccupancyGrid grid;
+  const std::vector<CellIndex> cells = {{0, 0}, {500, 3}, {-700, -2}, {5, 900}, {-1, -1000}, {63, 64}};
+  float value = 0.5f;
+  for (const auto& c : cells) {
+    grid.AddLogOdds(c, value);
+    value += 0.25f;
+  }
+  value = 0.5f;
+  for (const auto& c : cells) {
+    EXPECT_FLOAT_EQ(grid.LogOdds(c), value) << c.x << "," << c.y;
+    value += 0.25f;
+  }
+  const CellBox box = grid.KnownBounds();
+  EXPECT_EQ(box.min, (CellIndex{-700, -1000}));
+  EXPECT_EQ(box.max, (CellIndex{500, 900}));
+  EXPECT_EQ(grid.TileCount(), cells.size());  // each cell in its own tile
+}
+
+TEST(OccupancyGridTest, CopyOnWriteLeavesTheOriginalUntouched) {
+  OccupancyGrid original;
+  original.AddLogOdds({10, 10}, 1.0f);
+  original.AddLogOdds({200, 10}, 1.0f);
+  OccupancyGrid copy = original;
+  EXPECT_TRUE(copy.SharesTileWith(original, {10, 10}));
+  EXPECT_TRUE(copy.SharesTileWith(original, {200, 10}));
+
+  copy.AddLogOdds({11, 10}, -2.0f);
+  EXPECT_FLOAT_EQ(original.LogOdds({11, 10}), 0.0f);
+  EXPECT_FLOAT_EQ(copy.LogOdds({11, 10}), -2.0f);
+  EXPECT_FLOAT_EQ(copy.LogOdds({10, 10}), 1.0f);  // the copied tile keeps the old cells
+  EXPECT_FALSE(copy.SharesTileWith(original, {10, 10}));
+  EXPECT_TRUE(copy.SharesTileWith(original, {200, 10}));  // untouched tile still shared
+
+  // Writing the original after the copy does not leak into the copy either.
+  original.AddLogOdds({200, 10}, 3.0f);
+  EXPECT_FLOAT_EQ(copy.LogOdds({200, 10}), 1.0f);
+  EXPECT_FALSE(copy.SharesTileWith(original, {200, 10}));
+}
+
+TEST(OccupancyGridTest, CopyThenGrowKeepsSharedTiles) {
+  OccupancyGrid original;
+  original.AddLogOdds({0, 0}, 1.0f);
+  OccupancyGrid copy = original;
+  copy.AddLogOdds({-5000, 4000}, 1.0f);  // forces the tile window to be rebuilt
+  EXPECT_TRUE(copy.SharesTileWith(original, {0, 0}));
+  EXPECT_FLOAT_EQ(copy.LogOdds({0, 0}), 1.0f);
+  EXPECT_FLOAT_EQ(original.LogOdds({-5000, 4000}), 0.0f);
+}
+
+}  // namespace
+}  // namespace contextslam::mapping
