@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/map_config.h"
+#include "apps/map_report.h"
 #include "apps/progress_bar.h"
 #include "frontend/file_io.h"
 #include "frontend/sensor_frames.h"
@@ -16,6 +17,7 @@
 #include "mapping/dead_reckoning_mapper.h"
 #include "mapping/grid_image.h"
 #include "mapping/map_picture.h"
+#include "mapping/rbpf.h"
 
 namespace contextslam::apps {
 namespace {
@@ -35,21 +37,6 @@ double PeakMemoryMb() {
 int Fail(const std::string& reason) {
   std::cerr << "contextslam map: " << reason << "\n";
   return 1;
-}
-
-nlohmann::json ReadReportJson(const frontend::CarmenReadReport& r) {
-  nlohmann::json bad = nlohmann::json::array();
-  for (const auto& b : r.bad_lines) bad.push_back({{"line", b.line}, {"reason", b.reason}});
-  return {{"lines", r.lines},
-          {"comment_lines", r.comment_lines},
-          {"blank_lines", r.blank_lines},
-          {"messages", r.message_counts},
-          {"skipped_message_types", r.skipped_types},
-          {"bad_line_count", r.bad_lines.size()},
-          {"bad_lines", bad},
-          {"backward_jumps", r.backward_jumps},
-          {"max_backward_jump_s", r.max_backward_jump_s},
-          {"reordered_messages", r.reordered_messages}};
 }
 
 frontend::Result<MapConfig> EffectiveConfig(const MapCommandOptions& options) {
@@ -79,7 +66,7 @@ CLI::App* AddMapCommand(CLI::App& app, MapCommandOptions* o) {
   map->add_option("-o,--output", o->output_dir, "Output folder (created if needed)");
   map->add_option("--config", o->config_path, "YAML configuration (see --print-config)")->check(CLI::ExistingFile);
   map->add_option("--method", o->method, "Mapping method")
-      ->check(CLI::IsMember({"odometry"}))
+      ->check(CLI::IsMember({"odometry", "rbpf", "contextslam"}))
       ->capture_default_str();
   map->add_option("--threads", o->threads, "Worker threads")->check(CLI::PositiveNumber)->capture_default_str();
   map->add_option("--seed", o->seed, "Random seed")->capture_default_str();
@@ -114,10 +101,29 @@ int RunMapCommand(const MapCommandOptions& options) {
 
   const auto mapping_start = Clock::now();
   mapping::MappingResult result;
+  std::vector<mapping::ContextLandmark> landmarks;
+  nlohmann::json filter_report;
   {
     ProgressBar bar("mapping");
-    result = mapping::MapByDeadReckoning(frames, config.grid, config.insertion,
-                                         [&](std::size_t done, std::size_t total) { bar.Update(done, total); });
+    if (options.method == "odometry") {
+      result = mapping::MapByDeadReckoning(frames, config.grid, config.insertion,
+                                           [&](std::size_t done, std::size_t total) { bar.Update(done, total); });
+    } else {
+      mapping::RbpfOptions rbpf_options = config.rbpf;
+      rbpf_options.use_context = options.method == "contextslam";
+      rbpf_options.grid = config.grid;
+      rbpf_options.insertion = config.insertion;
+      rbpf_options.seed = options.seed;
+      rbpf_options.threads = options.threads;
+      mapping::Rbpf filter(rbpf_options);
+      for (std::size_t i = 0; i < frames.size(); ++i) {
+        filter.ProcessFrame(frames[i]);
+        bar.Update(i + 1, frames.size());
+      }
+      result = filter.Result();
+      landmarks = filter.BestParticle().context->landmarks();
+      filter_report = FilterReportJson(filter.updates(), rbpf_options.particles);
+    }
   }
   const double mapping_s = SecondsSince(mapping_start);
 
@@ -126,8 +132,10 @@ int RunMapCommand(const MapCommandOptions& options) {
   std::vector<frontend::Pose2> poses;
   poses.reserve(result.trajectory.size());
   for (const auto& p : result.trajectory) poses.push_back(p.pose);
+  std::vector<mapping::PictureLandmark> marks;
+  for (const auto& l : landmarks) marks.push_back({l.mean_m, l.text});
   const std::string png = mapping::RenderMapPng(
-      image, {{poses, {30, 100, 220}, options.method}},
+      image, {{poses, {30, 100, 220}, options.method}}, marks,
       std::filesystem::path(options.log_path).filename().string());
 
   nlohmann::json report = {
@@ -137,7 +145,7 @@ int RunMapCommand(const MapCommandOptions& options) {
       {"threads", options.threads},
       {"scans", frames.size()},
       {"log_duration_s", frames.back().timestamp_s - frames.front().timestamp_s},
-      {"log", ReadReportJson(log.report)},
+      {"log", LogReportJson(log.report)},
       {"map", {{"width", image.width}, {"height", image.height}, {"resolution_m", image.resolution_m},
                {"origin_m", {image.origin_m.x(), image.origin_m.y()}}}},
       {"config", MapConfigToJson(config)},
@@ -147,12 +155,14 @@ int RunMapCommand(const MapCommandOptions& options) {
   std::filesystem::create_directories(options.output_dir, ec);
   if (ec) return Fail(options.output_dir + ": cannot create folder: " + ec.message());
   const std::filesystem::path dir(options.output_dir);
-  const std::vector<std::pair<std::string, std::string>> files = {
+  std::vector<std::pair<std::string, std::string>> files = {
       {"map.pgm", mapping::FormatPgm(image)},
       {"map.yaml", mapping::FormatMapYaml(image, "map.pgm", config.map_image)},
       {"trajectory.tum", frontend::FormatTum(result.trajectory)},
       {"map.png", png},
   };
+  if (!filter_report.is_null()) report["filter"] = filter_report;
+  if (options.method == "contextslam") files.emplace_back("context.json", ContextMapJson(landmarks).dump(2) + "\n");
   for (const auto& [name, content] : files) {
     auto written = frontend::WriteFileAtomically((dir / name).string(), content);
     if (!written) return Fail(written.error().ToString());

@@ -29,6 +29,34 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("map_image", "occupied_threshold", c.map_image.occupied_threshold);
   visit("map_image", "free_threshold", c.map_image.free_threshold);
   visit("map_image", "margin_cells", c.map_image.margin_cells);
+  visit("rbpf", "particles", c.rbpf.particles);
+  visit("rbpf", "linear_update_m", c.rbpf.linear_update_m);
+  visit("rbpf", "angular_update_rad", c.rbpf.angular_update_rad);
+  visit("rbpf", "resample_threshold", c.rbpf.resample_threshold);
+  visit("rbpf", "observation_gain", c.rbpf.observation_gain);
+  visit("motion", "srr", c.rbpf.motion.srr);
+  visit("motion", "srt", c.rbpf.motion.srt);
+  visit("motion", "str", c.rbpf.motion.str);
+  visit("motion", "stt", c.rbpf.motion.stt);
+  visit("matcher", "kernel_size", c.rbpf.matcher.kernel_size);
+  visit("matcher", "score_sigma", c.rbpf.matcher.score_sigma);
+  visit("matcher", "likelihood_sigma", c.rbpf.matcher.likelihood_sigma);
+  visit("matcher", "null_likelihood", c.rbpf.matcher.null_likelihood);
+  visit("matcher", "occupied_log_odds", c.rbpf.matcher.occupied_log_odds);
+  visit("matcher", "linear_step_m", c.rbpf.matcher.linear_step_m);
+  visit("matcher", "angular_step_rad", c.rbpf.matcher.angular_step_rad);
+  visit("matcher", "refinements", c.rbpf.matcher.refinements);
+  visit("matcher", "min_score", c.rbpf.matcher.min_score);
+  visit("matcher", "beam_stride", c.rbpf.matcher.beam_stride);
+  visit("matcher", "max_range_m", c.rbpf.matcher.max_range_m);
+  visit("proposal", "linear_range_m", c.rbpf.proposal.linear_range_m);
+  visit("proposal", "linear_step_m", c.rbpf.proposal.linear_step_m);
+  visit("proposal", "angular_range_rad", c.rbpf.proposal.angular_range_rad);
+  visit("proposal", "angular_step_rad", c.rbpf.proposal.angular_step_rad);
+  visit("context", "sigma_range_m", c.rbpf.context.noise.sigma_range_m);
+  visit("context", "sigma_bearing_rad", c.rbpf.context.noise.sigma_bearing_rad);
+  visit("context", "gate_mahalanobis_squared", c.rbpf.context.gate_mahalanobis_squared);
+  visit("context", "new_landmark_log_likelihood", c.rbpf.context.new_landmark_log_likelihood);
 }
 
 }  // namespace
@@ -44,6 +72,18 @@ std::string ValidateMapConfig(const MapConfig& c) {
   if (!(c.insertion.no_return_clear_range_m >= 0.0)) return "insertion.no_return_clear_range_m must not be negative";
   if (!(c.map_image.free_threshold < c.map_image.occupied_threshold)) return "map_image.free_threshold must be below map_image.occupied_threshold";
   if (c.map_image.margin_cells < 0) return "map_image.margin_cells must not be negative";
+  if (c.rbpf.particles < 1) return "rbpf.particles must be at least 1";
+  if (!(c.rbpf.linear_update_m >= 0.0 && c.rbpf.angular_update_rad >= 0.0)) return "rbpf.linear_update_m and rbpf.angular_update_rad must not be negative";
+  if (!(c.rbpf.resample_threshold >= 0.0 && c.rbpf.resample_threshold <= 1.0)) return "rbpf.resample_threshold must be in [0, 1]";
+  if (!(c.rbpf.observation_gain > 0.0)) return "rbpf.observation_gain must be positive";
+  if (!(c.rbpf.motion.srr >= 0 && c.rbpf.motion.srt >= 0 && c.rbpf.motion.str >= 0 && c.rbpf.motion.stt >= 0)) return "motion noise parameters must not be negative";
+  if (c.rbpf.matcher.kernel_size < 0 || c.rbpf.matcher.kernel_size > 5) return "matcher.kernel_size must be in 0..5";
+  if (!(c.rbpf.matcher.score_sigma > 0.0 && c.rbpf.matcher.likelihood_sigma > 0.0)) return "matcher.score_sigma and matcher.likelihood_sigma must be positive";
+  if (!(c.rbpf.matcher.linear_step_m > 0.0 && c.rbpf.matcher.angular_step_rad > 0.0)) return "matcher steps must be positive";
+  if (c.rbpf.matcher.refinements < 0 || c.rbpf.matcher.beam_stride < 1) return "matcher.refinements must not be negative and matcher.beam_stride at least 1";
+  if (!(c.rbpf.proposal.linear_step_m > 0.0 && c.rbpf.proposal.angular_step_rad > 0.0 && c.rbpf.proposal.linear_range_m >= 0.0 && c.rbpf.proposal.angular_range_rad >= 0.0)) return "proposal ranges must not be negative and steps must be positive";
+  if (!(c.rbpf.context.noise.sigma_range_m > 0.0 && c.rbpf.context.noise.sigma_bearing_rad > 0.0)) return "context sigmas must be positive";
+  if (!(c.rbpf.context.gate_mahalanobis_squared > 0.0)) return "context.gate_mahalanobis_squared must be positive";
   return "";
 }
 

@@ -8,6 +8,7 @@
 #include "frontend/input_error.h"
 #include "mapping/grid_image.h"
 #include "mapping/occupancy_grid.h"
+#include "mapping/rbpf.h"
 #include "mapping/scan_inserter.h"
 
 namespace contextslam::apps {
@@ -19,6 +20,9 @@ struct MapConfig {
   mapping::OccupancyGridOptions grid;
   mapping::ScanInsertionOptions insertion;
   mapping::GridImageOptions map_image;
+  // The filter's own grid and insertion options are taken from 'grid' and 'insertion' above;
+  // seed and threads come from the command line.
+  mapping::RbpfOptions rbpf;
 };
 
 // Reads a YAML configuration over 'defaults'. Unknown sections or keys, wrong types and

@@ -1,13 +1,20 @@
 add_library(contextslam_mapping STATIC)
 add_library(contextslam::mapping ALIAS contextslam_mapping)
 target_sources(contextslam_mapping PRIVATE
+  context_ekf.cc
+  context_map.cc
   dead_reckoning_mapper.cc
+  gaussian_proposal.cc
   grid_image.cc
   map_picture.cc
+  motion_model.cc
   occupancy_grid.cc
+  rbpf.cc
+  resampling.cc
   scan_inserter.cc
+  scan_matcher.cc
 )
 target_link_libraries(contextslam_mapping
   PUBLIC contextslam::frontend Eigen3::Eigen
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE TBB::tbb opencv_core opencv_imgproc opencv_imgcodecs)
 contextslam_target_options(contextslam_mapping)

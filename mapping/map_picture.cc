@@ -27,7 +27,7 @@ double ScaleBarLength(double width_m) {
 }  // namespace
 
 std::string RenderMapPng(const GridImage& image, const std::vector<PictureTrajectory>& trajectories,
-                         const std::string& title) {
+                         const std::vector<PictureLandmark>& landmarks, const std::string& title) {
   const int longer = std::max(image.width, image.height);
   const int scale = std::clamp(kTargetSizePx / std::max(1, longer), 1, kMaxScale);
   cv::Mat grey(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.pixels.data()));
@@ -69,6 +69,15 @@ std::string RenderMapPng(const GridImage& image, const std::vector<PictureTrajec
                   cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
       legend_x += 40 + 9 * static_cast<int>(trajectory.label.size());
     }
+  }
+  for (const PictureLandmark& landmark : landmarks) {
+    const cv::Point2d c = to_canvas(frontend::Pose2(landmark.position_m.x(), landmark.position_m.y(), 0.0));
+    const int r = 4 + thickness;
+    const std::vector<cv::Point> diamond = {cv::Point(cvRound(c.x), cvRound(c.y - r)), cv::Point(cvRound(c.x + r), cvRound(c.y)),
+                                            cv::Point(cvRound(c.x), cvRound(c.y + r)), cv::Point(cvRound(c.x - r), cvRound(c.y))};
+    cv::fillConvexPoly(canvas, diamond, cv::Scalar(0, 140, 255), cv::LINE_AA);
+    cv::putText(canvas, landmark.text, cv::Point(cvRound(c.x + r + 2), cvRound(c.y + 4)), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                cv::Scalar(0, 90, 200), 1, cv::LINE_AA);
   }
   cv::putText(canvas, title, {legend_x + 10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
 

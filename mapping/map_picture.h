@@ -17,10 +17,17 @@ struct PictureTrajectory {
   std::string label;
 };
 
+// A text landmark to mark on a map, in world coordinates.
+struct PictureLandmark {
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+  std::string text;
+};
+
 // The map as a person looks at it: walls black, free space white, unknown grey, each
-// trajectory a coloured line (start green dot, end red dot), a legend and a scale bar.
-// Small maps are enlarged so details stay visible. Returns the PNG file's bytes.
+// trajectory a coloured line (start green dot, end red dot), landmarks as orange diamonds with
+// their text, a legend and a scale bar. Small maps are enlarged so details stay visible.
+// Returns the PNG file's bytes.
 std::string RenderMapPng(const GridImage& image, const std::vector<PictureTrajectory>& trajectories,
-                         const std::string& title);
+                         const std::vector<PictureLandmark>& landmarks, const std::string& title);
 
 }  // namespace contextslam::mapping

@@ -33,10 +33,19 @@ long OccupancyGrid::TileSlot(int tx, int ty) const {
   return static_cast<long>(row) * tiles_wide_ + col;
 }
 
-float OccupancyGrid::LogOdds(const CellIndex& cell) const {
+const GridCell& OccupancyGrid::Cell(const CellIndex& cell) const {
+  static const GridCell kUnknown;
   const long slot = TileSlot(TileOf(cell.x), TileOf(cell.y));
-  if (slot < 0 || !tiles_[slot]) return 0.0f;
+  if (slot < 0 || !tiles_[slot]) return kUnknown;
   return (*tiles_[slot])[OffsetInTile(cell.y) * kTileSize + OffsetInTile(cell.x)];
+}
+
+float OccupancyGrid::LogOdds(const CellIndex& cell) const { return Cell(cell).log_odds; }
+
+Eigen::Vector2d OccupancyGrid::MeanHitPoint(const CellIndex& cell) const {
+  const GridCell& c = Cell(cell);
+  const double unit = options_.resolution_m / GridCell::kHitOffsetScale;
+  return CellCenter(cell) + Eigen::Vector2d(c.hit_dx * unit, c.hit_dy * unit);
 }
 
 double OccupancyGrid::Probability(const CellIndex& cell) const {
@@ -81,18 +90,39 @@ OccupancyGrid::Tile& OccupancyGrid::MutableTile(int tx, int ty) {
   std::shared_ptr<Tile>& tile = tiles_[TileSlot(tx, ty)];
   if (!tile) {
     tile = std::make_shared<Tile>();
-    tile->fill(0.0f);
   } else if (tile.use_count() > 1) {
     tile = std::make_shared<Tile>(*tile);  // copy on write
   }
   return *tile;
 }
 
-void OccupancyGrid::AddLogOdds(const CellIndex& cell, float delta) {
+GridCell& OccupancyGrid::MutableCell(const CellIndex& cell) {
   Tile& tile = MutableTile(TileOf(cell.x), TileOf(cell.y));
-  float& value = tile[OffsetInTile(cell.y) * kTileSize + OffsetInTile(cell.x)];
+  return tile[OffsetInTile(cell.y) * kTileSize + OffsetInTile(cell.x)];
+}
+
+void OccupancyGrid::AddLogOdds(const CellIndex& cell, float delta) {
+  float& value = MutableCell(cell).log_odds;
   value = std::clamp(value + delta, static_cast<float>(options_.log_odds_min),
                      static_cast<float>(options_.log_odds_max));
+}
+
+void OccupancyGrid::AddHit(const Eigen::Vector2d& hit) {
+  const CellIndex index = WorldToCell(hit);
+  GridCell& cell = MutableCell(index);
+  cell.log_odds = std::clamp(cell.log_odds + static_cast<float>(options_.log_odds_hit),
+                             static_cast<float>(options_.log_odds_min),
+                             static_cast<float>(options_.log_odds_max));
+  if (cell.hits < kMaxHitsInMean) ++cell.hits;
+  const Eigen::Vector2d offset =
+      (hit - CellCenter(index)) * (GridCell::kHitOffsetScale / options_.resolution_m);
+  const float n = cell.hits;
+  auto blend = [n](std::int8_t mean, double sample) {
+    const double value = mean + (std::clamp(sample, -127.0, 127.0) - mean) / n;
+    return static_cast<std::int8_t>(std::lround(std::clamp(value, -127.0, 127.0)));
+  };
+  cell.hit_dx = blend(cell.hit_dx, offset.x());
+  cell.hit_dy = blend(cell.hit_dy, offset.y());
 }
 
 CellBox OccupancyGrid::KnownBounds() const {
@@ -103,7 +133,7 @@ CellBox OccupancyGrid::KnownBounds() const {
       if (!tile) continue;
       for (int j = 0; j < kTileSize; ++j) {
         for (int i = 0; i < kTileSize; ++i) {
-          if ((*tile)[j * kTileSize + i] == 0.0f) continue;
+          if ((*tile)[j * kTileSize + i].log_odds == 0.0f) continue;
           const CellIndex cell{(tile_min_x_ + col) * kTileSize + i,
                                (tile_min_y_ + row) * kTileSize + j};
           if (box.empty) {

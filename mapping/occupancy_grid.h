@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,18 @@ struct CellBox {
   bool empty = true;
   int Width() const { return empty ? 0 : max.x - min.x + 1; }
   int Height() const { return empty ? 0 : max.y - min.y + 1; }
+};
+
+// One cell: occupancy in log-odds (0 = unknown), and where in the cell the beams that ended in
+// it hit on average (GMapping keeps the same; scan matching against it is more precise than
+// against cell centres).
+struct GridCell {
+  float log_odds = 0.0f;
+  std::uint16_t hits = 0;
+  // Mean hit point relative to the cell centre, in units of resolution / kHitOffsetScale.
+  std::int8_t hit_dx = 0;
+  std::int8_t hit_dy = 0;
+  static constexpr float kHitOffsetScale = 254.0f;
 };
 
 struct OccupancyGridOptions {
@@ -63,9 +76,20 @@ class OccupancyGrid {
   double Probability(const CellIndex& cell) const;
   bool IsKnown(const CellIndex& cell) const { return LogOdds(cell) != 0.0f; }
 
+  // The cell's content; a default cell for cells never written.
+  const GridCell& Cell(const CellIndex& cell) const;
+
   // Adds 'delta' to the log-odds of 'cell', clamped to the options' bounds; grows the grid and
   // copies a shared tile first.
   void AddLogOdds(const CellIndex& cell, float delta);
+
+  // Records a beam ending at world point 'hit' (metres): the hit log-odds are added to its cell
+  // and the point joins the cell's mean hit point (a running mean over at most kMaxHitsInMean).
+  void AddHit(const Eigen::Vector2d& hit);
+  static constexpr std::uint16_t kMaxHitsInMean = 64;
+
+  // World position of the mean hit point of 'cell' (its centre when nothing hit it).
+  Eigen::Vector2d MeanHitPoint(const CellIndex& cell) const;
 
   // The smallest box holding every cell with non-zero log-odds.
   CellBox KnownBounds() const;
@@ -76,12 +100,13 @@ class OccupancyGrid {
   bool SharesTileWith(const OccupancyGrid& other, const CellIndex& cell) const;
 
  private:
-  using Tile = std::array<float, kTileSize * kTileSize>;
+  using Tile = std::array<GridCell, kTileSize * kTileSize>;
 
   // Index into tiles_ of the tile holding tile coordinates (tx, ty), or -1 outside.
   long TileSlot(int tx, int ty) const;
   // Makes tile (tx, ty) exist and be owned by this grid alone; returns it.
   Tile& MutableTile(int tx, int ty);
+  GridCell& MutableCell(const CellIndex& cell);
   void GrowToInclude(int tx, int ty);
 
   OccupancyGridOptions options_;

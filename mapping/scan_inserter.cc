@@ -10,7 +10,6 @@ void InsertScan(const frontend::Pose2& robot_pose, const frontend::LaserScan& sc
   const frontend::Pose2 laser_pose = robot_pose.Compose(scan.laser_offset);
   const CellIndex origin = grid->WorldToCell(laser_pose.Translation());
   const auto miss = static_cast<float>(grid->options().log_odds_miss);
-  const auto hit = static_cast<float>(grid->options().log_odds_hit);
   for (std::size_t i = 0; i < scan.size(); ++i) {
     if (!scan.IsValid(i) || scan.StaticWeight(i) < options.min_static_weight) continue;
     const bool no_return = scan.IsNoReturn(i);
@@ -20,11 +19,16 @@ void InsertScan(const frontend::Pose2& robot_pose, const frontend::LaserScan& sc
                                          : std::min(range, options.max_usable_range_m);
     const double angle = laser_pose.theta_rad + scan.BeamAngle(i);
     const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
-    const CellIndex end = grid->WorldToCell(laser_pose.Translation() + free_length * direction);
+    const Eigen::Vector2d end_point = laser_pose.Translation() + free_length * direction;
+    const CellIndex end = grid->WorldToCell(end_point);
     TraceLine(origin, end, [&](const CellIndex& cell) {
       if (cell != end) grid->AddLogOdds(cell, miss);
     });
-    grid->AddLogOdds(end, obstacle ? hit : miss);
+    if (obstacle) {
+      grid->AddHit(end_point);
+    } else {
+      grid->AddLogOdds(end, miss);
+    }
   }
 }
 

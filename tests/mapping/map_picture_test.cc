@@ -13,7 +13,7 @@ TEST(MapPictureTest, DrawsTheTrajectoryInItsColourOverTheMap) {
   }
   const GridImage image = RenderGridImage(grid, {});
   const std::vector<frontend::Pose2> line = {frontend::Pose2(0.5, 1.5, 0.0), frontend::Pose2(4.5, 1.5, 0.0)};
-  const std::string png = RenderMapPng(image, {{line, {255, 0, 0}, "path"}}, "test");
+  const std::string png = RenderMapPng(image, {{line, {255, 0, 0}, "path"}}, {}, "test");
   const cv::Mat decoded = cv::imdecode(std::vector<unsigned char>(png.begin(), png.end()), cv::IMREAD_COLOR);
   ASSERT_FALSE(decoded.empty());
   // Somewhere along the line's middle there is a pure red pixel (BGR order), nowhere else.

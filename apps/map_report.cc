@@ -1,0 +1,70 @@
+#include "apps/map_report.h"
+
+#include <algorithm>
+
+namespace contextslam::apps {
+namespace {
+
+// The q-quantile (0..1) of 'values' by the nearest-rank method.
+double Quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
+}
+
+}  // namespace
+
+nlohmann::json LogReportJson(const frontend::CarmenReadReport& r) {
+  nlohmann::json bad = nlohmann::json::array();
+  for (const auto& b : r.bad_lines) bad.push_back({{"line", b.line}, {"reason", b.reason}});
+  return {{"lines", r.lines},
+          {"comment_lines", r.comment_lines},
+          {"blank_lines", r.blank_lines},
+          {"messages", r.message_counts},
+          {"skipped_message_types", r.skipped_types},
+          {"bad_line_count", r.bad_lines.size()},
+          {"bad_lines", bad},
+          {"backward_jumps", r.backward_jumps},
+          {"max_backward_jump_s", r.max_backward_jump_s},
+          {"reordered_messages", r.reordered_messages}};
+}
+
+nlohmann::json FilterReportJson(const std::vector<mapping::RbpfUpdateRecord>& updates, int particles) {
+  std::vector<double> seconds, neff;
+  std::vector<std::size_t> resampled_at;
+  int failed = 0;
+  for (const auto& u : updates) {
+    seconds.push_back(u.seconds);
+    neff.push_back(u.effective_sample_size);
+    if (u.resampled) resampled_at.push_back(u.frame_index);
+    failed += u.failed_matches;
+  }
+  double total = 0.0;
+  for (const double s : seconds) total += s;
+  return {{"particles", particles},
+          {"updates", updates.size()},
+          {"resamplings", resampled_at.size()},
+          {"resampled_at_frames", resampled_at},
+          {"failed_matches", failed},
+          {"effective_sample_size", neff},
+          {"update_time_s",
+           {{"total", total},
+            {"mean", updates.empty() ? 0.0 : total / static_cast<double>(updates.size())},
+            {"median", Quantile(seconds, 0.5)},
+            {"p95", Quantile(seconds, 0.95)}}}};
+}
+
+nlohmann::json ContextMapJson(const std::vector<mapping::ContextLandmark>& landmarks) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& l : landmarks) {
+    list.push_back({{"text", l.text},
+                    {"mean", {l.mean_m.x(), l.mean_m.y()}},
+                    {"covariance", {{l.covariance(0, 0), l.covariance(0, 1)}, {l.covariance(1, 0), l.covariance(1, 1)}}},
+                    {"observations", l.observations},
+                    {"aisle", nullptr}});
+  }
+  return {{"frame", "map"}, {"landmarks", list}, {"aisles", nlohmann::json::array()}};
+}
+
+}  // namespace contextslam::apps

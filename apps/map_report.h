@@ -1,0 +1,23 @@
+#pragma once
+
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "frontend/carmen_log.h"
+#include "mapping/context_ekf.h"
+#include "mapping/rbpf.h"
+
+namespace contextslam::apps {
+
+// What reading the log found: counts, skipped types, bad lines, time-order quirks.
+nlohmann::json LogReportJson(const frontend::CarmenReadReport& report);
+
+// The filter's history: updates, N_eff per update, resamplings, failed matches, and the time per
+// update (mean, median, 95th percentile).
+nlohmann::json FilterReportJson(const std::vector<mapping::RbpfUpdateRecord>& updates, int particles);
+
+// context.json: each landmark's text, mean, 2×2 covariance and observation count.
+nlohmann::json ContextMapJson(const std::vector<mapping::ContextLandmark>& landmarks);
+
+}  // namespace contextslam::apps

@@ -1,0 +1,45 @@
+#include "mapping/context_map.h"
+
+namespace contextslam::mapping {
+
+std::optional<std::size_t> ContextMap::Associate(const std::string& text, const RangeBearing& measured,
+                                                 const frontend::Pose2& pose,
+                                                 const ContextMapOptions& options) const {
+  std::optional<std::size_t> best;
+  double best_distance = options.gate_mahalanobis_squared;
+  for (std::size_t i = 0; i < landmarks_.size(); ++i) {
+    if (landmarks_[i].text != text) continue;
+    const double d2 = landmarks_[i].MahalanobisSquared(measured, pose, options.noise);
+    if (d2 < best_distance) {
+      best_distance = d2;
+      best = i;
+    }
+  }
+  return best;
+}
+
+double ContextMap::LogLikelihood(const std::vector<frontend::ContextObservation>& observations,
+                                 const frontend::Pose2& pose, const ContextMapOptions& options) const {
+  double sum = 0.0;
+  for (const auto& o : observations) {
+    const RangeBearing measured = ToRangeBearing(o.position_m);
+    const auto match = Associate(o.text, measured, pose, options);
+    sum += match ? landmarks_[*match].LogLikelihood(measured, pose, options.noise)
+                 : options.new_landmark_log_likelihood;
+  }
+  return sum;
+}
+
+void ContextMap::Update(const std::vector<frontend::ContextObservation>& observations,
+                        const frontend::Pose2& pose, const ContextMapOptions& options) {
+  for (const auto& o : observations) {
+    const RangeBearing measured = ToRangeBearing(o.position_m);
+    if (const auto match = Associate(o.text, measured, pose, options)) {
+      landmarks_[*match].Update(measured, pose, options.noise);
+    } else {
+      landmarks_.push_back(ContextLandmark::Initialize(o.text, measured, pose, options.noise));
+    }
+  }
+}
+
+}  // namespace contextslam::mapping

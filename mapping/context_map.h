@@ -1,0 +1,43 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "frontend/context_observation.h"
+#include "mapping/context_ekf.h"
+
+namespace contextslam::mapping {
+
+struct ContextMapOptions {
+  ContextSensorNoise noise;
+  // Association gate on the squared Mahalanobis distance (χ², 2 dof, 99 %).
+  double gate_mahalanobis_squared = 9.21;
+  // log density of a detection that starts a new landmark (per m·rad): about uniform over the
+  // camera's field (3 m × 2 rad).
+  double new_landmark_log_likelihood = -1.8;
+};
+
+// A particle's set of text landmarks K (Section 3.4): EKFs that may share a text.
+class ContextMap {
+ public:
+  const std::vector<ContextLandmark>& landmarks() const { return landmarks_; }
+
+  // Eq. 11: among the landmarks with the text of 'observation', the one of smallest Mahalanobis
+  // distance, if it is inside the gate.
+  std::optional<std::size_t> Associate(const std::string& text, const RangeBearing& measured,
+                                       const frontend::Pose2& pose, const ContextMapOptions& options) const;
+
+  // log Pr(o_t | K, pose) of Eqs. 9–10: the sum over 'observations' (robot frame) of the
+  // associated landmark's log-likelihood, or the new-landmark constant.
+  double LogLikelihood(const std::vector<frontend::ContextObservation>& observations,
+                       const frontend::Pose2& pose, const ContextMapOptions& options) const;
+
+  // Updates the associated EKF of each observation or starts a new one.
+  void Update(const std::vector<frontend::ContextObservation>& observations, const frontend::Pose2& pose,
+              const ContextMapOptions& options);
+
+ private:
+  std::vector<ContextLandmark> landmarks_;
+};
+
+}  // namespace contextslam::mapping

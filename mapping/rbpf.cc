@@ -1,0 +1,198 @@
+#include "mapping/rbpf.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "mapping/resampling.h"
+
+namespace contextslam::mapping {
+namespace {
+
+// SplitMix64: decorrelates the seeds of neighbouring (update, particle) pairs.
+std::uint64_t Mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+// The random stream of one particle in one update: the same whatever thread runs it.
+std::mt19937_64 StreamFor(std::uint64_t seed, std::size_t update, std::size_t particle) {
+  return std::mt19937_64(Mix(Mix(seed) ^ Mix(update * 0x100000001B3ull + particle)));
+}
+
+}  // namespace
+
+Rbpf::Rbpf(const RbpfOptions& options)
+    : options_(options), motion_model_(options.motion), matcher_(options.matcher) {}
+
+void Rbpf::Initialize(const frontend::SensorFrame& frame) {
+  Particle first;
+  first.pose = frame.odometry.pose;
+  first.grid = OccupancyGrid(options_.grid);
+  InsertScan(first.pose, frame.scan, options_.insertion, &first.grid);
+  auto context = std::make_shared<ContextMap>();
+  if (options_.use_context) context->Update(frame.context, first.pose, options_.context);
+  first.context = std::move(context);
+  first.node = std::make_shared<TrajectoryNode>(TrajectoryNode{first.pose, 0, nullptr});
+  particles_.assign(static_cast<std::size_t>(std::max(1, options_.particles)), first);
+  last_update_odometry_ = frame.odometry.pose;
+}
+
+void Rbpf::ProcessFrame(const frontend::SensorFrame& frame) {
+  frame_odometry_.push_back(frame.odometry.pose);
+  frame_times_.push_back(frame.timestamp_s);
+  if (particles_.empty()) {
+    Initialize(frame);
+    return;
+  }
+  if (options_.use_context) {
+    for (const auto& o : frame.context) pending_context_.push_back({o, frame.odometry.pose});
+  }
+  const frontend::Pose2 moved = last_update_odometry_.Between(frame.odometry.pose);
+  if (std::hypot(moved.x_m, moved.y_m) < options_.linear_update_m &&
+      std::abs(moved.theta_rad) < options_.angular_update_rad) {
+    return;
+  }
+  Update(frame);
+}
+
+void Rbpf::UpdateParticle(Particle& particle, std::size_t particle_index, const frontend::Pose2& delta,
+                          const frontend::LaserScan& scan, const PreparedScan& prepared,
+                          const std::vector<frontend::ContextObservation>& context, int* failed) const {
+  std::mt19937_64 rng = StreamFor(options_.seed, update_count_, particle_index);
+  const frontend::Pose2 previous = particle.pose;
+  const frontend::Pose2 predicted = motion_model_.Sample(previous, delta, rng);
+  const ContextMap& landmarks = *particle.context;
+  auto log_observation = [&](const frontend::Pose2& x) {
+    double l = matcher_.LogLikelihood(particle.grid, x, prepared);
+    if (!context.empty()) l += landmarks.LogLikelihood(context, x, options_.context);
+    return l;
+  };
+  const ScanMatch match = matcher_.Match(particle.grid, predicted, prepared);
+  if (match.ok) {
+    const GaussianProposal proposal = ComputeGaussianProposal(
+        match.pose, options_.proposal,
+        [&](const frontend::Pose2& x) { return log_observation(x) + motion_model_.LogPrior(x, previous, delta); });
+    particle.pose = SampleGaussianProposal(proposal, rng);
+    particle.log_weight += proposal.log_normalizer;
+  } else {
+    ++*failed;
+    particle.pose = predicted;
+    particle.log_weight += log_observation(predicted);
+  }
+  if (!context.empty()) {
+    auto updated = std::make_shared<ContextMap>(*particle.context);  // copy on write
+    updated->Update(context, particle.pose, options_.context);
+    particle.context = std::move(updated);
+  }
+  InsertScan(particle.pose, scan, options_.insertion, &particle.grid);
+  particle.node = std::make_shared<TrajectoryNode>(
+      TrajectoryNode{particle.pose, frame_odometry_.size() - 1, particle.node});
+}
+
+void Rbpf::Update(const frontend::SensorFrame& frame) {
+  const auto start = std::chrono::steady_clock::now();
+  const frontend::Pose2 delta = last_update_odometry_.Between(frame.odometry.pose);
+  const PreparedScan prepared = PrepareScan(frame.scan, options_.matcher);
+  // Context seen since the last update, moved by odometry into the robot frame of this scan.
+  std::vector<frontend::ContextObservation> context;
+  for (const auto& pending : pending_context_) {
+    frontend::ContextObservation o = pending.observation;
+    const frontend::Pose2 relative = frame.odometry.pose.Between(pending.odometry);
+    const Eigen::Vector2d xy = relative.TransformPoint(o.position_m.head<2>());
+    o.position_m.head<2>() = xy;
+    context.push_back(std::move(o));
+  }
+  pending_context_.clear();
+
+  std::vector<int> failed(particles_.size(), 0);
+  tbb::task_arena arena(std::max(1, options_.threads));
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, particles_.size()),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+                          UpdateParticle(particles_[i], i, delta, frame.scan, prepared, context, &failed[i]);
+                        }
+                      });
+  });
+  last_update_odometry_ = frame.odometry.pose;
+
+  RbpfUpdateRecord record;
+  record.frame_index = frame_odometry_.size() - 1;
+  for (const int f : failed) record.failed_matches += f;
+  ResampleIfNeeded(record);
+  record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  updates_.push_back(record);
+  ++update_count_;
+}
+
+void Rbpf::ResampleIfNeeded(RbpfUpdateRecord& record) {
+  std::vector<double> log_weights;
+  for (const auto& p : particles_) log_weights.push_back(p.log_weight);
+  const double gain = 1.0 / (options_.observation_gain * static_cast<double>(particles_.size()));
+  const std::vector<double> weights = NormalizeLogWeights(log_weights, gain);
+  record.effective_sample_size = EffectiveSampleSize(weights);
+  if (record.effective_sample_size >= options_.resample_threshold * static_cast<double>(particles_.size())) {
+    return;
+  }
+  // The resampling stream is its own (particle index = particle count), so it does not depend
+  // on how the particles' streams were consumed.
+  std::mt19937_64 rng = StreamFor(options_.seed, update_count_, particles_.size());
+  const std::vector<std::size_t> chosen = LowVarianceResample(weights, rng);
+  std::vector<Particle> next;
+  next.reserve(particles_.size());
+  for (const std::size_t i : chosen) {
+    next.push_back(particles_[i]);
+    next.back().log_weight = 0.0;
+  }
+  particles_ = std::move(next);
+  record.resampled = true;
+}
+
+const Particle& Rbpf::BestParticle() const {
+  return *std::max_element(particles_.begin(), particles_.end(),
+                           [](const Particle& a, const Particle& b) { return a.log_weight < b.log_weight; });
+}
+
+MappingResult Rbpf::Result() const {
+  MappingResult result{OccupancyGrid(options_.grid), {}};
+  if (particles_.empty()) return result;
+  const Particle& best = BestParticle();
+  result.grid = best.grid;
+  std::vector<const TrajectoryNode*> nodes;
+  for (const TrajectoryNode* n = best.node.get(); n != nullptr; n = n->parent.get()) nodes.push_back(n);
+  std::reverse(nodes.begin(), nodes.end());
+
+  const std::size_t frames = frame_odometry_.size();
+  result.trajectory.resize(frames);
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    const TrajectoryNode& a = *nodes[k];
+    const std::size_t end = k + 1 < nodes.size() ? nodes[k + 1]->frame_index : frames;
+    // Poses by odometry from node a; with a next node b, its correction spread in time.
+    Eigen::Vector3d correction = Eigen::Vector3d::Zero();
+    if (k + 1 < nodes.size()) {
+      const TrajectoryNode& b = *nodes[k + 1];
+      const frontend::Pose2 predicted_b = a.pose.Compose(frame_odometry_[a.frame_index].Between(frame_odometry_[b.frame_index]));
+      correction = {b.pose.x_m - predicted_b.x_m, b.pose.y_m - predicted_b.y_m,
+                    frontend::NormalizeAngle(b.pose.theta_rad - predicted_b.theta_rad)};
+    }
+    const double t_a = frame_times_[a.frame_index];
+    const double t_b = end < frames ? frame_times_[end] : t_a;
+    for (std::size_t i = a.frame_index; i < end; ++i) {
+      const frontend::Pose2 predicted = a.pose.Compose(frame_odometry_[a.frame_index].Between(frame_odometry_[i]));
+      const double t = t_b > t_a ? (frame_times_[i] - t_a) / (t_b - t_a) : 0.0;
+      result.trajectory[i] = {frame_times_[i],
+                              frontend::Pose2(predicted.x_m + t * correction.x(), predicted.y_m + t * correction.y(),
+                                              predicted.theta_rad + t * correction.z())};
+    }
+  }
+  return result;
+}
+
+}  // namespace contextslam::mapping

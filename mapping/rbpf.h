@@ -1,0 +1,104 @@
+#pragma once
+
+// The contextSLAM Rao-Blackwellized particle filter: Section 3.4 and Algorithm 1 of
+// Dworakowski et al., Robotics 2021, on top of GMapping's grid-based RBPF (Grisetti et al.,
+// IEEE T-RO 2007). Per filter update and particle:
+//   1. motion model: x⁺ ~ Pr(x | x_t−1, y)                          (MotionModel)
+//   2. scan matching: x* = argmax over the particle's map (Eq. 8)    (ScanMatcher)
+//   3. Gaussian proposal around x* weighted by laser × context ×
+//      motion prior; new pose ~ N(μ, Σ); weight × n_μ (Eqs. 7, 10)   (GaussianProposal)
+//      — or, if matching failed, x⁺ weighted by its likelihood
+//   4. context EKFs: associate (Eq. 11), update (Eqs. 12–19)         (ContextMap)
+//   5. the scan integrated into the particle's grid                  (InsertScan)
+// then adaptive low-variance resampling when N_eff < threshold · N.
+// With use_context = false, step 3 and 4 ignore text: a GMapping-equivalent filter.
+
+#include <cstdint>
+#include <vector>
+
+#include "frontend/sensor_frame.h"
+#include "mapping/gaussian_proposal.h"
+#include "mapping/mapping_result.h"
+#include "mapping/motion_model.h"
+#include "mapping/particle.h"
+#include "mapping/scan_inserter.h"
+#include "mapping/scan_matcher.h"
+
+namespace contextslam::mapping {
+
+struct RbpfOptions {
+  int particles = 30;
+  bool use_context = true;
+  // A filter update runs once the robot moved this far or turned this much (GMapping defaults).
+  double linear_update_m = 1.0;
+  double angular_update_rad = 0.5;
+  // Resample when N_eff falls below this fraction of the particle count.
+  double resample_threshold = 0.5;
+  // GMapping's ogain: log weights are scaled by 1 / (observation_gain · particles) before
+  // normalising.
+  double observation_gain = 3.0;
+  int threads = 1;
+  std::uint64_t seed = 0;
+  MotionModelOptions motion;
+  ScanMatcherOptions matcher;
+  GaussianProposalOptions proposal;
+  ContextMapOptions context;
+  OccupancyGridOptions grid;
+  ScanInsertionOptions insertion;
+};
+
+// What one filter update did, for report.json.
+struct RbpfUpdateRecord {
+  std::size_t frame_index = 0;
+  double effective_sample_size = 0.0;
+  bool resampled = false;
+  int failed_matches = 0;
+  double seconds = 0.0;
+};
+
+class Rbpf {
+ public:
+  explicit Rbpf(const RbpfOptions& options);
+  Rbpf(const Rbpf&) = delete;
+  Rbpf& operator=(const Rbpf&) = delete;
+
+  // Feeds the next frame; frames must come in time order.
+  void ProcessFrame(const frontend::SensorFrame& frame);
+
+  // The particle of highest weight.
+  const Particle& BestParticle() const;
+
+  // The best particle's grid and one pose per frame fed: poses of filter updates from its
+  // trajectory; poses of frames in between from odometry, with the correction found at the
+  // next update spread over them linearly in time.
+  MappingResult Result() const;
+
+  const std::vector<RbpfUpdateRecord>& updates() const { return updates_; }
+  const std::vector<Particle>& particles() const { return particles_; }
+
+ private:
+  struct PendingObservation {
+    frontend::ContextObservation observation;
+    frontend::Pose2 odometry;  // odometry pose when it was seen
+  };
+
+  void Initialize(const frontend::SensorFrame& frame);
+  void Update(const frontend::SensorFrame& frame);
+  void UpdateParticle(Particle& particle, std::size_t particle_index, const frontend::Pose2& delta,
+                      const frontend::LaserScan& scan, const PreparedScan& prepared,
+                      const std::vector<frontend::ContextObservation>& context, int* failed) const;
+  void ResampleIfNeeded(RbpfUpdateRecord& record);
+
+  RbpfOptions options_;
+  MotionModel motion_model_;
+  ScanMatcher matcher_;
+  std::vector<Particle> particles_;
+  std::vector<frontend::Pose2> frame_odometry_;
+  std::vector<double> frame_times_;
+  frontend::Pose2 last_update_odometry_;
+  std::vector<PendingObservation> pending_context_;
+  std::vector<RbpfUpdateRecord> updates_;
+  std::size_t update_count_ = 0;
+};
+
+}  // namespace contextslam::mapping

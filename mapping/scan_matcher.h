@@ -1,0 +1,82 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "frontend/laser_scan.h"
+#include "frontend/pose2.h"
+#include "mapping/occupancy_grid.h"
+
+namespace contextslam::mapping {
+
+// Scan matching of GMapping (Grisetti et al. 2007; OpenSLAM gmapping's ScanMatcher), the x* of
+// the paper's Eq. 8: hill climbing on a score that compares each beam's end point with the mean
+// hit point of the occupied cells around it.
+struct ScanMatcherOptions {
+  // Cells searched around each end point: (2k+1)² of them.
+  int kernel_size = 1;
+  // Score term of a beam: exp(-d² / score_sigma), d the distance to the nearest mean hit point.
+  double score_sigma = 0.05;
+  // Log-likelihood of a beam: -d² / likelihood_sigma, or null_likelihood / likelihood_sigma
+  // when no occupied cell is near its end.
+  double likelihood_sigma = 0.075;
+  double null_likelihood = -0.5;
+  // A cell counts as occupied above this log-odds.
+  double occupied_log_odds = 0.0;
+  // First hill-climbing steps, halved after each pass that finds nothing better.
+  double linear_step_m = 0.05;
+  double angular_step_rad = 0.05;
+  int refinements = 5;
+  // A match whose score is not above this is a failure (the particle then keeps its motion
+  // model sample).
+  double min_score = 0.0;
+  // Use every n-th beam.
+  int beam_stride = 1;
+  // Beams longer than this are not matched (their end point is too uncertain).
+  double max_range_m = 30.0;
+};
+
+// A scan's usable beam end points, in the robot frame, prepared once for many candidate poses.
+struct PreparedScan {
+  std::vector<Eigen::Vector2d> end_points;  // robot frame, metres
+  std::vector<Eigen::Vector2d> directions;  // unit beam directions, robot frame
+  std::size_t beams = 0;
+};
+
+PreparedScan PrepareScan(const frontend::LaserScan& scan, const ScanMatcherOptions& options);
+
+struct ScanMatch {
+  frontend::Pose2 pose;
+  double score = 0.0;
+  bool ok = false;
+};
+
+class ScanMatcher {
+ public:
+  explicit ScanMatcher(const ScanMatcherOptions& options) : options_(options) {}
+
+  const ScanMatcherOptions& options() const { return options_; }
+
+  // Σ over beams of exp(-d²/score_sigma) for the scan at robot pose 'pose' (world frame).
+  double Score(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan) const;
+
+  // log Pr(z | m, pose) of GMapping's observation model, up to a constant.
+  double LogLikelihood(const OccupancyGrid& grid, const frontend::Pose2& pose,
+                       const PreparedScan& scan) const;
+
+  // Hill climbing from 'initial' (world frame) to the pose of best score.
+  ScanMatch Match(const OccupancyGrid& grid, const frontend::Pose2& initial,
+                  const PreparedScan& scan) const;
+
+ private:
+  // Squared distance from each end point to the nearest occupied mean hit point, or a negative
+  // value when none is within the kernel; 'visit(d2)' is called per beam.
+  template <typename Visitor>
+  void ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan,
+                   Visitor&& visit) const;
+
+  ScanMatcherOptions options_;
+};
+
+}  // namespace contextslam::mapping
