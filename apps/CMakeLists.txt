@@ -4,6 +4,7 @@ add_library(contextslam::cli ALIAS contextslam_cli)
 target_sources(contextslam_cli PRIVATE
   map_command.cc
   map_config.cc
+  map_report.cc
   progress_bar.cc
 )
 target_link_libraries(contextslam_cli
