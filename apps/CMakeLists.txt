@@ -6,6 +6,7 @@ target_sources(contextslam_cli PRIVATE
   map_config.cc
   map_report.cc
   progress_bar.cc
+  simulate_command.cc
 )
 target_link_libraries(contextslam_cli
   PUBLIC contextslam::eval CLI11::CLI11 nlohmann_json::nlohmann_json

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/map_command.h"
+#include "apps/simulate_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"contextslam: occupancy maps annotated with text landmarks, from CARMEN logs"};
@@ -12,6 +13,8 @@ int main(int argc, char** argv) {
 
   contextslam::apps::MapCommandOptions map_options;
   CLI::App* map = contextslam::apps::AddMapCommand(app, &map_options);
+  contextslam::apps::SimulateCommandOptions simulate_options;
+  CLI::App* simulate = contextslam::apps::AddSimulateCommand(app, &simulate_options);
 
   try {
     app.parse(argc, argv);
@@ -19,5 +22,6 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
   if (map->parsed()) return contextslam::apps::RunMapCommand(map_options);
+  if (simulate->parsed()) return contextslam::apps::RunSimulateCommand(simulate_options);
   return 1;
 }

@@ -51,3 +51,12 @@ endif()
 if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
   contextslam_require(GTest googletest)
 endif()
+
+# Google Benchmark is optional: without it the benchmark executables are not built.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  set(CONTEXTSLAM_HAVE_BENCHMARK ON)
+else()
+  set(CONTEXTSLAM_HAVE_BENCHMARK OFF)
+  message(STATUS "Google Benchmark not found (Debian package 'libbenchmark-dev'): benchmarks are not built.")
+endif()

@@ -1,4 +1,29 @@
-# Simulator, metrics, statistics, studies and plots.
-add_library(contextslam_eval INTERFACE)
+# Simulator (worlds, lidar, odometry, people, context and product cameras), metrics, studies.
+add_library(contextslam_eval STATIC)
 add_library(contextslam::eval ALIAS contextslam_eval)
-target_link_libraries(contextslam_eval INTERFACE contextslam::search)
+target_sources(contextslam_eval PRIVATE
+  context_camera.cc
+  lidar_simulator.cc
+  odometry_noise.cc
+  people.cc
+  product_camera.cc
+  route_follower.cc
+  simulator.cc
+  visibility.cc
+  wall_bitmap.cc
+  world_loader.cc
+  world_population.cc
+  world_render.cc
+)
+target_link_libraries(contextslam_eval
+  PUBLIC contextslam::search contextslam::frontend Eigen3::Eigen
+  PRIVATE ${CONTEXTSLAM_YAML_TARGET} opencv_core opencv_imgproc opencv_imgcodecs)
+contextslam_target_options(contextslam_eval)
+
+# Throughput of the simulator (Google Benchmark), when the library is installed.
+if(CONTEXTSLAM_HAVE_BENCHMARK)
+  add_executable(bench_simulator bench_simulator.cc)
+  target_link_libraries(bench_simulator PRIVATE contextslam::eval benchmark::benchmark)
+  target_compile_definitions(bench_simulator PRIVATE CONTEXTSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  contextslam_target_options(bench_simulator)
+endif()

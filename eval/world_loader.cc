@@ -1,0 +1,392 @@
+#include "eval/world_loader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "frontend/file_io.h"
+
+namespace contextslam::eval {
+namespace {
+
+// A problem found while reading; thrown inside this file only and turned into an InputError by
+// ParseWorld, so no exception leaves the library.
+struct WorldFileError {
+  std::size_t line = 0;
+  std::string reason;
+};
+
+std::size_t LineOf(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  return mark.line >= 0 ? static_cast<std::size_t>(mark.line) + 1 : 0;
+}
+
+[[noreturn]] void Fail(const YAML::Node& node, const std::string& reason) {
+  throw WorldFileError{LineOf(node), reason};
+}
+
+std::string Format(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string PointText(const Eigen::Vector2d& p) {
+  return "(" + Format(p.x()) + ", " + Format(p.y()) + ")";
+}
+
+// Reads the keys of one YAML map, named 'where' in errors ("robot", "signs[2]"), and rejects
+// any key outside 'allowed'.
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, std::string where, const std::set<std::string>& allowed)
+      : node_(node), where_(std::move(where)) {
+    if (!node.IsMap()) Fail(node, "'" + where_ + "' must be a map of keys");
+    for (const auto& entry : node) {
+      const std::string key = entry.first.as<std::string>();
+      if (allowed.count(key) == 0) {
+        Fail(entry.first, "unknown key '" + key + "'" + (where_.empty() ? "" : " in '" + where_ + "'"));
+      }
+    }
+  }
+
+  bool Has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+  YAML::Node Node(const std::string& key) const {
+    const YAML::Node n = node_[key];
+    if (!n) Fail(node_, "missing key '" + Name(key) + "'");
+    return n;
+  }
+  std::string Name(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
+
+  double Number(const std::string& key) const { return AsNumber(Node(key), Name(key)); }
+  double Number(const std::string& key, double fallback) const { return Has(key) ? Number(key) : fallback; }
+  double Positive(const std::string& key, double fallback) const {
+    const double v = Number(key, fallback);
+    if (!(v > 0.0)) Fail(Has(key) ? Node(key) : node_, "'" + Name(key) + "' must be positive, got " + Format(v));
+    return v;
+  }
+  double NonNegative(const std::string& key, double fallback) const {
+    const double v = Number(key, fallback);
+    if (!(v >= 0.0)) Fail(Has(key) ? Node(key) : node_, "'" + Name(key) + "' must not be negative, got " + Format(v));
+    return v;
+  }
+  double Probability(const std::string& key, double fallback) const {
+    const double v = NonNegative(key, fallback);
+    if (v > 1.0) Fail(Node(key), "'" + Name(key) + "' is a probability and must be at most 1, got " + Format(v));
+    return v;
+  }
+  int Integer(const std::string& key, int fallback, int min_value) const {
+    if (!Has(key)) return fallback;
+    const YAML::Node n = Node(key);
+    const double v = AsNumber(n, Name(key));
+    if (v != std::floor(v) || v < min_value || v > 1e9) {
+      Fail(n, "'" + Name(key) + "' must be an integer of at least " + std::to_string(min_value) + ", got " + Format(v));
+    }
+    return static_cast<int>(v);
+  }
+  std::string Text(const std::string& key) const {
+    const YAML::Node n = Node(key);
+    if (!n.IsScalar()) Fail(n, "'" + Name(key) + "' must be a text");
+    const std::string text = n.as<std::string>();
+    if (text.empty()) Fail(n, "'" + Name(key) + "' must not be empty");
+    return text;
+  }
+
+  static double AsNumber(const YAML::Node& n, const std::string& name) {
+    double v = 0.0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) Fail(n, "'" + name + "' must be a number");
+    if (!std::isfinite(v)) Fail(n, "'" + name + "' must be finite");
+    return v;
+  }
+  static std::vector<double> Numbers(const YAML::Node& n, const std::string& name, std::size_t count) {
+    if (!n.IsSequence() || n.size() != count) {
+      Fail(n, "'" + name + "' must be a list of " + std::to_string(count) + " numbers");
+    }
+    std::vector<double> values;
+    for (std::size_t i = 0; i < count; ++i) values.push_back(AsNumber(n[i], name));
+    return values;
+  }
+  static Eigen::Vector2d Point(const YAML::Node& n, const std::string& name) {
+    const auto v = Numbers(n, name, 2);
+    return {v[0], v[1]};
+  }
+
+ private:
+  YAML::Node node_;
+  std::string where_;
+};
+
+YAML::Node ListNode(const YAML::Node& node, const std::string& name) {
+  if (!node.IsSequence()) Fail(node, "'" + name + "' must be a list");
+  return node;
+}
+
+std::string Indexed(const std::string& name, std::size_t i) { return name + "[" + std::to_string(i) + "]"; }
+
+WallBitmap ReadBitmap(const YAML::Node& node, const std::string& image, const std::string& base_dir,
+                      double resolution_m, const Eigen::Vector2d& origin_m) {
+  const std::filesystem::path path = std::filesystem::path(base_dir) / image;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    Fail(node, "image '" + path.string() + "' does not exist or is not a file");
+  }
+  const cv::Mat pixels = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+  if (pixels.empty()) Fail(node, "image '" + path.string() + "' is not a readable bitmap (PGM expected)");
+  WallBitmap walls;
+  walls.width = pixels.cols;
+  walls.height = pixels.rows;
+  walls.resolution_m = resolution_m;
+  walls.origin_m = origin_m;
+  walls.occupied.assign(static_cast<std::size_t>(walls.width) * walls.height, 0);
+  for (int iy = 0; iy < walls.height; ++iy) {
+    const std::uint8_t* row = pixels.ptr<std::uint8_t>(walls.height - 1 - iy);
+    for (int ix = 0; ix < walls.width; ++ix) {
+      walls.occupied[static_cast<std::size_t>(iy) * walls.width + ix] = row[ix] < 128 ? 1 : 0;
+    }
+  }
+  return walls;
+}
+
+// A free position: inside the bitmap and not in a wall.
+void CheckFree(const WallBitmap& walls, const YAML::Node& node, const std::string& name,
+               const Eigen::Vector2d& p) {
+  if (!walls.IsInside(p)) Fail(node, "'" + name + "' " + PointText(p) + " is outside the bitmap");
+  if (walls.IsWall(p)) Fail(node, "'" + name + "' " + PointText(p) + " is inside a wall");
+}
+
+void CheckInside(const WallBitmap& walls, const YAML::Node& node, const std::string& name,
+                 const Eigen::Vector2d& p) {
+  if (!walls.IsInside(p)) Fail(node, "'" + name + "' " + PointText(p) + " is outside the bitmap");
+}
+
+// The straight segment a -> b crosses no wall cell (sampled every quarter cell).
+void CheckSegmentFree(const WallBitmap& walls, const YAML::Node& node, const std::string& name,
+                      const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double length = (b - a).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.25 * walls.resolution_m))));
+  for (int i = 0; i <= steps; ++i) {
+    const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / steps);
+    if (walls.IsWall(p)) {
+      Fail(node, "'" + name + "': the segment " + PointText(a) + " -> " + PointText(b) +
+                     " passes through a wall at " + PointText(p));
+    }
+  }
+}
+
+void ReadRobot(const YAML::Node& node, const WallBitmap& walls, RobotSettings* robot) {
+  const MapReader r(node, "robot", {"start", "home", "radius", "speed"});
+  const auto start = MapReader::Numbers(r.Node("start"), "robot.start", 3);
+  robot->start = frontend::Pose2(start[0], start[1], start[2]);
+  CheckFree(walls, r.Node("start"), "robot.start", robot->start.Translation());
+  robot->home_m = r.Has("home") ? MapReader::Point(r.Node("home"), "robot.home") : robot->start.Translation();
+  CheckFree(walls, r.Has("home") ? r.Node("home") : r.Node("start"), "robot.home", robot->home_m);
+  robot->radius_m = r.Positive("radius", robot->radius_m);
+  robot->speed_mps = r.Positive("speed", robot->speed_mps);
+}
+
+void ReadRoutes(const YAML::Node& node, const WallBitmap& walls, World* world) {
+  ListNode(node, "routes");
+  for (std::size_t k = 0; k < node.size(); ++k) {
+    const std::string name = Indexed("routes", k);
+    const YAML::Node route = ListNode(node[k], name);
+    if (route.size() == 0) Fail(route, "'" + name + "' has no waypoints");
+    std::vector<Eigen::Vector2d> points;
+    for (std::size_t i = 0; i < route.size(); ++i) {
+      const std::string point_name = Indexed(name, i);
+      points.push_back(MapReader::Point(route[i], point_name));
+      CheckFree(walls, route[i], point_name, points.back());
+      if (i > 0) CheckSegmentFree(walls, route[i], point_name, points[i - 1], points[i]);
+    }
+    world->routes.push_back(std::move(points));
+  }
+}
+
+void ReadLandmarks(const YAML::Node& node, const WallBitmap& walls, World* world) {
+  ListNode(node, "landmarks");
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const MapReader r(node[i], Indexed("landmarks", i), {"text", "x", "y", "z"});
+    TextLandmark l;
+    l.text = r.Text("text");
+    l.position_m = {r.Number("x"), r.Number("y"), r.Number("z", 1.5)};
+    CheckInside(walls, node[i], r.Name("x, y"), l.position_m.head<2>());
+    world->landmarks.push_back(l);
+  }
+}
+
+void ReadSigns(const YAML::Node& node, const WallBitmap& walls, World* world) {
+  ListNode(node, "signs");
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const MapReader r(node[i], Indexed("signs", i), {"x", "y", "z", "yaw", "texts"});
+    Sign s;
+    s.position_m = {r.Number("x"), r.Number("y"), r.Number("z", 2.7)};
+    s.yaw_rad = r.Number("yaw", 0.0);
+    CheckInside(walls, node[i], r.Name("x, y"), s.position_m.head<2>());
+    const YAML::Node texts = ListNode(r.Node("texts"), r.Name("texts"));
+    if (texts.size() == 0) Fail(texts, "'" + r.Name("texts") + "' must list at least one text");
+    for (std::size_t t = 0; t < texts.size(); ++t) {
+      if (!texts[t].IsScalar() || texts[t].as<std::string>().empty()) {
+        Fail(texts[t], "'" + Indexed(r.Name("texts"), t) + "' must be a non-empty text");
+      }
+      s.texts.push_back(texts[t].as<std::string>());
+    }
+    world->signs.push_back(s);
+  }
+}
+
+void ReadProducts(const YAML::Node& node, const WallBitmap& walls, World* world) {
+  ListNode(node, "products");
+  std::set<int> tags;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const MapReader r(node[i], Indexed("products", i), {"name", "category", "tag", "x", "y"});
+    Product p;
+    p.name = r.Text("name");
+    p.category = r.Text("category");
+    r.Node("tag");
+    p.tag = r.Integer("tag", 0, 0);
+    if (!tags.insert(p.tag).second) Fail(r.Node("tag"), "'" + r.Name("tag") + "' " + std::to_string(p.tag) + " is used twice");
+    p.position_m = {r.Number("x"), r.Number("y")};
+    CheckInside(walls, node[i], r.Name("x, y"), p.position_m);
+    world->products.push_back(p);
+  }
+}
+
+void ReadPeople(const YAML::Node& node, const WallBitmap& walls, World* world) {
+  ListNode(node, "people");
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string name = Indexed("people", i);
+    if (!node[i].IsMap() || !node[i]["type"]) Fail(node[i], "'" + name + "' needs a 'type' (circle or walker)");
+    const std::string type = node[i]["type"].as<std::string>();
+    PersonPath p;
+    if (type == "circle") {
+      const MapReader r(node[i], name, {"type", "center", "radius", "speed", "phase"});
+      p.type = PersonPath::Type::kCircle;
+      p.center_m = MapReader::Point(r.Node("center"), r.Name("center"));
+      CheckInside(walls, r.Node("center"), r.Name("center"), p.center_m);
+      r.Node("radius");
+      p.radius_m = r.Positive("radius", 0.0);
+      r.Node("speed");
+      p.speed_mps = r.Positive("speed", 0.0);
+      p.phase_rad = r.Number("phase", 0.0);
+    } else if (type == "walker") {
+      const MapReader r(node[i], name, {"type", "waypoints", "speed"});
+      p.type = PersonPath::Type::kWalker;
+      const YAML::Node points = ListNode(r.Node("waypoints"), r.Name("waypoints"));
+      if (points.size() < 2) Fail(points, "'" + r.Name("waypoints") + "' needs at least two points");
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        p.waypoints_m.push_back(MapReader::Point(points[k], Indexed(r.Name("waypoints"), k)));
+        CheckInside(walls, points[k], Indexed(r.Name("waypoints"), k), p.waypoints_m.back());
+      }
+      r.Node("speed");
+      p.speed_mps = r.Positive("speed", 0.0);
+    } else {
+      Fail(node[i]["type"], "'" + name + ".type' must be 'circle' or 'walker', got '" + type + "'");
+    }
+    world->people.push_back(p);
+  }
+}
+
+void ReadSensors(const YAML::Node& node, SensorSettings* s) {
+  const MapReader r(node, "sensors", {"lidar", "odometry", "context", "product_camera"});
+  if (r.Has("lidar")) {
+    const MapReader l(r.Node("lidar"), "sensors.lidar", {"fov", "beams", "max_range", "sigma", "rate"});
+    s->lidar.fov_rad = l.Positive("fov", s->lidar.fov_rad);
+    if (s->lidar.fov_rad > 2.0 * M_PI + 1e-9) Fail(l.Node("fov"), "'sensors.lidar.fov' must be at most 2 pi");
+    s->lidar.beams = l.Integer("beams", s->lidar.beams, 1);
+    s->lidar.max_range_m = l.Positive("max_range", s->lidar.max_range_m);
+    s->lidar.sigma_m = l.NonNegative("sigma", s->lidar.sigma_m);
+    s->lidar.rate_hz = l.Positive("rate", s->lidar.rate_hz);
+  }
+  if (r.Has("odometry")) {
+    const MapReader o(r.Node("odometry"), "sensors.odometry", {"alpha"});
+    if (o.Has("alpha")) {
+      const auto alpha = MapReader::Numbers(o.Node("alpha"), "sensors.odometry.alpha", 4);
+      for (int i = 0; i < 4; ++i) {
+        if (alpha[i] < 0.0) Fail(o.Node("alpha"), "'sensors.odometry.alpha' values must not be negative");
+        s->odometry.alpha[i] = alpha[i];
+      }
+    }
+  }
+  if (r.Has("context")) {
+    const MapReader c(r.Node("context"), "sensors.context",
+                      {"max_range", "max_bearing", "sigma_r", "sigma_theta", "rate", "false_rate", "misread_rate"});
+    s->context.max_range_m = c.Positive("max_range", s->context.max_range_m);
+    s->context.max_bearing_rad = c.Positive("max_bearing", s->context.max_bearing_rad);
+    s->context.sigma_r_m = c.NonNegative("sigma_r", s->context.sigma_r_m);
+    s->context.sigma_theta_rad = c.NonNegative("sigma_theta", s->context.sigma_theta_rad);
+    s->context.rate_hz = c.Positive("rate", s->context.rate_hz);
+    s->context.false_rate = c.Probability("false_rate", s->context.false_rate);
+    s->context.misread_rate = c.Probability("misread_rate", s->context.misread_rate);
+  }
+  if (r.Has("product_camera")) {
+    const MapReader p(r.Node("product_camera"), "sensors.product_camera", {"max_range", "max_bearing"});
+    s->product_camera.max_range_m = p.Positive("max_range", s->product_camera.max_range_m);
+    s->product_camera.max_bearing_rad = p.Positive("max_bearing", s->product_camera.max_bearing_rad);
+  }
+}
+
+World ReadWorld(const YAML::Node& root, const std::string& base_dir) {
+  const MapReader r(root, "",
+                    {"version", "image", "resolution", "origin", "robot", "routes", "landmarks",
+                     "random_landmarks", "signs", "products", "people", "random_people", "sensors"});
+  const YAML::Node version = r.Node("version");
+  if (!version.IsScalar() || version.as<std::string>() != "1") {
+    Fail(version, "'version' must be 1, got '" + (version.IsScalar() ? version.as<std::string>() : "?") + "'");
+  }
+  World world;
+  world.image = r.Text("image");
+  r.Node("resolution");
+  const double resolution_m = r.Positive("resolution", 0.0);
+  const Eigen::Vector2d origin = MapReader::Point(r.Node("origin"), "origin");
+  world.walls = ReadBitmap(r.Node("image"), world.image, base_dir, resolution_m, origin);
+  ReadRobot(r.Node("robot"), world.walls, &world.robot);
+  if (r.Has("routes")) ReadRoutes(r.Node("routes"), world.walls, &world);
+  if (r.Has("landmarks")) ReadLandmarks(r.Node("landmarks"), world.walls, &world);
+  if (r.Has("random_landmarks")) {
+    const MapReader l(r.Node("random_landmarks"), "random_landmarks", {"count", "length"});
+    world.random_landmarks.count = l.Integer("count", 0, 0);
+    world.random_landmarks.length = l.Integer("length", world.random_landmarks.length, 1);
+  }
+  if (r.Has("signs")) ReadSigns(r.Node("signs"), world.walls, &world);
+  if (r.Has("products")) ReadProducts(r.Node("products"), world.walls, &world);
+  if (r.Has("people")) ReadPeople(r.Node("people"), world.walls, &world);
+  if (r.Has("random_people")) {
+    const MapReader p(r.Node("random_people"), "random_people", {"count", "max_radius", "max_speed"});
+    world.random_people.count = p.Integer("count", 0, 0);
+    world.random_people.max_radius_m = p.Positive("max_radius", world.random_people.max_radius_m);
+    world.random_people.max_speed_mps = p.Positive("max_speed", world.random_people.max_speed_mps);
+  }
+  if (r.Has("sensors")) ReadSensors(r.Node("sensors"), &world.sensors);
+  return world;
+}
+
+}  // namespace
+
+frontend::Result<World> ParseWorld(const std::string& yaml_text, const std::string& name,
+                                   const std::string& base_dir) {
+  try {
+    const YAML::Node root = YAML::Load(yaml_text);
+    if (!root.IsMap()) return frontend::InputError{name, 0, "a world file must be a YAML map of keys"};
+    World world = ReadWorld(root, base_dir);
+    world.file = name;
+    world.name = std::filesystem::path(name).stem().string();
+    return world;
+  } catch (const WorldFileError& e) {
+    return frontend::InputError{name, e.line, e.reason};
+  } catch (const YAML::Exception& e) {
+    const std::size_t line = e.mark.line >= 0 ? static_cast<std::size_t>(e.mark.line) + 1 : 0;
+    return frontend::InputError{name, line, "not valid YAML: " + e.msg};
+  }
+}
+
+frontend::Result<World> LoadWorld(const std::string& path) {
+  auto text = frontend::ReadWholeFile(path);
+  if (!text) return text.error();
+  const std::string base_dir = std::filesystem::path(path).parent_path().string();
+  return ParseWorld(text.value(), path, base_dir.empty() ? "." : base_dir);
+}
+
+}  // namespace contextslam::eval

@@ -1,0 +1,7 @@
+contextslam_add_test(eval_world_loader_test SOURCES world_loader_test.cc LIBS contextslam::eval)
+contextslam_add_test(eval_lidar_simulator_test SOURCES lidar_simulator_test.cc LIBS contextslam::eval)
+contextslam_add_test(eval_odometry_noise_test SOURCES odometry_noise_test.cc LIBS contextslam::eval)
+contextslam_add_test(eval_context_camera_test SOURCES context_camera_test.cc LIBS contextslam::eval)
+contextslam_add_test(eval_people_test SOURCES people_test.cc LIBS contextslam::eval)
+contextslam_add_test(eval_simulator_test SOURCES simulator_test.cc LIBS contextslam::eval)
+contextslam_add_test(eval_product_camera_test SOURCES product_camera_test.cc LIBS contextslam::eval)
