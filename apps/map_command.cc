@@ -18,6 +18,7 @@
 #include "mapping/grid_image.h"
 #include "mapping/map_picture.h"
 #include "mapping/rbpf.h"
+#include "mapping/scan_refinement.h"
 
 namespace contextslam::apps {
 namespace {
@@ -94,8 +95,9 @@ int RunMapCommand(const MapCommandOptions& options) {
 
   auto log_or_error = frontend::ReadCarmenLog(options.log_path, config.log);
   if (!log_or_error) return Fail(log_or_error.error().ToString());
-  const frontend::CarmenLog& log = log_or_error.value();
-  const std::vector<frontend::SensorFrame> frames = frontend::BuildSensorFrames(log);
+  const frontend::CarmenReadReport log_report = log_or_error.value().report;
+  const std::vector<frontend::SensorFrame> frames = frontend::BuildSensorFrames(log_or_error.value());
+  log_or_error = frontend::InputError{};  // the frames hold all that is needed: free the log
   if (frames.empty()) return Fail(options.log_path + ": holds no laser scan to map");
   const double read_s = SecondsSince(start);
 
@@ -103,6 +105,7 @@ int RunMapCommand(const MapCommandOptions& options) {
   mapping::MappingResult result;
   std::vector<mapping::ContextLandmark> landmarks;
   nlohmann::json filter_report;
+  std::size_t refined_scans = 0;
   {
     ProgressBar bar("mapping");
     if (options.method == "odometry") {
@@ -121,6 +124,8 @@ int RunMapCommand(const MapCommandOptions& options) {
         bar.Update(i + 1, frames.size());
       }
       result = filter.Result();
+      refined_scans = mapping::RefineScansBetweenUpdates(frames, filter.UpdateFrames(), filter.matcher(),
+                                                         config.refinement, &result);
       landmarks = filter.BestParticle().context->landmarks();
       filter_report = FilterReportJson(filter.updates(), rbpf_options.particles);
     }
@@ -145,7 +150,7 @@ int RunMapCommand(const MapCommandOptions& options) {
       {"threads", options.threads},
       {"scans", frames.size()},
       {"log_duration_s", frames.back().timestamp_s - frames.front().timestamp_s},
-      {"log", LogReportJson(log.report)},
+      {"log", LogReportJson(log_report)},
       {"map", {{"width", image.width}, {"height", image.height}, {"resolution_m", image.resolution_m},
                {"origin_m", {image.origin_m.x(), image.origin_m.y()}}}},
       {"config", MapConfigToJson(config)},
@@ -161,7 +166,10 @@ int RunMapCommand(const MapCommandOptions& options) {
       {"trajectory.tum", frontend::FormatTum(result.trajectory)},
       {"map.png", png},
   };
-  if (!filter_report.is_null()) report["filter"] = filter_report;
+  if (!filter_report.is_null()) {
+    filter_report["refined_scans"] = refined_scans;
+    report["filter"] = filter_report;
+  }
   if (options.method == "contextslam") files.emplace_back("context.json", ContextMapJson(landmarks).dump(2) + "\n");
   for (const auto& [name, content] : files) {
     auto written = frontend::WriteFileAtomically((dir / name).string(), content);

@@ -34,6 +34,9 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("rbpf", "angular_update_rad", c.rbpf.angular_update_rad);
   visit("rbpf", "resample_threshold", c.rbpf.resample_threshold);
   visit("rbpf", "observation_gain", c.rbpf.observation_gain);
+  visit("rbpf", "match_between_updates", c.rbpf.match_between_updates);
+  visit("rbpf", "max_match_shift_m", c.rbpf.max_match_shift_m);
+  visit("rbpf", "max_match_turn_rad", c.rbpf.max_match_turn_rad);
   visit("motion", "srr", c.rbpf.motion.srr);
   visit("motion", "srt", c.rbpf.motion.srt);
   visit("motion", "str", c.rbpf.motion.str);
@@ -53,6 +56,9 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("proposal", "linear_step_m", c.rbpf.proposal.linear_step_m);
   visit("proposal", "angular_range_rad", c.rbpf.proposal.angular_range_rad);
   visit("proposal", "angular_step_rad", c.rbpf.proposal.angular_step_rad);
+  visit("refinement", "enabled", c.refinement.enabled);
+  visit("refinement", "max_shift_m", c.refinement.max_shift_m);
+  visit("refinement", "max_turn_rad", c.refinement.max_turn_rad);
   visit("context", "sigma_range_m", c.rbpf.context.noise.sigma_range_m);
   visit("context", "sigma_bearing_rad", c.rbpf.context.noise.sigma_bearing_rad);
   visit("context", "gate_mahalanobis_squared", c.rbpf.context.gate_mahalanobis_squared);

@@ -9,6 +9,7 @@
 #include "mapping/grid_image.h"
 #include "mapping/occupancy_grid.h"
 #include "mapping/rbpf.h"
+#include "mapping/scan_refinement.h"
 #include "mapping/scan_inserter.h"
 
 namespace contextslam::apps {
@@ -23,6 +24,7 @@ struct MapConfig {
   // The filter's own grid and insertion options are taken from 'grid' and 'insertion' above;
   // seed and threads come from the command line.
   mapping::RbpfOptions rbpf;
+  mapping::ScanRefinementOptions refinement;
 };
 
 // Reads a YAML configuration over 'defaults'. Unknown sections or keys, wrong types and

@@ -140,26 +140,21 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
                                    : "every message line is bad"};
   }
 
+  if (auto error = InterpolateRawLaserPoses(messages, name)) return *error;
+  std::vector<std::size_t> order(messages.size());
+  std::iota(order.begin(), order.end(), 0);
   if (!options.file_order) {
     // Every message is within the window of all that came before it, so a stable sort gives
     // what a bounded reorder buffer would emit: time order, ties in file order.
-    std::vector<std::size_t> order(messages.size());
-    std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       return MessageTime(messages[a].message) < MessageTime(messages[b].message);
     });
-    std::vector<TimedMessage> sorted;
-    sorted.reserve(messages.size());
-    for (std::size_t i = 0; i < order.size(); ++i) {
-      if (order[i] != i) ++report.reordered_messages;
-      sorted.push_back(std::move(messages[order[i]]));
-    }
-    messages = std::move(sorted);
   }
-  if (auto error = InterpolateRawLaserPoses(messages, name)) return *error;
-
   log.messages.reserve(messages.size());
-  for (auto& m : messages) log.messages.push_back(std::move(m.message));
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    if (order[i] != i) ++report.reordered_messages;
+    log.messages.push_back(std::move(messages[order[i]].message));
+  }
   return log;
 }
 

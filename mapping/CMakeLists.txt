@@ -13,6 +13,7 @@ target_sources(contextslam_mapping PRIVATE
   resampling.cc
   scan_inserter.cc
   scan_matcher.cc
+  scan_refinement.cc
 )
 target_link_libraries(contextslam_mapping
   PUBLIC contextslam::frontend Eigen3::Eigen

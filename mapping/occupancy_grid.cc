@@ -5,47 +5,16 @@
 #include <cmath>
 
 namespace contextslam::mapping {
-namespace {
 
-// Floor division by the tile size, correct for negative cell indices.
-int TileOf(int cell) { return cell >> OccupancyGrid::kTileSizeLog2; }
-int OffsetInTile(int cell) { return cell & (OccupancyGrid::kTileSize - 1); }
+const GridCell OccupancyGrid::kUnknownCell{};
 
-}  // namespace
-
-OccupancyGrid::OccupancyGrid(const OccupancyGridOptions& options) : options_(options) {
+OccupancyGrid::OccupancyGrid(const OccupancyGridOptions& options)
+    : options_(options), inverse_resolution_(1.0 / options.resolution_m) {
   assert(options_.resolution_m > 0.0);
-}
-
-CellIndex OccupancyGrid::WorldToCell(const Eigen::Vector2d& p) const {
-  return {static_cast<int>(std::floor(p.x() / options_.resolution_m)),
-          static_cast<int>(std::floor(p.y() / options_.resolution_m))};
 }
 
 Eigen::Vector2d OccupancyGrid::CellCenter(const CellIndex& cell) const {
   return {(cell.x + 0.5) * options_.resolution_m, (cell.y + 0.5) * options_.resolution_m};
-}
-
-long OccupancyGrid::TileSlot(int tx, int ty) const {
-  const int col = tx - tile_min_x_;
-  const int row = ty - tile_min_y_;
-  if (col < 0 || row < 0 || col >= tiles_wide_ || row >= tiles_high_) return -1;
-  return static_cast<long>(row) * tiles_wide_ + col;
-}
-
-const GridCell& OccupancyGrid::Cell(const CellIndex& cell) const {
-  static const GridCell kUnknown;
-  const long slot = TileSlot(TileOf(cell.x), TileOf(cell.y));
-  if (slot < 0 || !tiles_[slot]) return kUnknown;
-  return (*tiles_[slot])[OffsetInTile(cell.y) * kTileSize + OffsetInTile(cell.x)];
-}
-
-float OccupancyGrid::LogOdds(const CellIndex& cell) const { return Cell(cell).log_odds; }
-
-Eigen::Vector2d OccupancyGrid::MeanHitPoint(const CellIndex& cell) const {
-  const GridCell& c = Cell(cell);
-  const double unit = options_.resolution_m / GridCell::kHitOffsetScale;
-  return CellCenter(cell) + Eigen::Vector2d(c.hit_dx * unit, c.hit_dy * unit);
 }
 
 double OccupancyGrid::Probability(const CellIndex& cell) const {

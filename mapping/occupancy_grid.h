@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -66,18 +67,36 @@ class OccupancyGrid {
   const OccupancyGridOptions& options() const { return options_; }
 
   // The cell that holds world point 'p' (metres).
-  CellIndex WorldToCell(const Eigen::Vector2d& p) const;
+  CellIndex WorldToCell(const Eigen::Vector2d& p) const {
+    return {static_cast<int>(std::floor(p.x() * inverse_resolution_)),
+            static_cast<int>(std::floor(p.y() * inverse_resolution_))};
+  }
   // The world position (metres) of the centre of 'cell'.
   Eigen::Vector2d CellCenter(const CellIndex& cell) const;
 
   // Log-odds of 'cell'; 0 for cells never written.
-  float LogOdds(const CellIndex& cell) const;
+  float LogOdds(const CellIndex& cell) const { return Cell(cell).log_odds; }
   // Occupancy probability of 'cell'; 0.5 for cells never written.
   double Probability(const CellIndex& cell) const;
   bool IsKnown(const CellIndex& cell) const { return LogOdds(cell) != 0.0f; }
 
   // The cell's content; a default cell for cells never written.
-  const GridCell& Cell(const CellIndex& cell) const;
+  const GridCell& Cell(const CellIndex& cell) const {
+    const long slot = TileSlot(TileOf(cell.x), TileOf(cell.y));
+    if (slot < 0 || !tiles_[slot]) return kUnknownCell;
+    return (*tiles_[slot])[OffsetInTile(cell.y) * kTileSize + OffsetInTile(cell.x)];
+  }
+
+  // The cells of the tile at tile coordinates (tx, ty), row-major (kTileSize per row), or null
+  // when that tile was never written. For loops that stay inside one tile.
+  const GridCell* TileCells(int tx, int ty) const {
+    const long slot = TileSlot(tx, ty);
+    return slot < 0 || !tiles_[slot] ? nullptr : tiles_[slot]->data();
+  }
+  // Tile coordinate of a cell index (floor division, right for negative indices too) and the
+  // index's offset inside its tile.
+  static int TileOf(int cell) { return cell >> kTileSizeLog2; }
+  static int OffsetInTile(int cell) { return cell & (kTileSize - 1); }
 
   // Adds 'delta' to the log-odds of 'cell', clamped to the options' bounds; grows the grid and
   // copies a shared tile first.
@@ -88,8 +107,14 @@ class OccupancyGrid {
   void AddHit(const Eigen::Vector2d& hit);
   static constexpr std::uint16_t kMaxHitsInMean = 64;
 
-  // World position of the mean hit point of 'cell' (its centre when nothing hit it).
-  Eigen::Vector2d MeanHitPoint(const CellIndex& cell) const;
+  // World position of the mean hit point of 'cell' (its centre when nothing hit it), whose
+  // content is 'content'.
+  Eigen::Vector2d MeanHitPoint(const CellIndex& cell, const GridCell& content) const {
+    const double unit = options_.resolution_m / GridCell::kHitOffsetScale;
+    return {(cell.x + 0.5) * options_.resolution_m + content.hit_dx * unit,
+            (cell.y + 0.5) * options_.resolution_m + content.hit_dy * unit};
+  }
+  Eigen::Vector2d MeanHitPoint(const CellIndex& cell) const { return MeanHitPoint(cell, Cell(cell)); }
 
   // The smallest box holding every cell with non-zero log-odds.
   CellBox KnownBounds() const;
@@ -103,13 +128,20 @@ class OccupancyGrid {
   using Tile = std::array<GridCell, kTileSize * kTileSize>;
 
   // Index into tiles_ of the tile holding tile coordinates (tx, ty), or -1 outside.
-  long TileSlot(int tx, int ty) const;
+  long TileSlot(int tx, int ty) const {
+    const int col = tx - tile_min_x_;
+    const int row = ty - tile_min_y_;
+    if (col < 0 || row < 0 || col >= tiles_wide_ || row >= tiles_high_) return -1;
+    return static_cast<long>(row) * tiles_wide_ + col;
+  }
+  static const GridCell kUnknownCell;
   // Makes tile (tx, ty) exist and be owned by this grid alone; returns it.
   Tile& MutableTile(int tx, int ty);
   GridCell& MutableCell(const CellIndex& cell);
   void GrowToInclude(int tx, int ty);
 
   OccupancyGridOptions options_;
+  double inverse_resolution_ = 20.0;
   // Dense window of tile pointers covering tile coordinates [tile_min_x_, tile_min_x_ +
   // tiles_wide_) × [tile_min_y_, tile_min_y_ + tiles_high_); null = never written.
   std::vector<std::shared_ptr<Tile>> tiles_;

@@ -29,7 +29,30 @@ std::mt19937_64 StreamFor(std::uint64_t seed, std::size_t update, std::size_t pa
 }  // namespace
 
 Rbpf::Rbpf(const RbpfOptions& options)
-    : options_(options), motion_model_(options.motion), matcher_(options.matcher) {}
+    : options_(options), motion_model_(options.motion), matcher_(options.matcher), tracking_map_(options.grid) {}
+
+void Rbpf::ResetTracking() {
+  const Particle& best = BestParticle();
+  tracked_pose_ = best.pose;
+  tracked_since_pose_ = best.pose;
+  tracking_map_ = best.grid;  // shares every tile: a snapshot, not a copy of the cells
+}
+
+void Rbpf::TrackFrame(const frontend::SensorFrame& frame) {
+  const frontend::Pose2 predicted =
+      tracked_pose_.Compose(previous_frame_odometry_.Between(frame.odometry.pose));
+  tracked_pose_ = predicted;
+  if (!options_.match_between_updates) return;
+  const ScanMatch match = matcher_.Match(tracking_map_, predicted, PrepareScan(frame.scan, options_.matcher));
+  if (!match.ok) return;
+  const frontend::Pose2 shift = predicted.Between(match.pose);
+  if (std::hypot(shift.x_m, shift.y_m) > options_.max_match_shift_m ||
+      std::abs(shift.theta_rad) > options_.max_match_turn_rad) {
+    return;
+  }
+  tracked_pose_ = match.pose;
+  ++tracked_matches_;
+}
 
 void Rbpf::Initialize(const frontend::SensorFrame& frame) {
   Particle first;
@@ -42,6 +65,8 @@ void Rbpf::Initialize(const frontend::SensorFrame& frame) {
   first.node = std::make_shared<TrajectoryNode>(TrajectoryNode{first.pose, 0, nullptr});
   particles_.assign(static_cast<std::size_t>(std::max(1, options_.particles)), first);
   last_update_odometry_ = frame.odometry.pose;
+  previous_frame_odometry_ = frame.odometry.pose;
+  ResetTracking();
 }
 
 void Rbpf::ProcessFrame(const frontend::SensorFrame& frame) {
@@ -54,12 +79,15 @@ void Rbpf::ProcessFrame(const frontend::SensorFrame& frame) {
   if (options_.use_context) {
     for (const auto& o : frame.context) pending_context_.push_back({o, frame.odometry.pose});
   }
+  TrackFrame(frame);
+  previous_frame_odometry_ = frame.odometry.pose;
   const frontend::Pose2 moved = last_update_odometry_.Between(frame.odometry.pose);
   if (std::hypot(moved.x_m, moved.y_m) < options_.linear_update_m &&
       std::abs(moved.theta_rad) < options_.angular_update_rad) {
     return;
   }
   Update(frame);
+  ResetTracking();
 }
 
 void Rbpf::UpdateParticle(Particle& particle, std::size_t particle_index, const frontend::Pose2& delta,
@@ -98,7 +126,9 @@ void Rbpf::UpdateParticle(Particle& particle, std::size_t particle_index, const 
 
 void Rbpf::Update(const frontend::SensorFrame& frame) {
   const auto start = std::chrono::steady_clock::now();
-  const frontend::Pose2 delta = last_update_odometry_.Between(frame.odometry.pose);
+  // The motion since the last update, as scan-matched odometry saw it (raw odometry when
+  // matching between updates is off or failed throughout).
+  const frontend::Pose2 delta = tracked_since_pose_.Between(tracked_pose_);
   const PreparedScan prepared = PrepareScan(frame.scan, options_.matcher);
   // Context seen since the last update, moved by odometry into the robot frame of this scan.
   std::vector<frontend::ContextObservation> context;
@@ -153,6 +183,13 @@ void Rbpf::ResampleIfNeeded(RbpfUpdateRecord& record) {
   }
   particles_ = std::move(next);
   record.resampled = true;
+}
+
+std::vector<bool> Rbpf::UpdateFrames() const {
+  std::vector<bool> is_update(frame_odometry_.size(), false);
+  if (!is_update.empty()) is_update[0] = true;
+  for (const auto& u : updates_) is_update[u.frame_index] = true;
+  return is_update;
 }
 
 const Particle& Rbpf::BestParticle() const {

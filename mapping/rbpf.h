@@ -11,6 +11,10 @@
 //   4. context EKFs: associate (Eq. 11), update (Eqs. 12–19)         (ContextMap)
 //   5. the scan integrated into the particle's grid                  (InsertScan)
 // then adaptive low-variance resampling when N_eff < threshold · N.
+// Between updates every scan is matched against the best particle's map of the last update, and
+// the motion of step 1 is these matched increments rather than raw odometry: a turn on the spot
+// between two updates (0.5 rad) is tracked in small steps, which the narrow matcher basin
+// follows, where raw odometry would start the matcher far outside it.
 // With use_context = false, step 3 and 4 ignore text: a GMapping-equivalent filter.
 
 #include <cstdint>
@@ -37,6 +41,11 @@ struct RbpfOptions {
   // GMapping's ogain: log weights are scaled by 1 / (observation_gain · particles) before
   // normalising.
   double observation_gain = 3.0;
+  // Scan-matched odometry between updates (see above).
+  bool match_between_updates = true;
+  // A between-update match that moves the odometry prediction further than this is rejected.
+  double max_match_shift_m = 0.3;
+  double max_match_turn_rad = 0.2;
   int threads = 1;
   std::uint64_t seed = 0;
   MotionModelOptions motion;
@@ -74,6 +83,11 @@ class Rbpf {
   MappingResult Result() const;
 
   const std::vector<RbpfUpdateRecord>& updates() const { return updates_; }
+  // Per frame fed: whether a filter update ran on it (the first frame counts as one).
+  std::vector<bool> UpdateFrames() const;
+  const ScanMatcher& matcher() const { return matcher_; }
+  // How many between-update scans the scan-matched odometry accepted.
+  std::size_t tracked_matches() const { return tracked_matches_; }
   const std::vector<Particle>& particles() const { return particles_; }
 
  private:
@@ -88,6 +102,10 @@ class Rbpf {
                       const frontend::LaserScan& scan, const PreparedScan& prepared,
                       const std::vector<frontend::ContextObservation>& context, int* failed) const;
   void ResampleIfNeeded(RbpfUpdateRecord& record);
+  // Moves tracked_pose_ by the odometry since the previous frame and refines it by matching
+  // 'frame' against tracking_map_.
+  void TrackFrame(const frontend::SensorFrame& frame);
+  void ResetTracking();
 
   RbpfOptions options_;
   MotionModel motion_model_;
@@ -96,6 +114,14 @@ class Rbpf {
   std::vector<frontend::Pose2> frame_odometry_;
   std::vector<double> frame_times_;
   frontend::Pose2 last_update_odometry_;
+  // Scan-matched odometry: the robot's pose in the best particle's map, tracked scan by scan
+  // since the last update, the best particle's pose and map at that update, and the odometry
+  // of the previous frame.
+  frontend::Pose2 tracked_pose_;
+  frontend::Pose2 tracked_since_pose_;
+  OccupancyGrid tracking_map_;
+  frontend::Pose2 previous_frame_odometry_;
+  std::size_t tracked_matches_ = 0;
   std::vector<PendingObservation> pending_context_;
   std::vector<RbpfUpdateRecord> updates_;
   std::size_t update_count_ = 0;

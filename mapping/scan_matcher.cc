@@ -29,6 +29,7 @@ void ScanMatcher::ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& 
   const double free_step = std::sqrt(2.0) * grid.resolution();
   const int k = options_.kernel_size;
   const auto occupied = static_cast<float>(options_.occupied_log_odds);
+  constexpr int kTile = OccupancyGrid::kTileSize;
   for (std::size_t b = 0; b < scan.beams; ++b) {
     const Eigen::Vector2d& p = scan.end_points[b];
     const Eigen::Vector2d& d = scan.directions[b];
@@ -38,14 +39,34 @@ void ScanMatcher::ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& 
     const CellIndex free_cell = grid.WorldToCell(free);
     const int fx = free_cell.x - hit_cell.x, fy = free_cell.y - hit_cell.y;
     double best = std::numeric_limits<double>::infinity();
+    auto consider = [&](const CellIndex& cell, const GridCell& content, float free_log_odds) {
+      if (content.hits == 0 || content.log_odds <= occupied || free_log_odds > occupied) return;
+      const double d2 = (hit - grid.MeanHitPoint(cell, content)).squaredNorm();
+      if (d2 < best) best = d2;
+    };
+    // Fast path: kernel and free cells all inside one tile, read straight from its array.
+    const int ox = OccupancyGrid::OffsetInTile(hit_cell.x), oy = OccupancyGrid::OffsetInTile(hit_cell.y);
+    const int reach = k + 2;  // |fx|, |fy| <= 2 (the free point is 1.5 cells back)
+    const GridCell* tile = nullptr;
+    if (ox >= reach && oy >= reach && ox < kTile - reach && oy < kTile - reach) {
+      tile = grid.TileCells(OccupancyGrid::TileOf(hit_cell.x), OccupancyGrid::TileOf(hit_cell.y));
+      if (tile == nullptr) {
+        visit(-1.0);  // nothing was ever mapped here
+        continue;
+      }
+    }
     for (int dy = -k; dy <= k; ++dy) {
       for (int dx = -k; dx <= k; ++dx) {
         const CellIndex cell{hit_cell.x + dx, hit_cell.y + dy};
-        const GridCell& content = grid.Cell(cell);
-        if (content.hits == 0 || content.log_odds <= occupied) continue;
-        if (grid.LogOdds({cell.x + fx, cell.y + fy}) > occupied) continue;
-        const double d2 = (hit - grid.MeanHitPoint(cell)).squaredNorm();
-        if (d2 < best) best = d2;
+        if (tile != nullptr) {
+          const GridCell& content = tile[(oy + dy) * kTile + ox + dx];
+          if (content.hits == 0) continue;
+          consider(cell, content, tile[(oy + dy + fy) * kTile + ox + dx + fx].log_odds);
+        } else {
+          const GridCell& content = grid.Cell(cell);
+          if (content.hits == 0) continue;
+          consider(cell, content, grid.LogOdds({cell.x + fx, cell.y + fy}));
+        }
       }
     }
     visit(std::isfinite(best) ? best : -1.0);
