@@ -2,6 +2,8 @@
 add_library(contextslam_cli STATIC)
 add_library(contextslam::cli ALIAS contextslam_cli)
 target_sources(contextslam_cli PRIVATE
+  bench_command.cc
+  eval_command.cc
   map_command.cc
   map_config.cc
   map_report.cc

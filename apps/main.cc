@@ -3,6 +3,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/bench_command.h"
+#include "apps/eval_command.h"
 #include "apps/map_command.h"
 #include "apps/simulate_command.h"
 
@@ -15,6 +17,10 @@ int main(int argc, char** argv) {
   CLI::App* map = contextslam::apps::AddMapCommand(app, &map_options);
   contextslam::apps::SimulateCommandOptions simulate_options;
   CLI::App* simulate = contextslam::apps::AddSimulateCommand(app, &simulate_options);
+  contextslam::apps::EvalCommandOptions eval_options;
+  CLI::App* eval = contextslam::apps::AddEvalCommand(app, &eval_options);
+  contextslam::apps::BenchCommandOptions bench_options;
+  CLI::App* bench = contextslam::apps::AddBenchCommand(app, &bench_options);
 
   try {
     app.parse(argc, argv);
@@ -23,5 +29,7 @@ int main(int argc, char** argv) {
   }
   if (map->parsed()) return contextslam::apps::RunMapCommand(map_options);
   if (simulate->parsed()) return contextslam::apps::RunSimulateCommand(simulate_options);
+  if (eval->parsed()) return contextslam::apps::RunEvalCommand(eval_options);
+  if (bench->parsed()) return contextslam::apps::RunBenchCommand(bench_options);
   return 1;
 }

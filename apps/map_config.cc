@@ -37,6 +37,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("rbpf", "match_between_updates", c.rbpf.match_between_updates);
   visit("rbpf", "max_match_shift_m", c.rbpf.max_match_shift_m);
   visit("rbpf", "max_match_turn_rad", c.rbpf.max_match_turn_rad);
+  visit("rbpf", "match_heading_only", c.rbpf.match_heading_only);
   visit("motion", "srr", c.rbpf.motion.srr);
   visit("motion", "srt", c.rbpf.motion.srt);
   visit("motion", "str", c.rbpf.motion.str);
@@ -50,7 +51,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("matcher", "angular_step_rad", c.rbpf.matcher.angular_step_rad);
   visit("matcher", "refinements", c.rbpf.matcher.refinements);
   visit("matcher", "min_score", c.rbpf.matcher.min_score);
-  visit("matcher", "beam_stride", c.rbpf.matcher.beam_stride);
+  visit("matcher", "min_beam_spacing_rad", c.rbpf.matcher.min_beam_spacing_rad);
   visit("matcher", "max_range_m", c.rbpf.matcher.max_range_m);
   visit("proposal", "linear_range_m", c.rbpf.proposal.linear_range_m);
   visit("proposal", "linear_step_m", c.rbpf.proposal.linear_step_m);
@@ -86,7 +87,7 @@ std::string ValidateMapConfig(const MapConfig& c) {
   if (c.rbpf.matcher.kernel_size < 0 || c.rbpf.matcher.kernel_size > 5) return "matcher.kernel_size must be in 0..5";
   if (!(c.rbpf.matcher.score_sigma > 0.0 && c.rbpf.matcher.likelihood_sigma > 0.0)) return "matcher.score_sigma and matcher.likelihood_sigma must be positive";
   if (!(c.rbpf.matcher.linear_step_m > 0.0 && c.rbpf.matcher.angular_step_rad > 0.0)) return "matcher steps must be positive";
-  if (c.rbpf.matcher.refinements < 0 || c.rbpf.matcher.beam_stride < 1) return "matcher.refinements must not be negative and matcher.beam_stride at least 1";
+  if (c.rbpf.matcher.refinements < 0 || c.rbpf.matcher.min_beam_spacing_rad < 0.0) return "matcher.refinements and matcher.min_beam_spacing_rad must not be negative";
   if (!(c.rbpf.proposal.linear_step_m > 0.0 && c.rbpf.proposal.angular_step_rad > 0.0 && c.rbpf.proposal.linear_range_m >= 0.0 && c.rbpf.proposal.angular_range_rad >= 0.0)) return "proposal ranges must not be negative and steps must be positive";
   if (!(c.rbpf.context.noise.sigma_range_m > 0.0 && c.rbpf.context.noise.sigma_bearing_rad > 0.0)) return "context sigmas must be positive";
   if (!(c.rbpf.context.gate_mahalanobis_squared > 0.0)) return "context.gate_mahalanobis_squared must be positive";

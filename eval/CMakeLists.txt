@@ -9,6 +9,7 @@ target_sources(contextslam_eval PRIVATE
   product_camera.cc
   route_follower.cc
   simulator.cc
+  trajectory_metrics.cc
   visibility.cc
   wall_bitmap.cc
   world_loader.cc

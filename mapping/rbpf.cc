@@ -50,7 +50,8 @@ void Rbpf::TrackFrame(const frontend::SensorFrame& frame) {
       std::abs(shift.theta_rad) > options_.max_match_turn_rad) {
     return;
   }
-  tracked_pose_ = match.pose;
+  tracked_pose_ = options_.match_heading_only ? frontend::Pose2(predicted.x_m, predicted.y_m, match.pose.theta_rad)
+                                              : match.pose;
   ++tracked_matches_;
 }
 
@@ -66,6 +67,7 @@ void Rbpf::Initialize(const frontend::SensorFrame& frame) {
   particles_.assign(static_cast<std::size_t>(std::max(1, options_.particles)), first);
   last_update_odometry_ = frame.odometry.pose;
   previous_frame_odometry_ = frame.odometry.pose;
+  previous_frame_time_ = frame.timestamp_s;
   ResetTracking();
 }
 
@@ -77,10 +79,15 @@ void Rbpf::ProcessFrame(const frontend::SensorFrame& frame) {
     return;
   }
   if (options_.use_context) {
-    for (const auto& o : frame.context) pending_context_.push_back({o, frame.odometry.pose});
+    const double span = frame.timestamp_s - previous_frame_time_;
+    for (const auto& o : frame.context) {
+      const double t = span > 0.0 ? std::clamp((o.timestamp_s - previous_frame_time_) / span, 0.0, 1.0) : 1.0;
+      pending_context_.push_back({o, frontend::Interpolate(previous_frame_odometry_, frame.odometry.pose, t)});
+    }
   }
   TrackFrame(frame);
   previous_frame_odometry_ = frame.odometry.pose;
+  previous_frame_time_ = frame.timestamp_s;
   const frontend::Pose2 moved = last_update_odometry_.Between(frame.odometry.pose);
   if (std::hypot(moved.x_m, moved.y_m) < options_.linear_update_m &&
       std::abs(moved.theta_rad) < options_.angular_update_rad) {

@@ -43,9 +43,13 @@ struct RbpfOptions {
   double observation_gain = 3.0;
   // Scan-matched odometry between updates (see above).
   bool match_between_updates = true;
-  // A between-update match that moves the odometry prediction further than this is rejected.
+  // A between-update match that moves the odometry prediction of its scan further than this is
+  // rejected as the matcher sliding off. On FR079 (5 Hz scans, turns of 0.28 rad between them)
+  // tighter gates (0.1 m, or 0.05 rad) lose the loop; on Intel they help some seeds.
   double max_match_shift_m = 0.3;
   double max_match_turn_rad = 0.2;
+  // Take only the heading from between-update matches; translation stays odometry's.
+  bool match_heading_only = false;
   int threads = 1;
   std::uint64_t seed = 0;
   MotionModelOptions motion;
@@ -92,6 +96,8 @@ class Rbpf {
 
  private:
   struct PendingObservation {
+    // The detection, and the odometry pose at its own timestamp (interpolated between the
+    // frames around it: a camera frame is not taken at a scan's time).
     frontend::ContextObservation observation;
     frontend::Pose2 odometry;  // odometry pose when it was seen
   };
@@ -121,6 +127,7 @@ class Rbpf {
   frontend::Pose2 tracked_since_pose_;
   OccupancyGrid tracking_map_;
   frontend::Pose2 previous_frame_odometry_;
+  double previous_frame_time_ = 0.0;
   std::size_t tracked_matches_ = 0;
   std::vector<PendingObservation> pending_context_;
   std::vector<RbpfUpdateRecord> updates_;

@@ -7,8 +7,10 @@ namespace contextslam::mapping {
 
 PreparedScan PrepareScan(const frontend::LaserScan& scan, const ScanMatcherOptions& options) {
   PreparedScan prepared;
-  const int stride = std::max(1, options.beam_stride);
-  for (std::size_t i = 0; i < scan.size(); i += static_cast<std::size_t>(stride)) {
+  const double spacing = std::abs(scan.angle_increment_rad);
+  const auto stride = static_cast<std::size_t>(
+      spacing > 0.0 ? std::max(1.0, std::ceil(options.min_beam_spacing_rad / spacing - 1e-9)) : 1.0);
+  for (std::size_t i = 0; i < scan.size(); i += stride) {
     if (!scan.IsValid(i) || scan.IsNoReturn(i) || scan.ranges_m[i] > options.max_range_m) continue;
     if (scan.StaticWeight(i) < 0.5f) continue;
     const double angle = scan.laser_offset.theta_rad + scan.BeamAngle(i);

@@ -31,8 +31,10 @@ struct ScanMatcherOptions {
   // A match whose score is not above this is a failure (the particle then keeps its motion
   // model sample).
   double min_score = 0.0;
-  // Use every n-th beam.
-  int beam_stride = 1;
+  // Beams closer together than this (in angle) are thinned out: neighbouring beams of a dense
+  // scan see nearly the same surface and are not independent; counting them all would make the
+  // likelihood, and so the particle weights, more peaked the denser the laser.
+  double min_beam_spacing_rad = 0.0174;
   // Beams longer than this are not matched (their end point is too uncertain).
   double max_range_m = 30.0;
 };

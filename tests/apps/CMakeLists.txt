@@ -1,5 +1,7 @@
 contextslam_add_test(apps_tests
   SOURCES
+    bench_command_test.cc
+    eval_command_test.cc
     map_command_test.cc
     map_config_test.cc
   LIBS contextslam::cli nlohmann_json::nlohmann_json)

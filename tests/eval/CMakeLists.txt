@@ -5,3 +5,4 @@ contextslam_add_test(eval_context_camera_test SOURCES context_camera_test.cc LIB
 contextslam_add_test(eval_people_test SOURCES people_test.cc LIBS contextslam::eval)
 contextslam_add_test(eval_simulator_test SOURCES simulator_test.cc LIBS contextslam::eval)
 contextslam_add_test(eval_product_camera_test SOURCES product_camera_test.cc LIBS contextslam::eval)
+contextslam_add_test(eval_trajectory_metrics_test SOURCES trajectory_metrics_test.cc LIBS contextslam::eval)

@@ -1,8 +1,14 @@
 contextslam_add_test(mapping_tests
   SOURCES
+    context_ekf_test.cc
+    context_map_test.cc
     dead_reckoning_mapper_test.cc
+    gaussian_proposal_test.cc
     grid_image_test.cc
     map_picture_test.cc
+    motion_model_test.cc
     occupancy_grid_test.cc
+    resampling_test.cc
+    scan_matcher_test.cc
     scan_inserter_test.cc
   LIBS contextslam::mapping opencv_core opencv_imgcodecs)

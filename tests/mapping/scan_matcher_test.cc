@@ -1,0 +1,174 @@
+#include "mapping/scan_matcher.h"
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "mapping/scan_inserter.h"
+
+namespace contextslam::mapping {
+namespace {
+
+using frontend::LaserScan;
+using frontend::Pose2;
+
+struct Segment {
+  Eigen::Vector2d a, b;
+};
+
+// An irregular six-sided room of 6 × 4 m (one corner cut at the top right, one at the top
+// left) with three boxes, one of them against the bottom wall. No symmetry, so the scan fixes
+// the pose.
+std::vector<Segment> Room() {
+  const std::vector<Eigen::Vector2d> outline = {{0.0, 0.0}, {6.0, 0.0}, {6.0, 2.5},
+                                                {5.2, 4.0}, {1.5, 4.0}, {0.0, 3.2}};
+  std::vector<Segment> walls;
+  for (std::size_t i = 0; i < outline.size(); ++i) walls.push_back({outline[i], outline[(i + 1) % outline.size()]});
+  auto box = [&](double x0, double y0, double x1, double y1) {
+    walls.push_back({{x0, y0}, {x1, y0}});
+    walls.push_back({{x1, y0}, {x1, y1}});
+    walls.push_back({{x1, y1}, {x0, y1}});
+    walls.push_back({{x0, y1}, {x0, y0}});
+  };
+  box(1.0, 0.8, 1.5, 1.3);
+  box(4.0, 2.6, 4.6, 3.0);
+  box(3.0, 0.0, 3.3, 0.6);
+  return walls;
+}
+
+// Distance along the ray from 'origin' in direction 'd' (unit) to the first wall, or infinity.
+double CastRay(const std::vector<Segment>& walls, const Eigen::Vector2d& origin, const Eigen::Vector2d& d) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Segment& w : walls) {
+    const Eigen::Vector2d e = w.b - w.a;
+    const double denominator = d.x() * e.y() - d.y() * e.x();
+    if (std::abs(denominator) < 1e-12) continue;  // parallel
+    const Eigen::Vector2d ao = w.a - origin;
+    const double t = (ao.x() * e.y() - ao.y() * e.x()) / denominator;  // along the ray
+    const double s = (ao.x() * d.y() - ao.y() * d.x()) / denominator;  // along the wall
+    if (t > 1e-9 && s >= 0.0 && s <= 1.0) best = std::min(best, t);
+  }
+  return best;
+}
+
+// A 360-beam, 1° scan taken at 'pose' in Room(), with Gaussian range noise of 'sigma_m'
+// (the simulator's lidar has 0.01 m).
+LaserScan SyntheticScan(const Pose2& pose, double sigma_m, std::uint64_t seed) {
+  const std::vector<Segment> walls = Room();
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma_m);
+  LaserScan scan;
+  scan.angle_min_rad = -M_PI;
+  scan.angle_increment_rad = 2.0 * M_PI / 360.0;
+  scan.range_min_m = 0.05;
+  scan.range_max_m = 12.0;
+  for (int i = 0; i < 360; ++i) {
+    const double angle = pose.theta_rad + scan.BeamAngle(static_cast<std::size_t>(i));
+    const double r = CastRay(walls, pose.Translation(), {std::cos(angle), std::sin(angle)});
+    scan.ranges_m.push_back(static_cast<float>(std::isfinite(r) ? r + noise(rng) : scan.range_max_m));
+  }
+  return scan;
+}
+
+// The map: scans from five poses spread over the room, inserted at their true poses.
+OccupancyGrid RoomMap() {
+  OccupancyGrid grid;  // 0.05 m cells
+  const std::vector<Pose2> poses = {{0.8, 2.0, 0.0}, {2.5, 2.0, 0.3}, {4.5, 1.5, -0.5},
+                                    {3.0, 3.2, 1.0}, {5.0, 1.0, 2.0}};
+  for (std::size_t i = 0; i < poses.size(); ++i) InsertScan(poses[i], SyntheticScan(poses[i], 0.01, 100 + i), {}, &grid);
+  return grid;
+}
+
+// The pose to recover: not one of the mapping poses; its scan has its own noise.
+const Pose2 kTruth(2.8, 1.8, 0.2);
+
+// Tolerances. The map is good to well under a cell: walls are straight, so the mean hit points
+// of their cells lie on them to within the 0.01 m range noise, and the matcher's last steps are
+// 0.05 / 2⁵ ≈ 0.0016 m and rad. The score itself is the limit: it is not smooth below a cell.
+// A beam counts only while its end point has an occupied cell within ±1 cell whose free cell
+// (1.5 cells back along the beam) is not occupied, so a pose change that moves an end point
+// into another cell adds or drops a whole beam, a step of 1 in a score of ~355 at the truth.
+// A 0.01 m or 0.01 rad error changes the smooth part (Σ exp(−d²/0.05)) by only a few units,
+// so a few beams flipping make the score's maximum lie up to about a quarter of the first step
+// (0.05 / 4 = 0.0125 m or rad) from the truth: scanning the score of this scene in 0.0025 rad
+// steps shows jumps of 3–4 units and a maximum 0.0125 rad off. Hence half a cell (0.025 m) and
+// 0.02 rad; a matcher stuck a whole step (0.05 m / rad) away or at a wrong wall fails.
+constexpr double kPositionToleranceM = 0.025;
+constexpr double kHeadingToleranceRad = 0.02;
+
+class ScanMatcherTest : public ::testing::Test {
+ protected:
+  ScanMatcherTest() : grid_(RoomMap()), matcher_(ScanMatcherOptions()) {
+    scan_ = PrepareScan(SyntheticScan(kTruth, 0.01, 7), matcher_.options());
+  }
+
+  void ExpectRecovers(const Pose2& start) {
+    const ScanMatch match = matcher_.Match(grid_, start, scan_);
+    EXPECT_TRUE(match.ok);
+    EXPECT_NEAR(match.pose.x_m, kTruth.x_m, kPositionToleranceM) << "from " << start.x_m << " " << start.y_m;
+    EXPECT_NEAR(match.pose.y_m, kTruth.y_m, kPositionToleranceM) << "from " << start.x_m << " " << start.y_m;
+    EXPECT_NEAR(frontend::NormalizeAngle(match.pose.theta_rad - kTruth.theta_rad), 0.0, kHeadingToleranceRad)
+        << "from " << start.theta_rad;
+    // The match can only climb: never worse than where it started.
+    EXPECT_GE(match.score, matcher_.Score(grid_, start, scan_));
+  }
+
+  OccupancyGrid grid_;
+  ScanMatcher matcher_;
+  PreparedScan scan_;
+};
+
+TEST_F(ScanMatcherTest, PrepareScanKeepsEveryValidBeam) {
+  // The room is closed: all 360 beams hit a wall within 12 m.
+  EXPECT_EQ(scan_.beams, 360u);
+  ASSERT_EQ(scan_.end_points.size(), 360u);
+  EXPECT_NEAR(scan_.directions[0].x(), -1.0, 1e-12);  // first beam points backwards
+}
+
+TEST_F(ScanMatcherTest, MatchStaysAtTheTruthWhenStartedThere) { ExpectRecovers(kTruth); }
+
+TEST_F(ScanMatcherTest, MatchRecoversTheTruthWhenStartedOffByThirtyCentimetresAndATenthRadian) {
+  ExpectRecovers(Pose2(kTruth.x_m + 0.3, kTruth.y_m, kTruth.theta_rad + 0.1));
+}
+
+TEST_F(ScanMatcherTest, MatchRecoversTheTruthFromOtherNearbyStarts) {
+  ExpectRecovers(Pose2(kTruth.x_m - 0.15, kTruth.y_m + 0.15, kTruth.theta_rad - 0.05));
+  ExpectRecovers(Pose2(kTruth.x_m, kTruth.y_m - 0.2, kTruth.theta_rad + 0.05));
+  ExpectRecovers(Pose2(kTruth.x_m + 0.1, kTruth.y_m + 0.1, kTruth.theta_rad));
+}
+
+TEST_F(ScanMatcherTest, MatchFailsWhenTheScanIsFarFromAnythingMapped) {
+  // 100 m away every end point falls in a tile that was never written: score 0, which is not
+  // above the default min_score of 0.
+  ASSERT_EQ(ScanMatcherOptions().min_score, 0.0);
+  const ScanMatch match = matcher_.Match(grid_, Pose2(100.0, 100.0, 0.2), scan_);
+  EXPECT_FALSE(match.ok);
+  EXPECT_EQ(match.score, 0.0);
+}
+
+TEST_F(ScanMatcherTest, ScoreIsMaximalNearTheTruth) {
+  // At the truth nearly every beam ends within a few millimetres of a mean hit point, each
+  // term exp(−d²/0.05) ≈ 1: the score is close to the beam count.
+  const double at_truth = matcher_.Score(grid_, kTruth, scan_);
+  EXPECT_GT(at_truth, 0.9 * static_cast<double>(scan_.beams));
+  // Any pose at least one cell (or 0.05 rad) away scores lower.
+  for (const double dx : {-0.1, -0.05, 0.0, 0.05, 0.1}) {
+    for (const double dy : {-0.1, -0.05, 0.0, 0.05, 0.1}) {
+      for (const double dt : {-0.05, 0.0, 0.05}) {
+        if (dx == 0.0 && dy == 0.0 && dt == 0.0) continue;
+        const Pose2 off(kTruth.x_m + dx, kTruth.y_m + dy, kTruth.theta_rad + dt);
+        EXPECT_LT(matcher_.Score(grid_, off, scan_), at_truth) << dx << " " << dy << " " << dt;
+      }
+    }
+  }
+  // The log-likelihood peaks there too.
+  const double log_likelihood = matcher_.LogLikelihood(grid_, kTruth, scan_);
+  EXPECT_GT(log_likelihood, matcher_.LogLikelihood(grid_, Pose2(kTruth.x_m + 0.05, kTruth.y_m, kTruth.theta_rad), scan_));
+  EXPECT_GT(log_likelihood, matcher_.LogLikelihood(grid_, Pose2(kTruth.x_m, kTruth.y_m, kTruth.theta_rad + 0.05), scan_));
+}
+
+}  // namespace
+}  // namespace contextslam::mapping
