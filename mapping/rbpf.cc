@@ -75,6 +75,7 @@ void Rbpf::ProcessFrame(const frontend::SensorFrame& frame) {
   frame_odometry_.push_back(frame.odometry.pose);
   frame_times_.push_back(frame.timestamp_s);
   if (particles_.empty()) {
+    frame_motion_.emplace_back();
     Initialize(frame);
     return;
   }
@@ -86,6 +87,7 @@ void Rbpf::ProcessFrame(const frontend::SensorFrame& frame) {
     }
   }
   TrackFrame(frame);
+  frame_motion_.push_back(tracked_since_pose_.Between(tracked_pose_));
   previous_frame_odometry_ = frame.odometry.pose;
   previous_frame_time_ = frame.timestamp_s;
   const frontend::Pose2 moved = last_update_odometry_.Between(frame.odometry.pose);
@@ -222,14 +224,14 @@ MappingResult Rbpf::Result() const {
     Eigen::Vector3d correction = Eigen::Vector3d::Zero();
     if (k + 1 < nodes.size()) {
       const TrajectoryNode& b = *nodes[k + 1];
-      const frontend::Pose2 predicted_b = a.pose.Compose(frame_odometry_[a.frame_index].Between(frame_odometry_[b.frame_index]));
+      const frontend::Pose2 predicted_b = a.pose.Compose(frame_motion_[b.frame_index]);
       correction = {b.pose.x_m - predicted_b.x_m, b.pose.y_m - predicted_b.y_m,
                     frontend::NormalizeAngle(b.pose.theta_rad - predicted_b.theta_rad)};
     }
     const double t_a = frame_times_[a.frame_index];
     const double t_b = end < frames ? frame_times_[end] : t_a;
     for (std::size_t i = a.frame_index; i < end; ++i) {
-      const frontend::Pose2 predicted = a.pose.Compose(frame_odometry_[a.frame_index].Between(frame_odometry_[i]));
+      const frontend::Pose2 predicted = i == a.frame_index ? a.pose : a.pose.Compose(frame_motion_[i]);
       const double t = t_b > t_a ? (frame_times_[i] - t_a) / (t_b - t_a) : 0.0;
       result.trajectory[i] = {frame_times_[i],
                               frontend::Pose2(predicted.x_m + t * correction.x(), predicted.y_m + t * correction.y(),

@@ -82,8 +82,8 @@ class Rbpf {
   const Particle& BestParticle() const;
 
   // The best particle's grid and one pose per frame fed: poses of filter updates from its
-  // trajectory; poses of frames in between from odometry, with the correction found at the
-  // next update spread over them linearly in time.
+  // trajectory; poses of frames in between from scan-matched odometry, with the correction
+  // found at the next update spread over them linearly in time.
   MappingResult Result() const;
 
   const std::vector<RbpfUpdateRecord>& updates() const { return updates_; }
@@ -118,6 +118,9 @@ class Rbpf {
   ScanMatcher matcher_;
   std::vector<Particle> particles_;
   std::vector<frontend::Pose2> frame_odometry_;
+  // Per frame: its scan-matched motion since the last update before it (at an update frame,
+  // the motion since the previous update).
+  std::vector<frontend::Pose2> frame_motion_;
   std::vector<double> frame_times_;
   frontend::Pose2 last_update_odometry_;
   // Scan-matched odometry: the robot's pose in the best particle's map, tracked scan by scan

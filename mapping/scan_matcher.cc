@@ -22,56 +22,74 @@ PreparedScan PrepareScan(const frontend::LaserScan& scan, const ScanMatcherOptio
   return prepared;
 }
 
+namespace {
+
+// floor() for values well inside int's range, without the libm call.
+inline int FastFloor(double v) {
+  const int i = static_cast<int>(v);
+  return i - (v < i);
+}
+
+}  // namespace
+
 template <typename Visitor>
 void ScanMatcher::ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& pose,
                               const PreparedScan& scan, Visitor&& visit) const {
-  const double c = std::cos(pose.theta_rad), s = std::sin(pose.theta_rad);
+  // Everything below is in cell units (metres / resolution): cell (i, j) spans [i, i+1).
+  const double inverse_resolution = 1.0 / grid.resolution();
+  const double c = std::cos(pose.theta_rad) * inverse_resolution;
+  const double s = std::sin(pose.theta_rad) * inverse_resolution;
+  const double px = pose.x_m * inverse_resolution, py = pose.y_m * inverse_resolution;
   // The cell just before the end point, along the beam, must not be occupied: it keeps the
   // matcher from snapping to the far side of a thin wall (GMapping's free-cell test).
-  const double free_step = std::sqrt(2.0) * grid.resolution();
+  const double free_step = std::sqrt(2.0);
+  const double offset_unit = 1.0 / GridCell::kHitOffsetScale;
+  const double resolution_squared = grid.resolution() * grid.resolution();
   const int k = options_.kernel_size;
   const auto occupied = static_cast<float>(options_.occupied_log_odds);
   constexpr int kTile = OccupancyGrid::kTileSize;
+  const int reach = k + 2;  // kernel plus the free cell, at most 2 cells back
   for (std::size_t b = 0; b < scan.beams; ++b) {
     const Eigen::Vector2d& p = scan.end_points[b];
     const Eigen::Vector2d& d = scan.directions[b];
-    const Eigen::Vector2d hit(pose.x_m + c * p.x() - s * p.y(), pose.y_m + s * p.x() + c * p.y());
-    const Eigen::Vector2d free = hit - free_step * Eigen::Vector2d(c * d.x() - s * d.y(), s * d.x() + c * d.y());
-    const CellIndex hit_cell = grid.WorldToCell(hit);
-    const CellIndex free_cell = grid.WorldToCell(free);
-    const int fx = free_cell.x - hit_cell.x, fy = free_cell.y - hit_cell.y;
+    const double hx = px + c * p.x() - s * p.y(), hy = py + s * p.x() + c * p.y();
+    const double dx_unit = (c * d.x() - s * d.y()) * grid.resolution();
+    const double dy_unit = (s * d.x() + c * d.y()) * grid.resolution();
+    const CellIndex hit_cell{FastFloor(hx), FastFloor(hy)};
+    const int fx = FastFloor(hx - free_step * dx_unit) - hit_cell.x;
+    const int fy = FastFloor(hy - free_step * dy_unit) - hit_cell.y;
     double best = std::numeric_limits<double>::infinity();
-    auto consider = [&](const CellIndex& cell, const GridCell& content, float free_log_odds) {
-      if (content.hits == 0 || content.log_odds <= occupied || free_log_odds > occupied) return;
-      const double d2 = (hit - grid.MeanHitPoint(cell, content)).squaredNorm();
+    auto consider = [&](int cx, int cy, const GridCell& content, float free_log_odds) {
+      if (content.log_odds <= occupied || free_log_odds > occupied) return;
+      const double ex = hx - (cx + 0.5 + content.hit_dx * offset_unit);
+      const double ey = hy - (cy + 0.5 + content.hit_dy * offset_unit);
+      const double d2 = ex * ex + ey * ey;
       if (d2 < best) best = d2;
     };
-    // Fast path: kernel and free cells all inside one tile, read straight from its array.
     const int ox = OccupancyGrid::OffsetInTile(hit_cell.x), oy = OccupancyGrid::OffsetInTile(hit_cell.y);
-    const int reach = k + 2;  // |fx|, |fy| <= 2 (the free point is 1.5 cells back)
-    const GridCell* tile = nullptr;
     if (ox >= reach && oy >= reach && ox < kTile - reach && oy < kTile - reach) {
-      tile = grid.TileCells(OccupancyGrid::TileOf(hit_cell.x), OccupancyGrid::TileOf(hit_cell.y));
-      if (tile == nullptr) {
-        visit(-1.0);  // nothing was ever mapped here
-        continue;
+      // Fast path: kernel and free cells all inside one tile, read straight from its array.
+      const GridCell* tile = grid.TileCells(OccupancyGrid::TileOf(hit_cell.x), OccupancyGrid::TileOf(hit_cell.y));
+      if (tile != nullptr) {
+        for (int dy = -k; dy <= k; ++dy) {
+          const GridCell* row = tile + (oy + dy) * kTile + ox;
+          for (int dx = -k; dx <= k; ++dx) {
+            if (row[dx].hits == 0) continue;
+            consider(hit_cell.x + dx, hit_cell.y + dy, row[dx], row[fy * kTile + dx + fx].log_odds);
+          }
+        }
       }
-    }
-    for (int dy = -k; dy <= k; ++dy) {
-      for (int dx = -k; dx <= k; ++dx) {
-        const CellIndex cell{hit_cell.x + dx, hit_cell.y + dy};
-        if (tile != nullptr) {
-          const GridCell& content = tile[(oy + dy) * kTile + ox + dx];
-          if (content.hits == 0) continue;
-          consider(cell, content, tile[(oy + dy + fy) * kTile + ox + dx + fx].log_odds);
-        } else {
+    } else {
+      for (int dy = -k; dy <= k; ++dy) {
+        for (int dx = -k; dx <= k; ++dx) {
+          const CellIndex cell{hit_cell.x + dx, hit_cell.y + dy};
           const GridCell& content = grid.Cell(cell);
           if (content.hits == 0) continue;
-          consider(cell, content, grid.LogOdds({cell.x + fx, cell.y + fy}));
+          consider(cell.x, cell.y, content, grid.LogOdds({cell.x + fx, cell.y + fy}));
         }
       }
     }
-    visit(std::isfinite(best) ? best : -1.0);
+    visit(std::isfinite(best) ? best * resolution_squared : -1.0);
   }
 }
 
@@ -102,6 +120,9 @@ ScanMatch ScanMatcher::Match(const OccupancyGrid& grid, const frontend::Pose2& i
   double angular = options_.angular_step_rad;
   int refinement = 0;
   double best_score = -1.0;
+  // The move that would undo the last accepted one: its pose scored best_score, lower than the
+  // current score, so while the step is unchanged it cannot win and is not evaluated.
+  int undo_move = -1;
   // GMapping's optimize(): try the six axis moves, keep the best; when none improves, halve the
   // steps, until 'refinements' halvings found nothing.
   do {
@@ -109,9 +130,11 @@ ScanMatch ScanMatcher::Match(const OccupancyGrid& grid, const frontend::Pose2& i
       ++refinement;
       linear *= 0.5;
       angular *= 0.5;
+      undo_move = -1;
     }
     best_score = current_score;
     frontend::Pose2 best_pose = current;
+    int accepted = -1;
     const frontend::Pose2 moves[6] = {
         {current.x_m + linear, current.y_m, current.theta_rad},
         {current.x_m - linear, current.y_m, current.theta_rad},
@@ -120,13 +143,16 @@ ScanMatch ScanMatcher::Match(const OccupancyGrid& grid, const frontend::Pose2& i
         {current.x_m, current.y_m, current.theta_rad + angular},
         {current.x_m, current.y_m, current.theta_rad - angular},
     };
-    for (const frontend::Pose2& candidate : moves) {
-      const double score = Score(grid, candidate, scan);
+    for (int m = 0; m < 6; ++m) {
+      if (m == undo_move) continue;
+      const double score = Score(grid, moves[m], scan);
       if (score > current_score) {
         current_score = score;
-        best_pose = candidate;
+        best_pose = moves[m];
+        accepted = m;
       }
     }
+    if (accepted >= 0) undo_move = accepted ^ 1;  // moves come in opposite pairs
     current = best_pose;
   } while (current_score > best_score || refinement < options_.refinements);
   return {current, current_score, current_score > options_.min_score};
