@@ -4,7 +4,7 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 CONTEXTSLAM := $(BUILD_DIR)/bin/contextslam
-DEMO_LOG := data/samples/intel-excerpt.clf.gz
+DEMO_LOG := data/samples/store-like.clf.gz
 
 .PHONY: all deps build demo test clean
 
@@ -20,8 +20,8 @@ build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 demo: build
-	$(CONTEXTSLAM) map $(DEMO_LOG) -o out/demo
-	@echo "demo: open out/demo/map.png (map.pgm + map.yaml, trajectory.tum, report.json beside it)"
+	$(CONTEXTSLAM) map $(DEMO_LOG) -o out/demo --method contextslam
+	@echo "demo: open out/demo/map.png (map.pgm + map.yaml, context.json, trajectory.tum, report.json beside it)"
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

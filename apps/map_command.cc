@@ -96,7 +96,7 @@ int RunMapCommand(const MapCommandOptions& options) {
   auto log_or_error = frontend::ReadCarmenLog(options.log_path, config.log);
   if (!log_or_error) return Fail(log_or_error.error().ToString());
   const frontend::CarmenReadReport log_report = log_or_error.value().report;
-  const std::vector<frontend::SensorFrame> frames = frontend::BuildSensorFrames(log_or_error.value());
+  const std::vector<frontend::SensorFrame> frames = frontend::BuildSensorFrames(std::move(log_or_error.value()));
   log_or_error = frontend::InputError{};  // the frames hold all that is needed: free the log
   if (frames.empty()) return Fail(options.log_path + ": holds no laser scan to map");
   const double read_s = SecondsSince(start);

@@ -37,6 +37,9 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("rbpf", "match_between_updates", c.rbpf.match_between_updates);
   visit("rbpf", "max_match_shift_m", c.rbpf.max_match_shift_m);
   visit("rbpf", "max_match_turn_rad", c.rbpf.max_match_turn_rad);
+  visit("rbpf", "small_match_shift_m", c.rbpf.small_match_shift_m);
+  visit("rbpf", "small_match_turn_rad", c.rbpf.small_match_turn_rad);
+  visit("rbpf", "large_match_score_gain", c.rbpf.large_match_score_gain);
   visit("rbpf", "match_heading_only", c.rbpf.match_heading_only);
   visit("motion", "srr", c.rbpf.motion.srr);
   visit("motion", "srt", c.rbpf.motion.srt);
@@ -50,6 +53,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("matcher", "linear_step_m", c.rbpf.matcher.linear_step_m);
   visit("matcher", "angular_step_rad", c.rbpf.matcher.angular_step_rad);
   visit("matcher", "refinements", c.rbpf.matcher.refinements);
+  visit("matcher", "coarse_refinements", c.rbpf.matcher.coarse_refinements);
   visit("matcher", "min_score", c.rbpf.matcher.min_score);
   visit("matcher", "min_beam_spacing_rad", c.rbpf.matcher.min_beam_spacing_rad);
   visit("matcher", "max_range_m", c.rbpf.matcher.max_range_m);

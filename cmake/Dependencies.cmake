@@ -29,6 +29,7 @@ target_link_libraries(contextslam_suitesparse_cholmod INTERFACE ${CONTEXTSLAM_CH
 
 # Libraries that serve the core.
 contextslam_require(ZLIB zlib1g-dev)
+contextslam_require(PNG libpng-dev)
 contextslam_require(yaml-cpp libyaml-cpp-dev)
 contextslam_require(nlohmann_json nlohmann-json3-dev)
 contextslam_require(CLI11 libcli11-dev)

@@ -18,7 +18,7 @@ target_sources(contextslam_eval PRIVATE
 )
 target_link_libraries(contextslam_eval
   PUBLIC contextslam::search contextslam::frontend Eigen3::Eigen
-  PRIVATE ${CONTEXTSLAM_YAML_TARGET} opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE ${CONTEXTSLAM_YAML_TARGET} opencv_core opencv_imgproc)
 contextslam_target_options(contextslam_eval)
 
 # Throughput of the simulator (Google Benchmark), when the library is installed.

@@ -5,10 +5,10 @@
 #include <set>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "frontend/file_io.h"
+#include "frontend/pgm_reader.h"
 
 namespace contextslam::eval {
 namespace {
@@ -134,16 +134,16 @@ WallBitmap ReadBitmap(const YAML::Node& node, const std::string& image, const st
   if (!std::filesystem::is_regular_file(path, ec)) {
     Fail(node, "image '" + path.string() + "' does not exist or is not a file");
   }
-  const cv::Mat pixels = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
-  if (pixels.empty()) Fail(node, "image '" + path.string() + "' is not a readable bitmap (PGM expected)");
+  const auto pixels = frontend::ReadPgm(path.string());
+  if (!pixels) Fail(node, "image '" + path.string() + "' is not a readable bitmap (PGM expected): " + pixels.error().reason);
   WallBitmap walls;
-  walls.width = pixels.cols;
-  walls.height = pixels.rows;
+  walls.width = pixels.value().width;
+  walls.height = pixels.value().height;
   walls.resolution_m = resolution_m;
   walls.origin_m = origin_m;
   walls.occupied.assign(static_cast<std::size_t>(walls.width) * walls.height, 0);
   for (int iy = 0; iy < walls.height; ++iy) {
-    const std::uint8_t* row = pixels.ptr<std::uint8_t>(walls.height - 1 - iy);
+    const std::uint8_t* row = &pixels.value().pixels[static_cast<std::size_t>(walls.height - 1 - iy) * walls.width];
     for (int ix = 0; ix < walls.width; ++ix) {
       walls.occupied[static_cast<std::size_t>(iy) * walls.width + ix] = row[ix] < 128 ? 1 : 0;
     }

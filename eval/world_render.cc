@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "frontend/png_writer.h"
 
 namespace contextslam::eval {
 namespace {
@@ -130,9 +131,7 @@ std::string RenderWorldPng(const World& world, const Population& population) {
   canvas.Text(world.name + "  (" + std::to_string(population.people.size()) + " people, " +
                   std::to_string(population.landmarks.size()) + " texts, " + std::to_string(world.routes.size()) + " routes)",
               cv::Point(8, 18), cv::Scalar(0, 0, 0), 0.5);
-  std::vector<unsigned char> png;
-  cv::imencode(".png", canvas.image, png);
-  return std::string(png.begin(), png.end());
+  return frontend::EncodePng(canvas.image.data, canvas.image.cols, canvas.image.rows, 3, canvas.image.step, true);
 }
 
 }  // namespace contextslam::eval

@@ -7,10 +7,12 @@ target_sources(contextslam_frontend PRIVATE
   carmen_log_writer.cc
   file_io.cc
   percent_encoding.cc
+  pgm_reader.cc
+  png_writer.cc
   sensor_frames.cc
   trajectory_io.cc
 )
 target_link_libraries(contextslam_frontend
   PUBLIC Eigen3::Eigen
-  PRIVATE ZLIB::ZLIB)
+  PRIVATE ZLIB::ZLIB PNG::PNG)
 contextslam_target_options(contextslam_frontend)

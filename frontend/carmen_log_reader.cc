@@ -11,10 +11,24 @@
 namespace contextslam::frontend {
 namespace {
 
-struct TimedMessage {
-  CarmenMessage message;
-  std::size_t line = 0;
-};
+// Reorders 'items' in place so that items[i] becomes the old items[order[i]], following the
+// permutation's cycles: no second copy of a log's messages is needed.
+template <typename T>
+void ApplyPermutation(const std::vector<std::size_t>& order, std::vector<T>& items) {
+  std::vector<bool> placed(order.size(), false);
+  for (std::size_t start = 0; start < order.size(); ++start) {
+    if (placed[start] || order[start] == start) continue;
+    T carried = std::move(items[start]);
+    std::size_t i = start;
+    while (order[i] != start) {
+      items[i] = std::move(items[order[i]]);
+      placed[i] = true;
+      i = order[i];
+    }
+    items[i] = std::move(carried);
+    placed[i] = true;
+  }
+}
 
 std::string Seconds(double s) {
   char buffer[32];
@@ -24,20 +38,21 @@ std::string Seconds(double s) {
 
 // Gives every RAWLASER its robot pose, interpolated in time between the ODOM messages around it
 // (held at the first/last ODOM outside their span).
-std::optional<InputError> InterpolateRawLaserPoses(std::vector<TimedMessage>& messages,
+std::optional<InputError> InterpolateRawLaserPoses(std::vector<CarmenMessage>& messages,
+                                                   const std::vector<std::size_t>& lines,
                                                    const std::string& name) {
   std::vector<const Odometry*> odometry;
   for (const auto& m : messages) {
-    if (const auto* o = std::get_if<CarmenOdometry>(&m.message)) odometry.push_back(&o->odometry);
+    if (const auto* o = std::get_if<CarmenOdometry>(&m)) odometry.push_back(&o->odometry);
   }
   std::stable_sort(odometry.begin(), odometry.end(), [](const Odometry* a, const Odometry* b) {
     return a->timestamp_s < b->timestamp_s;
   });
-  for (auto& m : messages) {
-    auto* laser = std::get_if<CarmenLaser>(&m.message);
+  for (std::size_t k = 0; k < messages.size(); ++k) {
+    auto* laser = std::get_if<CarmenLaser>(&messages[k]);
     if (laser == nullptr || laser->type != LaserMessageType::kRawLaser) continue;
     if (odometry.empty()) {
-      return InputError{name, m.line, "RAWLASER has no pose and the log has no ODOM to take it from"};
+      return InputError{name, lines[k], "RAWLASER has no pose and the log has no ODOM to take it from"};
     }
     const double t = laser->stamp.timestamp_s;
     const auto after = std::lower_bound(odometry.begin(), odometry.end(), t,
@@ -66,7 +81,13 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
   }
   CarmenLog log;
   CarmenReadReport& report = log.report;
-  std::vector<TimedMessage> messages;
+  // Reserved from the line count: a log's messages are most of its memory, and doubling
+  // growth would hold up to twice what is needed.
+  std::vector<CarmenMessage>& messages = log.messages;
+  std::vector<std::size_t> lines;
+  const auto line_estimate = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+  messages.reserve(line_estimate);
+  lines.reserve(line_estimate);
   std::map<std::string, double> last_time_by_name;
   double newest_time = -std::numeric_limits<double>::infinity();
 
@@ -130,7 +151,8 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
     last_time_by_name[parsed.name] = time;
     newest_time = std::max(newest_time, time);
     ++report.message_counts[parsed.name];
-    messages.push_back({std::move(parsed.message), line_number});
+    messages.push_back(std::move(parsed.message));
+    lines.push_back(line_number);
   }
   report.lines = line_number;
 
@@ -140,20 +162,17 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
                                    : "every message line is bad"};
   }
 
-  if (auto error = InterpolateRawLaserPoses(messages, name)) return *error;
-  std::vector<std::size_t> order(messages.size());
-  std::iota(order.begin(), order.end(), 0);
+  if (auto error = InterpolateRawLaserPoses(messages, lines, name)) return *error;
   if (!options.file_order) {
     // Every message is within the window of all that came before it, so a stable sort gives
     // what a bounded reorder buffer would emit: time order, ties in file order.
+    std::vector<std::size_t> order(messages.size());
+    std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return MessageTime(messages[a].message) < MessageTime(messages[b].message);
+      return MessageTime(messages[a]) < MessageTime(messages[b]);
     });
-  }
-  log.messages.reserve(messages.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    if (order[i] != i) ++report.reordered_messages;
-    log.messages.push_back(std::move(messages[order[i]].message));
+    for (std::size_t i = 0; i < order.size(); ++i) report.reordered_messages += order[i] != i;
+    ApplyPermutation(order, messages);
   }
   return log;
 }

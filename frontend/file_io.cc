@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
 #include <filesystem>
 
 #include <zlib.h>
@@ -22,6 +23,27 @@ std::string TemporaryNameFor(const std::string& path) {
       .string();
 }
 
+// The size the content will have once read: a gzip file's last four bytes hold its uncompressed
+// size modulo 2³² (ISIZE); a plain file is its own size. Reserving it avoids holding the content
+// twice while a growing string reallocates.
+std::size_t ExpectedContentSize(const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) return 0;
+  unsigned char magic[2] = {0, 0};
+  std::size_t size = 0;
+  if (std::fread(magic, 1, 2, file) == 2 && magic[0] == 0x1f && magic[1] == 0x8b) {
+    unsigned char isize[4];
+    if (std::fseek(file, -4, SEEK_END) == 0 && std::fread(isize, 1, 4, file) == 4) {
+      size = isize[0] | (isize[1] << 8) | (isize[2] << 16) | (static_cast<std::size_t>(isize[3]) << 24);
+    }
+  } else if (std::fseek(file, 0, SEEK_END) == 0) {
+    const long end = std::ftell(file);
+    size = end > 0 ? static_cast<std::size_t>(end) : 0;
+  }
+  std::fclose(file);
+  return std::min<std::size_t>(size, std::size_t{1} << 32);
+}
+
 }  // namespace
 
 Result<std::string> ReadWholeFile(const std::string& path) {
@@ -32,6 +54,7 @@ Result<std::string> ReadWholeFile(const std::string& path) {
   if (file == nullptr) return InputError{path, 0, std::string("cannot open: ") + std::strerror(errno)};
   gzbuffer(file, 1 << 17);
   std::string content;
+  content.reserve(ExpectedContentSize(path));
   char buffer[1 << 16];
   for (;;) {
     const int n = gzread(file, buffer, sizeof buffer);

@@ -17,5 +17,5 @@ target_sources(contextslam_mapping PRIVATE
 )
 target_link_libraries(contextslam_mapping
   PUBLIC contextslam::frontend Eigen3::Eigen
-  PRIVATE TBB::tbb opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE TBB::tbb opencv_core opencv_imgproc)
 contextslam_target_options(contextslam_mapping)

@@ -4,8 +4,9 @@
 #include <cmath>
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "frontend/png_writer.h"
 
 namespace contextslam::mapping {
 namespace {
@@ -70,14 +71,20 @@ std::string RenderMapPng(const GridImage& image, const std::vector<PictureTrajec
       legend_x += 40 + 9 * static_cast<int>(trajectory.label.size());
     }
   }
+  // Texts of landmarks that sit together (the categories of one sign) are stacked, not overdrawn.
+  std::vector<cv::Point2d> labelled;
   for (const PictureLandmark& landmark : landmarks) {
     const cv::Point2d c = to_canvas(frontend::Pose2(landmark.position_m.x(), landmark.position_m.y(), 0.0));
     const int r = 4 + thickness;
     const std::vector<cv::Point> diamond = {cv::Point(cvRound(c.x), cvRound(c.y - r)), cv::Point(cvRound(c.x + r), cvRound(c.y)),
                                             cv::Point(cvRound(c.x), cvRound(c.y + r)), cv::Point(cvRound(c.x - r), cvRound(c.y))};
     cv::fillConvexPoly(canvas, diamond, cv::Scalar(0, 140, 255), cv::LINE_AA);
-    cv::putText(canvas, landmark.text, cv::Point(cvRound(c.x + r + 2), cvRound(c.y + 4)), cv::FONT_HERSHEY_SIMPLEX, 0.4,
-                cv::Scalar(0, 90, 200), 1, cv::LINE_AA);
+    int below = 0;
+    for (const cv::Point2d& other : labelled) below += std::hypot(other.x - c.x, other.y - c.y) < 12.0;
+    labelled.push_back(c);
+    const cv::Point at(cvRound(c.x + r + 2), cvRound(c.y + 4 + 13 * below));
+    cv::putText(canvas, landmark.text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 3, cv::LINE_AA);
+    cv::putText(canvas, landmark.text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 90, 200), 1, cv::LINE_AA);
   }
   cv::putText(canvas, title, {legend_x + 10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
 
@@ -90,9 +97,7 @@ std::string RenderMapPng(const GridImage& image, const std::vector<PictureTrajec
   cv::putText(canvas, std::to_string(static_cast<int>(bar_m)) + " m", bar_start + cv::Point(bar_px + 6, 4),
               cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
 
-  std::vector<std::uint8_t> png;
-  cv::imencode(".png", canvas, png);
-  return std::string(png.begin(), png.end());
+  return frontend::EncodePng(canvas.data, canvas.cols, canvas.rows, 3, canvas.step, true);
 }
 
 }  // namespace contextslam::mapping

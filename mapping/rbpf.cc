@@ -43,11 +43,15 @@ void Rbpf::TrackFrame(const frontend::SensorFrame& frame) {
       tracked_pose_.Compose(previous_frame_odometry_.Between(frame.odometry.pose));
   tracked_pose_ = predicted;
   if (!options_.match_between_updates) return;
-  const ScanMatch match = matcher_.Match(tracking_map_, predicted, PrepareScan(frame.scan, options_.matcher));
+  const PreparedScan prepared = PrepareScan(frame.scan, options_.matcher);
+  const ScanMatch match = matcher_.Match(tracking_map_, predicted, prepared);
   if (!match.ok) return;
   const frontend::Pose2 shift = predicted.Between(match.pose);
-  if (std::hypot(shift.x_m, shift.y_m) > options_.max_match_shift_m ||
-      std::abs(shift.theta_rad) > options_.max_match_turn_rad) {
+  const double shift_m = std::hypot(shift.x_m, shift.y_m);
+  const double turn_rad = std::abs(shift.theta_rad);
+  if (shift_m > options_.max_match_shift_m || turn_rad > options_.max_match_turn_rad) return;
+  if ((shift_m > options_.small_match_shift_m || turn_rad > options_.small_match_turn_rad) &&
+      match.score < options_.large_match_score_gain * matcher_.Score(tracking_map_, predicted, prepared)) {
     return;
   }
   tracked_pose_ = options_.match_heading_only ? frontend::Pose2(predicted.x_m, predicted.y_m, match.pose.theta_rad)

@@ -48,6 +48,12 @@ struct RbpfOptions {
   // tighter gates (0.1 m, or 0.05 rad) lose the loop; on Intel they help some seeds.
   double max_match_shift_m = 0.3;
   double max_match_turn_rad = 0.2;
+  // A correction beyond small_match_shift_m / small_match_turn_rad must also raise the match
+  // score by this factor over the odometry prediction's: sliding along a corridor barely
+  // changes the score, a real correction does.
+  double small_match_shift_m = 0.05;
+  double small_match_turn_rad = 0.05;
+  double large_match_score_gain = 1.1;
   // Take only the heading from between-update matches; translation stays odometry's.
   bool match_heading_only = false;
   int threads = 1;

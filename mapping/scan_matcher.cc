@@ -1,5 +1,6 @@
 #include "mapping/scan_matcher.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -34,7 +35,7 @@ inline int FastFloor(double v) {
 
 template <typename Visitor>
 void ScanMatcher::ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& pose,
-                              const PreparedScan& scan, Visitor&& visit) const {
+                              const PreparedScan& scan, std::size_t stride, Visitor&& visit) const {
   // Everything below is in cell units (metres / resolution): cell (i, j) spans [i, i+1).
   const double inverse_resolution = 1.0 / grid.resolution();
   const double c = std::cos(pose.theta_rad) * inverse_resolution;
@@ -49,7 +50,7 @@ void ScanMatcher::ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& 
   const auto occupied = static_cast<float>(options_.occupied_log_odds);
   constexpr int kTile = OccupancyGrid::kTileSize;
   const int reach = k + 2;  // kernel plus the free cell, at most 2 cells back
-  for (std::size_t b = 0; b < scan.beams; ++b) {
+  for (std::size_t b = 0; b < scan.beams; b += stride) {
     const Eigen::Vector2d& p = scan.end_points[b];
     const Eigen::Vector2d& d = scan.directions[b];
     const double hx = px + c * p.x() - s * p.y(), hy = py + s * p.x() + c * p.y();
@@ -95,9 +96,14 @@ void ScanMatcher::ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& 
 
 double ScanMatcher::Score(const OccupancyGrid& grid, const frontend::Pose2& pose,
                           const PreparedScan& scan) const {
+  return Score(grid, pose, scan, 1);
+}
+
+double ScanMatcher::Score(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan,
+                          std::size_t stride) const {
   double score = 0.0;
   const double inverse_sigma = 1.0 / options_.score_sigma;
-  ForEachBeam(grid, pose, scan, [&](double d2) {
+  ForEachBeam(grid, pose, scan, stride, [&](double d2) {
     if (d2 >= 0.0) score += std::exp(-d2 * inverse_sigma);
   });
   return score;
@@ -108,16 +114,31 @@ double ScanMatcher::LogLikelihood(const OccupancyGrid& grid, const frontend::Pos
   double log_likelihood = 0.0;
   const double no_hit = options_.null_likelihood / options_.likelihood_sigma;
   const double inverse_sigma = 1.0 / options_.likelihood_sigma;
-  ForEachBeam(grid, pose, scan, [&](double d2) { log_likelihood += d2 >= 0.0 ? -d2 * inverse_sigma : no_hit; });
+  ForEachBeam(grid, pose, scan, 1, [&](double d2) { log_likelihood += d2 >= 0.0 ? -d2 * inverse_sigma : no_hit; });
   return log_likelihood;
 }
 
 ScanMatch ScanMatcher::Match(const OccupancyGrid& grid, const frontend::Pose2& initial,
                              const PreparedScan& scan) const {
-  frontend::Pose2 current = initial;
-  double current_score = Score(grid, current, scan);
+  // Optionally coarse to fine: the first levels, whose steps are several cells, see every other
+  // beam; the fine levels see them all. Same levels and steps as one climb.
+  const int coarse = std::min(options_.coarse_refinements, options_.refinements);
   double linear = options_.linear_step_m;
   double angular = options_.angular_step_rad;
+  frontend::Pose2 pose = initial;
+  if (coarse > 0) pose = HillClimb(grid, pose, scan, 2, coarse, &linear, &angular);
+  pose = HillClimb(grid, pose, scan, 1, options_.refinements - coarse, &linear, &angular);
+  const double score = Score(grid, pose, scan, 1);
+  return {pose, score, score > options_.min_score};
+}
+
+frontend::Pose2 ScanMatcher::HillClimb(const OccupancyGrid& grid, const frontend::Pose2& initial,
+                                       const PreparedScan& scan, std::size_t stride, int refinements,
+                                       double* linear_step, double* angular_step) const {
+  frontend::Pose2 current = initial;
+  double current_score = Score(grid, current, scan, stride);
+  double& linear = *linear_step;
+  double& angular = *angular_step;
   int refinement = 0;
   double best_score = -1.0;
   // The move that would undo the last accepted one: its pose scored best_score, lower than the
@@ -145,7 +166,7 @@ ScanMatch ScanMatcher::Match(const OccupancyGrid& grid, const frontend::Pose2& i
     };
     for (int m = 0; m < 6; ++m) {
       if (m == undo_move) continue;
-      const double score = Score(grid, moves[m], scan);
+      const double score = Score(grid, moves[m], scan, stride);
       if (score > current_score) {
         current_score = score;
         best_pose = moves[m];
@@ -154,8 +175,8 @@ ScanMatch ScanMatcher::Match(const OccupancyGrid& grid, const frontend::Pose2& i
     }
     if (accepted >= 0) undo_move = accepted ^ 1;  // moves come in opposite pairs
     current = best_pose;
-  } while (current_score > best_score || refinement < options_.refinements);
-  return {current, current_score, current_score > options_.min_score};
+  } while (current_score > best_score || refinement < refinements);
+  return current;
 }
 
 }  // namespace contextslam::mapping

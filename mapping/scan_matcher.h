@@ -28,6 +28,9 @@ struct ScanMatcherOptions {
   double linear_step_m = 0.05;
   double angular_step_rad = 0.05;
   int refinements = 5;
+  // Of those, how many of the first (coarse) levels use every other beam only: 2 makes the
+  // matcher about a third faster, but on FR079 two of three seeds then lose the loop.
+  int coarse_refinements = 0;
   // A match whose score is not above this is a failure (the particle then keeps its motion
   // model sample).
   double min_score = 0.0;
@@ -72,11 +75,18 @@ class ScanMatcher {
                   const PreparedScan& scan) const;
 
  private:
+  double Score(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan,
+               std::size_t stride) const;
+  // GMapping's hill climbing from 'initial' with steps *linear_step / *angular_step, halved
+  // 'refinements' times (left at their final values), on every 'stride'-th beam.
+  frontend::Pose2 HillClimb(const OccupancyGrid& grid, const frontend::Pose2& initial, const PreparedScan& scan,
+                            std::size_t stride, int refinements, double* linear_step, double* angular_step) const;
+
   // Squared distance from each end point to the nearest occupied mean hit point, or a negative
   // value when none is within the kernel; 'visit(d2)' is called per beam.
   template <typename Visitor>
   void ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan,
-                   Visitor&& visit) const;
+                   std::size_t stride, Visitor&& visit) const;
 
   ScanMatcherOptions options_;
 };

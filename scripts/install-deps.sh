@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake make g++ pkg-config
   libeigen3-dev libceres-dev libsuitesparse-dev libopencv-dev libompl-dev
-  zlib1g-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtbb-dev
+  zlib1g-dev libpng-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 
