@@ -124,8 +124,10 @@ int RunMapCommand(const MapCommandOptions& options) {
         bar.Update(i + 1, frames.size());
       }
       result = filter.Result();
-      refined_scans = mapping::RefineScansBetweenUpdates(frames, filter.UpdateFrames(), filter.matcher(),
-                                                         config.refinement, &result);
+      mapping::ScanRefinementOptions refinement = config.refinement;
+      refinement.threads = options.threads;
+      refined_scans = mapping::RefineScansBetweenUpdates(frames, filter.UpdateFrames(), filter.matcher(), refinement,
+                                                         &result);
       landmarks = filter.BestParticle().context->landmarks();
       filter_report = FilterReportJson(filter.updates(), rbpf_options.particles);
     }

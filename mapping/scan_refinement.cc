@@ -1,6 +1,11 @@
 #include "mapping/scan_refinement.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 namespace contextslam::mapping {
 
@@ -8,22 +13,29 @@ std::size_t RefineScansBetweenUpdates(const std::vector<frontend::SensorFrame>& 
                                       const std::vector<bool>& is_update, const ScanMatcher& matcher,
                                       const ScanRefinementOptions& options, MappingResult* result) {
   if (!options.enabled) return 0;
-  std::size_t refined = 0;
-  for (std::size_t i = 0; i < frames.size() && i < result->trajectory.size(); ++i) {
-    if (is_update[i]) continue;
+  const std::size_t count = std::min(frames.size(), result->trajectory.size());
+  std::vector<char> refined(count, 0);
+  auto refine = [&](std::size_t i) {
+    if (is_update[i]) return;
     frontend::Pose2& pose = result->trajectory[i].pose;
     const PreparedScan prepared = PrepareScan(frames[i].scan, matcher.options());
     const ScanMatch match = matcher.Match(result->grid, pose, prepared);
-    if (!match.ok) continue;
+    if (!match.ok) return;
     const frontend::Pose2 shift = pose.Between(match.pose);
     if (std::hypot(shift.x_m, shift.y_m) > options.max_shift_m ||
         std::abs(shift.theta_rad) > options.max_turn_rad) {
-      continue;
+      return;
     }
     pose = match.pose;
-    ++refined;
-  }
-  return refined;
+    refined[i] = 1;
+  };
+  tbb::task_arena arena(std::max(1, options.threads));
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count), [&](const tbb::blocked_range<std::size_t>& range) {
+      for (std::size_t i = range.begin(); i != range.end(); ++i) refine(i);
+    });
+  });
+  return static_cast<std::size_t>(std::count(refined.begin(), refined.end(), 1));
 }
 
 }  // namespace contextslam::mapping

@@ -14,6 +14,8 @@ struct ScanRefinementOptions {
   // optimum); the starting pose is kept.
   double max_shift_m = 0.3;
   double max_turn_rad = 0.15;
+  // Frames are refined independently, so in parallel; the result does not depend on this.
+  int threads = 1;
 };
 
 // Places the scans that the filter did not process (between its updates) better than odometry
