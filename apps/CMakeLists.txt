@@ -7,6 +7,7 @@ target_sources(contextslam_cli PRIVATE
   map_command.cc
   map_config.cc
   map_report.cc
+  optimize_command.cc
   progress_bar.cc
   simulate_command.cc
 )

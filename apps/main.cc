@@ -6,6 +6,7 @@
 #include "apps/bench_command.h"
 #include "apps/eval_command.h"
 #include "apps/map_command.h"
+#include "apps/optimize_command.h"
 #include "apps/simulate_command.h"
 
 int main(int argc, char** argv) {
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
   CLI::App* eval = contextslam::apps::AddEvalCommand(app, &eval_options);
   contextslam::apps::BenchCommandOptions bench_options;
   CLI::App* bench = contextslam::apps::AddBenchCommand(app, &bench_options);
+  contextslam::apps::OptimizeCommandOptions optimize_options;
+  CLI::App* optimize = contextslam::apps::AddOptimizeCommand(app, &optimize_options);
 
   try {
     app.parse(argc, argv);
@@ -31,5 +34,6 @@ int main(int argc, char** argv) {
   if (simulate->parsed()) return contextslam::apps::RunSimulateCommand(simulate_options);
   if (eval->parsed()) return contextslam::apps::RunEvalCommand(eval_options);
   if (bench->parsed()) return contextslam::apps::RunBenchCommand(bench_options);
+  if (optimize->parsed()) return contextslam::apps::RunOptimizeCommand(optimize_options);
   return 1;
 }

@@ -14,6 +14,7 @@ endfunction()
 
 add_subdirectory(frontend)
 add_subdirectory(mapping)
+add_subdirectory(backend)
 add_subdirectory(apps)
 add_subdirectory(eval)
 add_subdirectory(integration)

@@ -1,0 +1,98 @@
+#include "backend/graph_optimizer.h"
+
+#include <cassert>
+#include <map>
+
+#include <ceres/loss_function.h>
+#include <ceres/problem.h>
+#include <ceres/solver.h>
+
+#include "backend/residuals/angle_manifold.h"
+#include "backend/residuals/normalize_angle.h"
+#include "backend/residuals/point_in_pose_residual.h"
+#include "backend/residuals/relative_pose_residual.h"
+
+namespace contextslam::backend {
+namespace {
+
+// A new loss for one residual block (the problem takes ownership), or null for none.
+ceres::LossFunction* MakeLoss(const GraphOptimizerOptions& options) {
+  switch (options.robust_loss) {
+    case RobustLoss::kNone:
+      return nullptr;
+    case RobustLoss::kHuber:
+      return new ceres::HuberLoss(options.robust_scale);
+    case RobustLoss::kCauchy:
+      return new ceres::CauchyLoss(options.robust_scale);
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions& options, const std::string& graph_name,
+                                                    PoseGraph* graph) {
+  assert(graph != nullptr);
+  if (auto problem = FindGraphProblem(*graph)) return frontend::InputError{graph_name, 0, *problem};
+  if (options.max_iterations < 0) return frontend::InputError{graph_name, 0, "max iterations must not be negative"};
+  if (options.robust_loss != RobustLoss::kNone && !(options.robust_scale > 0.0)) {
+    return frontend::InputError{graph_name, 0, "the robust loss scale must be positive"};
+  }
+
+  // Parameter blocks: [x, y, yaw] per pose and [x, y] per landmark, copied out of the graph.
+  std::map<int, Eigen::Vector3d> poses;
+  std::map<int, Eigen::Vector2d> landmarks;
+  for (const Se2Vertex& v : graph->poses) poses[v.id] = {v.x_m, v.y_m, v.yaw_rad};
+  for (const XyVertex& v : graph->landmarks) landmarks[v.id] = {v.x_m, v.y_m};
+
+  ceres::Problem problem;  // owns the cost functions, losses and the manifold
+  for (const Se2Edge& e : graph->pose_edges) {
+    problem.AddResidualBlock(RelativePoseResidual::Create({e.dx_m, e.dy_m, e.dyaw_rad}, e.information),
+                             MakeLoss(options), poses.at(e.from_id).data(), poses.at(e.to_id).data());
+  }
+  for (const Se2XyEdge& e : graph->landmark_edges) {
+    problem.AddResidualBlock(PointInPoseResidual::Create({e.x_m, e.y_m}, e.information), MakeLoss(options),
+                             poses.at(e.pose_id).data(), landmarks.at(e.landmark_id).data());
+  }
+  // Vertices without edges still become blocks, so that FIX and the gauge apply to them.
+  ceres::Manifold* pose_manifold = PoseManifold::Create();
+  for (auto& [id, pose] : poses) problem.AddParameterBlock(pose.data(), 3, pose_manifold);
+  for (auto& [id, landmark] : landmarks) problem.AddParameterBlock(landmark.data(), 2);
+
+  for (int id : graph->fixed_ids) {
+    if (poses.count(id)) problem.SetParameterBlockConstant(poses.at(id).data());
+    if (landmarks.count(id)) problem.SetParameterBlockConstant(landmarks.at(id).data());
+  }
+  if (graph->fixed_ids.empty() && !graph->poses.empty()) {
+    problem.SetParameterBlockConstant(poses.at(graph->poses.front().id).data());  // the gauge
+  }
+
+  ceres::Solver::Options solver_options;
+  solver_options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  solver_options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+  solver_options.max_num_iterations = options.max_iterations;
+  solver_options.num_threads = 1;  // same input, same output
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options, &problem, &summary);
+
+  for (Se2Vertex& v : graph->poses) {
+    const Eigen::Vector3d& p = poses.at(v.id);
+    v.x_m = p(0);
+    v.y_m = p(1);
+    v.yaw_rad = NormalizeAngle(p(2));
+  }
+  for (XyVertex& v : graph->landmarks) {
+    v.x_m = landmarks.at(v.id)(0);
+    v.y_m = landmarks.at(v.id)(1);
+  }
+  OptimizationSummary result;
+  result.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
+  result.initial_cost = summary.initial_cost;
+  result.final_cost = summary.final_cost;
+  result.time_s = summary.total_time_in_seconds;
+  result.usable = summary.IsSolutionUsable();
+  result.report = summary.BriefReport();
+  return result;
+}
+
+}  // namespace contextslam::backend

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <string>
+
+#include "backend/pose_graph.h"
+#include "frontend/input_error.h"
+
+namespace contextslam::backend {
+
+// The loss applied to every edge's whitened residual r (s = rᵀr, 'scale' = a):
+// none ρ(s) = s; Huber ρ(s) = s for s <= a², 2a√s - a² beyond; Cauchy ρ(s) = a² log(1 + s/a²).
+enum class RobustLoss { kNone, kHuber, kCauchy };
+
+struct GraphOptimizerOptions {
+  int max_iterations = 100;               // Levenberg-Marquardt iterations at most
+  RobustLoss robust_loss = RobustLoss::kNone;
+  double robust_scale = 1.0;              // 'a' above, in whitened units (standard deviations)
+};
+
+// What a solve did. Costs are Ceres' ½ Σ ρ(rᵀr).
+struct OptimizationSummary {
+  int iterations = 0;
+  double initial_cost = 0.0;
+  double final_cost = 0.0;
+  double time_s = 0.0;
+  bool usable = false;       // Ceres' IsSolutionUsable()
+  std::string report;        // Ceres' BriefReport()
+};
+
+// Optimizes 'graph' in place with Ceres: a RelativePoseResidual per EDGE_SE2, a
+// PointInPoseResidual per EDGE_SE2_XY, each pose's yaw on the angle manifold
+// (backend/residuals/angle_manifold.h), the fixed vertices held constant, or the first pose
+// when none is fixed (the gauge: the graph only constrains relative poses), solved by
+// Levenberg-Marquardt with sparse normal Cholesky on SuiteSparse. Yaws come back normalised
+// to (-pi, pi]. An invalid graph (see FindGraphProblem) is an error with file 'graph_name'
+// and line 0, and leaves 'graph' untouched.
+frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions& options, const std::string& graph_name,
+                                                    PoseGraph* graph);
+
+}  // namespace contextslam::backend

@@ -1,0 +1,65 @@
+#include "backend/pose_graph.h"
+
+#include <cmath>
+#include <map>
+
+#include <Eigen/Cholesky>
+
+namespace contextslam::backend {
+namespace {
+
+enum class VertexKind { kSe2, kXy };
+
+template <typename Matrix>
+bool IsSymmetricPositiveDefinite(const Matrix& m) {
+  if (!m.allFinite() || !m.isApprox(m.transpose())) return false;
+  return Eigen::LLT<Matrix>(m).info() == Eigen::Success;
+}
+
+std::string Name(VertexKind kind) { return kind == VertexKind::kSe2 ? "VERTEX_SE2" : "VERTEX_XY"; }
+
+}  // namespace
+
+std::optional<std::string> FindGraphProblem(const PoseGraph& graph) {
+  std::map<int, VertexKind> kinds;
+  for (const Se2Vertex& v : graph.poses) {
+    if (!kinds.emplace(v.id, VertexKind::kSe2).second) return "duplicate vertex id " + std::to_string(v.id);
+    if (!std::isfinite(v.x_m) || !std::isfinite(v.y_m) || !std::isfinite(v.yaw_rad)) {
+      return "vertex " + std::to_string(v.id) + " has a non-finite coordinate";
+    }
+  }
+  for (const XyVertex& v : graph.landmarks) {
+    if (!kinds.emplace(v.id, VertexKind::kXy).second) return "duplicate vertex id " + std::to_string(v.id);
+    if (!std::isfinite(v.x_m) || !std::isfinite(v.y_m)) {
+      return "vertex " + std::to_string(v.id) + " has a non-finite coordinate";
+    }
+  }
+  auto check = [&kinds](int id, VertexKind kind, const std::string& what) -> std::optional<std::string> {
+    const auto it = kinds.find(id);
+    if (it == kinds.end()) return what + " names vertex " + std::to_string(id) + ", which does not exist";
+    if (it->second != kind) return what + " needs vertex " + std::to_string(id) + " to be a " + Name(kind);
+    return std::nullopt;
+  };
+  for (const Se2Edge& e : graph.pose_edges) {
+    const std::string what = "EDGE_SE2 " + std::to_string(e.from_id) + " " + std::to_string(e.to_id);
+    if (auto p = check(e.from_id, VertexKind::kSe2, what)) return p;
+    if (auto p = check(e.to_id, VertexKind::kSe2, what)) return p;
+    if (!std::isfinite(e.dx_m) || !std::isfinite(e.dy_m) || !std::isfinite(e.dyaw_rad)) {
+      return what + " has a non-finite measurement";
+    }
+    if (!IsSymmetricPositiveDefinite(e.information)) return what + ": information is not positive definite";
+  }
+  for (const Se2XyEdge& e : graph.landmark_edges) {
+    const std::string what = "EDGE_SE2_XY " + std::to_string(e.pose_id) + " " + std::to_string(e.landmark_id);
+    if (auto p = check(e.pose_id, VertexKind::kSe2, what)) return p;
+    if (auto p = check(e.landmark_id, VertexKind::kXy, what)) return p;
+    if (!std::isfinite(e.x_m) || !std::isfinite(e.y_m)) return what + " has a non-finite measurement";
+    if (!IsSymmetricPositiveDefinite(e.information)) return what + ": information is not positive definite";
+  }
+  for (int id : graph.fixed_ids) {
+    if (kinds.count(id) == 0) return "FIX names vertex " + std::to_string(id) + ", which does not exist";
+  }
+  return std::nullopt;
+}
+
+}  // namespace contextslam::backend

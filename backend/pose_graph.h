@@ -1,0 +1,64 @@
+#pragma once
+
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace contextslam::backend {
+
+// A robot pose (g2o VERTEX_SE2): position and heading in the world frame.
+struct Se2Vertex {
+  int id = 0;
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+};
+
+// A point landmark (g2o VERTEX_XY) in the world frame.
+struct XyVertex {
+  int id = 0;
+  double x_m = 0.0;
+  double y_m = 0.0;
+};
+
+// A relative-pose measurement (g2o EDGE_SE2): pose 'to_id' seen from pose 'from_id', i.e.
+// from ⊖ to expressed in the frame of 'from_id', with its 3×3 information (inverse
+// covariance, order x, y, yaw).
+struct Se2Edge {
+  int from_id = 0;
+  int to_id = 0;
+  double dx_m = 0.0;
+  double dy_m = 0.0;
+  double dyaw_rad = 0.0;
+  Eigen::Matrix3d information = Eigen::Matrix3d::Identity();
+};
+
+// A landmark seen from a pose (g2o EDGE_SE2_XY): the landmark 'landmark_id' as a point in the
+// frame of the pose 'pose_id', with its 2×2 information.
+struct Se2XyEdge {
+  int pose_id = 0;
+  int landmark_id = 0;
+  double x_m = 0.0;
+  double y_m = 0.0;
+  Eigen::Matrix2d information = Eigen::Matrix2d::Identity();
+};
+
+// A 2D pose graph as plain data. Vertex ids are unique across both vertex kinds (as in g2o) and
+// stable: edges refer to them, not to positions in the vectors.
+struct PoseGraph {
+  std::vector<Se2Vertex> poses;
+  std::vector<XyVertex> landmarks;
+  std::vector<Se2Edge> pose_edges;
+  std::vector<Se2XyEdge> landmark_edges;
+  std::set<int> fixed_ids;  // vertices held constant (g2o FIX)
+};
+
+// Why 'graph' cannot be optimized, or nothing when it can: a duplicate vertex id, an edge or a
+// FIX naming a vertex that is absent or of the wrong kind, a non-finite number, or an
+// information matrix that is not symmetric positive definite.
+std::optional<std::string> FindGraphProblem(const PoseGraph& graph);
+
+}  // namespace contextslam::backend

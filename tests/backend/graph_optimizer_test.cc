@@ -1,0 +1,77 @@
+// The optimizer on small pose graphs built in code.
+#include "backend/graph_optimizer.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace contextslam::backend {
+namespace {
+
+// Square loop (0,0,0) → (2,0,90°) → (2,2,180°) → (0,2,-90°) → back, every edge "2 m ahead,
+// turn left 90°", information 100; a landmark at (1, 1) seen from every pose. The start is
+// perturbed by up to 0.3 m and 0.2 rad.
+PoseGraph SquareWithLandmark() {
+  PoseGraph g;
+  g.poses = {{0, 0.0, 0.0, 0.0}, {1, 2.2, 0.1, M_PI / 2 + 0.1}, {2, 2.3, 1.8, -M_PI + 0.2}, {3, -0.2, 2.1, -M_PI / 2 - 0.1}};
+  g.landmarks = {{10, 1.3, 0.8}};
+  for (int i = 0; i < 4; ++i) g.pose_edges.push_back({i, (i + 1) % 4, 2.0, 0.0, M_PI / 2, 100.0 * Eigen::Matrix3d::Identity()});
+  // The landmark (1, 1) in each pose's frame: (1, 1), (1, 1), (1, 1), (1, 1) by symmetry.
+  for (int i = 0; i < 4; ++i) g.landmark_edges.push_back({i, 10, 1.0, 1.0, 50.0 * Eigen::Matrix2d::Identity()});
+  return g;
+}
+
+TEST(GraphOptimizerTest, SolvesTheSquareWithALandmarkToTheTruth) {
+  PoseGraph g = SquareWithLandmark();
+  const auto summary = OptimizeGraph(GraphOptimizerOptions{}, "square", &g);
+  ASSERT_TRUE(summary.ok()) << summary.error().ToString();
+  EXPECT_TRUE(summary.value().usable) << summary.value().report;
+  EXPECT_GT(summary.value().initial_cost, 1.0);
+  EXPECT_LT(summary.value().final_cost, 1e-12);
+  EXPECT_GT(summary.value().iterations, 0);
+  const double truth[4][3] = {{0, 0, 0}, {2, 0, M_PI / 2}, {2, 2, M_PI}, {0, 2, -M_PI / 2}};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(g.poses[i].x_m, truth[i][0], 1e-6) << "pose " << i;
+    EXPECT_NEAR(g.poses[i].y_m, truth[i][1], 1e-6) << "pose " << i;
+    EXPECT_NEAR(std::remainder(g.poses[i].yaw_rad - truth[i][2], 2 * M_PI), 0.0, 1e-6) << "pose " << i;
+  }
+  EXPECT_NEAR(g.landmarks[0].x_m, 1.0, 1e-6);
+  EXPECT_NEAR(g.landmarks[0].y_m, 1.0, 1e-6);
+}
+
+TEST(GraphOptimizerTest, HoldsTheFixedVertexInsteadOfTheFirst) {
+  PoseGraph g = SquareWithLandmark();
+  g.fixed_ids = {10};  // the landmark, which sits at (1.3, 0.8) in the start
+  ASSERT_TRUE(OptimizeGraph(GraphOptimizerOptions{}, "square", &g).ok());
+  EXPECT_EQ(g.landmarks[0].x_m, 1.3);
+  EXPECT_EQ(g.landmarks[0].y_m, 0.8);
+  // Pose 0 sees the landmark at (1, 1) in its frame; it is no longer at the origin.
+  EXPECT_GT(std::hypot(g.poses[0].x_m, g.poses[0].y_m), 0.1);
+}
+
+TEST(GraphOptimizerTest, CauchyLossResistsAWrongLoopClosure) {
+  PoseGraph g = SquareWithLandmark();
+  g.landmarks.clear();
+  g.landmark_edges.clear();
+  g.pose_edges.push_back({0, 2, 1.0, -3.0, 0.0, 100.0 * Eigen::Matrix3d::Identity()});  // truth: (2, 2, pi)
+  PoseGraph plain = g;
+  GraphOptimizerOptions options;
+  options.robust_loss = RobustLoss::kCauchy;
+  ASSERT_TRUE(OptimizeGraph(options, "square", &g).ok());
+  EXPECT_NEAR(g.poses[2].x_m, 2.0, 0.02);
+  EXPECT_NEAR(g.poses[2].y_m, 2.0, 0.02);
+  ASSERT_TRUE(OptimizeGraph(GraphOptimizerOptions{}, "square", &plain).ok());
+  EXPECT_GT(std::hypot(plain.poses[2].x_m - 2.0, plain.poses[2].y_m - 2.0), 0.3);
+}
+
+TEST(GraphOptimizerTest, InvalidGraphIsAnErrorAndLeavesItUntouched) {
+  PoseGraph g = SquareWithLandmark();
+  g.pose_edges.push_back({3, 42, 1.0, 0.0, 0.0, Eigen::Matrix3d::Identity()});
+  const auto summary = OptimizeGraph(GraphOptimizerOptions{}, "square", &g);
+  ASSERT_FALSE(summary.ok());
+  EXPECT_EQ(summary.error().ToString(), "square: EDGE_SE2 3 42 names vertex 42, which does not exist");
+  EXPECT_EQ(g.poses[1].x_m, 2.2);
+}
+
+}  // namespace
+}  // namespace contextslam::backend
