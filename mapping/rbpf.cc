@@ -144,13 +144,23 @@ void Rbpf::Update(const frontend::SensorFrame& frame) {
   const frontend::Pose2 delta = tracked_since_pose_.Between(tracked_pose_);
   const PreparedScan prepared = PrepareScan(frame.scan, options_.matcher);
   // Context seen since the last update, moved by odometry into the robot frame of this scan.
+  // The camera sees a text in frame after frame; those detections share this update's pose
+  // error and are not independent, so each text at one place counts once: the latest detection
+  // stands for those within kSameDetectionM of it (two signs with one text stay two).
+  constexpr double kSameDetectionM = 0.5;
   std::vector<frontend::ContextObservation> context;
   for (const auto& pending : pending_context_) {
     frontend::ContextObservation o = pending.observation;
     const frontend::Pose2 relative = frame.odometry.pose.Between(pending.odometry);
-    const Eigen::Vector2d xy = relative.TransformPoint(o.position_m.head<2>());
-    o.position_m.head<2>() = xy;
-    context.push_back(std::move(o));
+    o.position_m.head<2>() = relative.TransformPoint(o.position_m.head<2>());
+    auto same = std::find_if(context.begin(), context.end(), [&](const frontend::ContextObservation& kept) {
+      return kept.text == o.text && (kept.position_m.head<2>() - o.position_m.head<2>()).norm() < kSameDetectionM;
+    });
+    if (same != context.end()) {
+      *same = std::move(o);
+    } else {
+      context.push_back(std::move(o));
+    }
   }
   pending_context_.clear();
 
