@@ -71,18 +71,25 @@ std::string RenderMapPng(const GridImage& image, const std::vector<PictureTrajec
       legend_x += 40 + 9 * static_cast<int>(trajectory.label.size());
     }
   }
-  // Texts of landmarks that sit together (the categories of one sign) are stacked, not overdrawn.
-  std::vector<cv::Point2d> labelled;
+  // Texts of landmarks that sit together (the categories of one sign, a text mapped twice) go
+  // in one column under the first of them, one per line, instead of over each other.
+  struct LabelColumn {
+    cv::Point2d anchor;
+    int lines = 0;
+  };
+  std::vector<LabelColumn> columns;
   for (const PictureLandmark& landmark : landmarks) {
     const cv::Point2d c = to_canvas(frontend::Pose2(landmark.position_m.x(), landmark.position_m.y(), 0.0));
     const int r = 4 + thickness;
     const std::vector<cv::Point> diamond = {cv::Point(cvRound(c.x), cvRound(c.y - r)), cv::Point(cvRound(c.x + r), cvRound(c.y)),
                                             cv::Point(cvRound(c.x), cvRound(c.y + r)), cv::Point(cvRound(c.x - r), cvRound(c.y))};
     cv::fillConvexPoly(canvas, diamond, cv::Scalar(0, 140, 255), cv::LINE_AA);
-    int below = 0;
-    for (const cv::Point2d& other : labelled) below += std::hypot(other.x - c.x, other.y - c.y) < 12.0;
-    labelled.push_back(c);
-    const cv::Point at(cvRound(c.x + r + 2), cvRound(c.y + 4 + 13 * below));
+    auto column = std::find_if(columns.begin(), columns.end(), [&](const LabelColumn& col) {
+      return std::hypot(col.anchor.x - c.x, col.anchor.y - c.y) < 30.0;
+    });
+    if (column == columns.end()) column = columns.insert(columns.end(), LabelColumn{c, 0});
+    const cv::Point at(cvRound(column->anchor.x + r + 2), cvRound(column->anchor.y + 4 + 13 * column->lines));
+    ++column->lines;
     cv::putText(canvas, landmark.text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 3, cv::LINE_AA);
     cv::putText(canvas, landmark.text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 90, 200), 1, cv::LINE_AA);
   }
