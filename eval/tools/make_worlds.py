@@ -374,7 +374,7 @@ def make_grocery_store():
     ]
     walkers = [("walker", [(1.0, 3.0), (6.0, 3.0), (6.0, 1.5)], 0.8), ("walker", [(4.2, 5.5), (4.2, 13.2), (6.5, 13.2)], 0.6)]
     header = """
-grocery-store (Section 5.2): 8 x 14 m. The issue's 5 x 7 m open area and three 2.5 x 12 m aisles
+grocery-store (Section 5.2): 8 x 14 m. A 5 x 7 m open area and three 2.5 x 12 m aisles
 do not both fit in 8 x 14 m; here the open front area is 7.8 x 4.9 m (y < 5, with a checkout
 counter), and three aisles 2.5 m apart (2 m between shelves) run 7.9 m from it to a 1 m back
 cross aisle, so they form closed paths. Two-sided signs 2.7 m high over each aisle list 3-5
