@@ -13,5 +13,9 @@ function(contextslam_target_options target)
     target_compile_options(${target} PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer
                                             -fno-sanitize-recover=undefined)
     target_link_options(${target} PUBLIC -fsanitize=address,undefined)
+    # Under AddressSanitizer Eigen switches to its own aligned allocator, which cannot free the
+    # matrices that the (unsanitized) Ceres library allocated with malloc; glibc's malloc is
+    # 16-byte aligned on x86-64, so tell Eigen to use it as the libraries do.
+    target_compile_definitions(${target} PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
   endif()
 endfunction()
