@@ -1,6 +1,4 @@
 // End-to-end: the contextslam program as a user runs it.
-#include <sys/wait.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +9,7 @@
 
 #include "frontend/file_io.h"
 #include "frontend/trajectory_io.h"
+#include "tests/testing/run_contextslam.h"
 #include "tests/testing/temp_dir.h"
 
 namespace contextslam::apps {
@@ -18,22 +17,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-RunResult RunContextslam(const std::string& arguments) {
-  RunResult result;
-  const std::string command = std::string(CONTEXTSLAM_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using testing::RunContextslam;
+using testing::RunResult;
 
 const std::string kSample = std::string(CONTEXTSLAM_SOURCE_DIR) + "/data/samples/intel-excerpt.clf.gz";
 

@@ -1,6 +1,4 @@
 // End-to-end: `contextslam optimize` as a user runs it.
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "backend/g2o_io.h"
+#include "tests/testing/run_contextslam.h"
 #include "tests/testing/temp_dir.h"
 
 namespace contextslam::apps {
@@ -17,22 +16,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr
-};
-
-RunResult RunContextslam(const std::string& arguments) {
-  RunResult result;
-  const std::string command = std::string(CONTEXTSLAM_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  char buffer[4096];
-  std::size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
-}
+using testing::RunContextslam;
+using testing::RunResult;
 
 // A square loop with sides of 2 m, turning left 90° at each corner: the truth is (0, 0, 0),
 // (2, 0, 90°), (2, 2, 180°), (0, 2, -90°). The vertices start as drifted dead reckoning would
