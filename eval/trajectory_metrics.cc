@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "frontend/file_io.h"
+#include "frontend/line_reader.h"
 
 namespace contextslam::eval {
 namespace {
@@ -37,14 +38,10 @@ long long MicrosecondKey(double timestamp_s) { return std::llround(timestamp_s *
 frontend::Result<std::vector<Relation>> ParseRelations(std::string_view text, const std::string& name) {
   static const char* const kColumns[8] = {"timestamp1", "timestamp2", "x", "y", "z", "roll", "pitch", "yaw"};
   std::vector<Relation> relations;
-  std::size_t line_number = 0;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(start, end - start);
-    start = end + 1;
-    ++line_number;
+  frontend::LineReader lines(text);
+  std::string_view line;
+  while (lines.Next(&line)) {
+    const std::size_t line_number = lines.line_number();
     if (IsBlankOrComment(line)) continue;
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
     double v[8];

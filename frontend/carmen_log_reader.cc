@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "frontend/file_io.h"
+#include "frontend/line_reader.h"
 
 namespace contextslam::frontend {
 namespace {
@@ -98,14 +99,10 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
     return std::nullopt;
   };
 
-  std::size_t line_number = 0;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    const std::string_view line = text.substr(start, end - start);
-    start = end + 1;
-    ++line_number;
+  LineReader reader(text);
+  std::string_view line;
+  while (reader.Next(&line)) {
+    const std::size_t line_number = reader.line_number();
 
     auto parsed_or_reason = ParseCarmenLine(line, options.laser);
     if (auto* reason = std::get_if<std::string>(&parsed_or_reason)) {
@@ -154,7 +151,7 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
     messages.push_back(std::move(parsed.message));
     lines.push_back(line_number);
   }
-  report.lines = line_number;
+  report.lines = reader.line_number();
 
   if (messages.empty()) {
     return InputError{name, 0, report.bad_lines.empty()

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "frontend/line_reader.h"
+
 namespace contextslam::frontend {
 
 std::string FormatTum(const std::vector<StampedPose>& trajectory) {
@@ -21,14 +23,10 @@ std::string FormatTum(const std::vector<StampedPose>& trajectory) {
 
 Result<std::vector<StampedPose>> ParseTum(std::string_view text, const std::string& name) {
   std::vector<StampedPose> trajectory;
-  std::size_t line_number = 0;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string_view::npos) end = text.size();
-    std::string_view line = text.substr(start, end - start);
-    start = end + 1;
-    ++line_number;
+  LineReader lines(text);
+  std::string_view line;
+  while (lines.Next(&line)) {
+    const std::size_t line_number = lines.line_number();
     if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
     double v[8];
     const char* p = line.data();
