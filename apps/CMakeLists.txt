@@ -12,7 +12,7 @@ target_sources(contextslam_cli PRIVATE
   simulate_command.cc
 )
 target_link_libraries(contextslam_cli
-  PUBLIC contextslam::eval CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC contextslam::backend contextslam::eval CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE ${CONTEXTSLAM_YAML_TARGET})
 contextslam_target_options(contextslam_cli)
 

@@ -11,6 +11,8 @@
 #include "apps/map_config.h"
 #include "apps/map_report.h"
 #include "apps/progress_bar.h"
+#include "backend/fusion.h"
+#include "backend/g2o_io.h"
 #include "frontend/file_io.h"
 #include "frontend/sensor_frames.h"
 #include "frontend/trajectory_io.h"
@@ -59,6 +61,38 @@ frontend::Result<MapConfig> EffectiveConfig(const MapCommandOptions& options) {
   return config;
 }
 
+// One map and what comes with it: the grid, a pose per scan, the text landmarks.
+struct MapProduct {
+  mapping::MappingResult result;
+  std::vector<mapping::ContextLandmark> landmarks;
+  bool has_context = false;
+};
+
+std::vector<frontend::Pose2> Poses(const std::vector<frontend::StampedPose>& trajectory) {
+  std::vector<frontend::Pose2> poses;
+  poses.reserve(trajectory.size());
+  for (const auto& p : trajectory) poses.push_back(p.pose);
+  return poses;
+}
+
+// map.pgm, map.yaml, trajectory.tum, map.png and (with context) context.json of 'product',
+// named under 'prefix'.
+std::vector<std::pair<std::string, std::string>> ProductFiles(const MapProduct& product, const mapping::GridImage& image,
+                                                              const MapConfig& config, const std::string& label,
+                                                              const std::string& title, const std::string& prefix) {
+  std::vector<mapping::PictureLandmark> marks;
+  for (const auto& l : product.landmarks) marks.push_back({l.mean_m, l.text});
+  std::vector<std::pair<std::string, std::string>> files = {
+      {prefix + "map.pgm", mapping::FormatPgm(image)},
+      {prefix + "map.yaml", mapping::FormatMapYaml(image, "map.pgm", config.map_image)},
+      {prefix + "trajectory.tum", frontend::FormatTum(product.result.trajectory)},
+      {prefix + "map.png",
+       mapping::RenderMapPng(image, {{Poses(product.result.trajectory), {30, 100, 220}, label}}, marks, title)},
+  };
+  if (product.has_context) files.emplace_back(prefix + "context.json", ContextMapJson(product.landmarks).dump(2) + "\n");
+  return files;
+}
+
 }  // namespace
 
 CLI::App* AddMapCommand(CLI::App& app, MapCommandOptions* o) {
@@ -67,7 +101,7 @@ CLI::App* AddMapCommand(CLI::App& app, MapCommandOptions* o) {
   map->add_option("-o,--output", o->output_dir, "Output folder (created if needed)");
   map->add_option("--config", o->config_path, "YAML configuration (see --print-config)")->check(CLI::ExistingFile);
   map->add_option("--method", o->method, "Mapping method")
-      ->check(CLI::IsMember({"odometry", "rbpf", "contextslam"}))
+      ->check(CLI::IsMember({"odometry", "rbpf", "contextslam", "fused"}))
       ->capture_default_str();
   map->add_option("--threads", o->threads, "Worker threads")->check(CLI::PositiveNumber)->capture_default_str();
   map->add_option("--seed", o->seed, "Random seed")->capture_default_str();
@@ -102,18 +136,20 @@ int RunMapCommand(const MapCommandOptions& options) {
   const double read_s = SecondsSince(start);
 
   const auto mapping_start = Clock::now();
-  mapping::MappingResult result;
-  std::vector<mapping::ContextLandmark> landmarks;
+  MapProduct product;   // what DIR receives
+  MapProduct filtered;  // --method fused: the filter's own result, for DIR/filter
   nlohmann::json filter_report;
+  nlohmann::json backend_report;
+  std::string graph_g2o;
   std::size_t refined_scans = 0;
   {
     ProgressBar bar("mapping");
     if (options.method == "odometry") {
-      result = mapping::MapByDeadReckoning(frames, config.grid, config.insertion,
-                                           [&](std::size_t done, std::size_t total) { bar.Update(done, total); });
+      product.result = mapping::MapByDeadReckoning(frames, config.grid, config.insertion,
+                                                   [&](std::size_t done, std::size_t total) { bar.Update(done, total); });
     } else {
       mapping::RbpfOptions rbpf_options = config.rbpf;
-      rbpf_options.use_context = options.method == "contextslam";
+      rbpf_options.use_context = options.method != "rbpf";
       rbpf_options.grid = config.grid;
       rbpf_options.insertion = config.insertion;
       rbpf_options.seed = options.seed;
@@ -123,27 +159,49 @@ int RunMapCommand(const MapCommandOptions& options) {
         filter.ProcessFrame(frames[i]);
         bar.Update(i + 1, frames.size());
       }
-      result = filter.Result();
+      product.result = filter.Result();
       mapping::ScanRefinementOptions refinement = config.refinement;
       refinement.threads = options.threads;
       refined_scans = mapping::RefineScansBetweenUpdates(frames, filter.UpdateFrames(), filter.matcher(), refinement,
-                                                         &result);
-      landmarks = filter.BestParticle().context->landmarks();
+                                                         &product.result);
+      product.landmarks = filter.BestParticle().context->landmarks();
+      product.has_context = rbpf_options.use_context;
       filter_report = FilterReportJson(filter.updates(), rbpf_options.particles);
+      if (options.method == "fused") {
+        const auto backend_start = Clock::now();
+        backend::FusionOptions fusion_options = config.backend;
+        fusion_options.context_noise = config.rbpf.context.noise;
+        fusion_options.solver.robust_loss = RobustLossNamed(config.robust_loss);
+        auto fused = backend::FuseFilterResult(frames, product.result.trajectory, filter.matcher(), config.grid,
+                                               config.insertion, fusion_options);
+        if (!fused) return Fail(fused.error().ToString());
+        filtered = std::move(product);
+        product = MapProduct{mapping::MappingResult{mapping::OccupancyGrid(config.grid), fused.value().trajectory},
+                             fused.value().landmarks, true};
+        for (std::size_t i = 0; i < frames.size(); ++i) {
+          mapping::InsertScan(product.result.trajectory[i].pose, frames[i].scan, config.insertion, &product.result.grid);
+        }
+        graph_g2o = backend::FormatG2o(fused.value().graph);
+        backend_report = BackendReportJson(fused.value(), SecondsSince(backend_start));
+      }
     }
   }
   const double mapping_s = SecondsSince(mapping_start);
 
   const auto output_start = Clock::now();
-  const mapping::GridImage image = mapping::RenderGridImage(result.grid, config.map_image);
-  std::vector<frontend::Pose2> poses;
-  poses.reserve(result.trajectory.size());
-  for (const auto& p : result.trajectory) poses.push_back(p.pose);
-  std::vector<mapping::PictureLandmark> marks;
-  for (const auto& l : landmarks) marks.push_back({l.mean_m, l.text});
-  const std::string png = mapping::RenderMapPng(
-      image, {{poses, {30, 100, 220}, options.method}}, marks,
-      std::filesystem::path(options.log_path).filename().string());
+  const std::string title = std::filesystem::path(options.log_path).filename().string();
+  const mapping::GridImage image = mapping::RenderGridImage(product.result.grid, config.map_image);
+  std::vector<std::pair<std::string, std::string>> files = ProductFiles(product, image, config, options.method, title, "");
+  if (!graph_g2o.empty()) {
+    files.emplace_back("graph.g2o", graph_g2o);
+    const mapping::GridImage filter_image = mapping::RenderGridImage(filtered.result.grid, config.map_image);
+    for (auto& file : ProductFiles(filtered, filter_image, config, "filter", title, "filter/")) files.push_back(file);
+    files.emplace_back("cross_check.png",
+                       mapping::RenderMapPng(image,
+                                             {{Poses(filtered.result.trajectory), {230, 120, 20}, "filter"},
+                                              {Poses(product.result.trajectory), {30, 100, 220}, "fused"}},
+                                             {}, title + ": filter vs fused"));
+  }
 
   nlohmann::json report = {
       {"input", options.log_path},
@@ -157,22 +215,17 @@ int RunMapCommand(const MapCommandOptions& options) {
                {"origin_m", {image.origin_m.x(), image.origin_m.y()}}}},
       {"config", MapConfigToJson(config)},
   };
-
-  std::error_code ec;
-  std::filesystem::create_directories(options.output_dir, ec);
-  if (ec) return Fail(options.output_dir + ": cannot create folder: " + ec.message());
-  const std::filesystem::path dir(options.output_dir);
-  std::vector<std::pair<std::string, std::string>> files = {
-      {"map.pgm", mapping::FormatPgm(image)},
-      {"map.yaml", mapping::FormatMapYaml(image, "map.pgm", config.map_image)},
-      {"trajectory.tum", frontend::FormatTum(result.trajectory)},
-      {"map.png", png},
-  };
   if (!filter_report.is_null()) {
     filter_report["refined_scans"] = refined_scans;
     report["filter"] = filter_report;
   }
-  if (options.method == "contextslam") files.emplace_back("context.json", ContextMapJson(landmarks).dump(2) + "\n");
+  if (!backend_report.is_null()) report["backend"] = backend_report;
+
+  std::error_code ec;
+  std::filesystem::create_directories(options.output_dir, ec);
+  if (!ec && !graph_g2o.empty()) std::filesystem::create_directories(std::filesystem::path(options.output_dir) / "filter", ec);
+  if (ec) return Fail(options.output_dir + ": cannot create folder: " + ec.message());
+  const std::filesystem::path dir(options.output_dir);
   for (const auto& [name, content] : files) {
     auto written = frontend::WriteFileAtomically((dir / name).string(), content);
     if (!written) return Fail(written.error().ToString());

@@ -68,6 +68,41 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("context", "sigma_bearing_rad", c.rbpf.context.noise.sigma_bearing_rad);
   visit("context", "gate_mahalanobis_squared", c.rbpf.context.gate_mahalanobis_squared);
   visit("context", "new_landmark_log_likelihood", c.rbpf.context.new_landmark_log_likelihood);
+  visit("keyframes", "distance_m", c.backend.keyframes.distance_m);
+  visit("keyframes", "angle_rad", c.backend.keyframes.angle_rad);
+  visit("keyframes", "at_context", c.backend.keyframes.at_context);
+  visit("graph", "relative_sigma_xy_m", c.backend.relative.sigma_xy_m);
+  visit("graph", "relative_sigma_xy_per_m", c.backend.relative.sigma_xy_per_m);
+  visit("graph", "relative_sigma_yaw_rad", c.backend.relative.sigma_yaw_rad);
+  visit("graph", "relative_sigma_yaw_per_rad", c.backend.relative.sigma_yaw_per_rad);
+  visit("graph", "resolve_every_keyframes", c.backend.resolve_every_keyframes);
+  visit("graph", "resolve_iterations", c.backend.resolve_iterations);
+  visit("graph", "final_iterations", c.backend.solver.max_iterations);
+  visit("graph", "robust_loss", c.robust_loss);
+  visit("graph", "robust_scale", c.backend.solver.robust_scale);
+  visit("graph", "outlier_chi2_pose", c.backend.outlier_chi2_pose);
+  visit("graph", "outlier_chi2_landmark", c.backend.outlier_chi2_landmark);
+  visit("graph", "cross_check_translation_m", c.backend.cross_check.max_translation_m);
+  visit("graph", "cross_check_rotation_rad", c.backend.cross_check.max_rotation_rad);
+  visit("scan_closures", "enabled", c.backend.scan_closures.enabled);
+  visit("scan_closures", "submap_keyframes", c.backend.submaps.keyframes);
+  visit("scan_closures", "field_sigma_m", c.backend.submaps.field_sigma_m);
+  visit("scan_closures", "min_travel_m", c.backend.scan_closures.min_travel_m);
+  visit("scan_closures", "search_radius_m", c.backend.scan_closures.search_radius_m);
+  visit("scan_closures", "keyframe_stride", c.backend.scan_closures.keyframe_stride);
+  visit("scan_closures", "max_submaps_per_query", c.backend.scan_closures.max_submaps_per_query);
+  visit("scan_closures", "window_m", c.backend.scan_closures.search.window_m);
+  visit("scan_closures", "window_rad", c.backend.scan_closures.search.window_rad);
+  visit("scan_closures", "linear_step_m", c.backend.scan_closures.search.linear_step_m);
+  visit("scan_closures", "angular_step_rad", c.backend.scan_closures.search.angular_step_rad);
+  visit("scan_closures", "min_known_fraction", c.backend.scan_closures.search.min_known_fraction);
+  visit("scan_closures", "min_score", c.backend.scan_closures.min_score);
+  visit("scan_closures", "sigma_xy_m", c.backend.scan_closures.sigma_xy_m);
+  visit("scan_closures", "sigma_yaw_rad", c.backend.scan_closures.sigma_yaw_rad);
+  visit("context_closures", "enabled", c.backend.context_closures);
+  visit("context_closures", "gate_mahalanobis_squared", c.backend.context.gate_mahalanobis_squared);
+  visit("context_closures", "drift_per_m", c.backend.context.drift_per_m);
+  visit("context_closures", "loop_min_distance_m", c.backend.context.loop_min_distance_m);
 }
 
 }  // namespace
@@ -95,7 +130,25 @@ std::string ValidateMapConfig(const MapConfig& c) {
   if (!(c.rbpf.proposal.linear_step_m > 0.0 && c.rbpf.proposal.angular_step_rad > 0.0 && c.rbpf.proposal.linear_range_m >= 0.0 && c.rbpf.proposal.angular_range_rad >= 0.0)) return "proposal ranges must not be negative and steps must be positive";
   if (!(c.rbpf.context.noise.sigma_range_m > 0.0 && c.rbpf.context.noise.sigma_bearing_rad > 0.0)) return "context sigmas must be positive";
   if (!(c.rbpf.context.gate_mahalanobis_squared > 0.0)) return "context.gate_mahalanobis_squared must be positive";
+  const backend::FusionOptions& b = c.backend;
+  if (!(b.keyframes.distance_m > 0.0 && b.keyframes.angle_rad > 0.0)) return "keyframes.distance_m and keyframes.angle_rad must be positive";
+  if (!(b.relative.sigma_xy_m > 0.0 && b.relative.sigma_yaw_rad > 0.0 && b.relative.sigma_xy_per_m >= 0.0 && b.relative.sigma_yaw_per_rad >= 0.0)) return "graph.relative_sigma_* must be positive (the per-metre and per-radian parts may be 0)";
+  if (b.resolve_every_keyframes < 0 || b.resolve_iterations < 0 || b.solver.max_iterations < 0) return "graph.resolve_every_keyframes and the iteration counts must not be negative";
+  if (c.robust_loss != "none" && c.robust_loss != "huber" && c.robust_loss != "cauchy") return "graph.robust_loss must be none, huber or cauchy, not '" + c.robust_loss + "'";
+  if (!(b.solver.robust_scale > 0.0 && b.outlier_chi2_pose > 0.0 && b.outlier_chi2_landmark > 0.0)) return "graph.robust_scale and the outlier thresholds must be positive";
+  const backend::ScanLoopClosureOptions& s = b.scan_closures;
+  if (b.submaps.keyframes < 1 || s.keyframe_stride < 1 || s.max_submaps_per_query < 0) return "scan_closures.submap_keyframes and keyframe_stride must be at least 1, max_submaps_per_query not negative";
+  if (!(b.submaps.field_sigma_m > 0.0 && s.search.linear_step_m > 0.0 && s.search.angular_step_rad > 0.0 && s.sigma_xy_m > 0.0 && s.sigma_yaw_rad > 0.0)) return "scan_closures sigmas and steps must be positive";
+  if (!(s.search.window_m >= 0.0 && s.search.window_rad >= 0.0 && s.min_travel_m >= 0.0 && s.search_radius_m >= 0.0)) return "scan_closures windows, travel and radius must not be negative";
+  if (!(s.search.min_known_fraction > 0.0 && s.search.min_known_fraction <= 1.0)) return "scan_closures.min_known_fraction must be in (0, 1]";
+  if (!(b.context.gate_mahalanobis_squared > 0.0 && b.context.drift_per_m >= 0.0 && b.context.loop_min_distance_m >= 0.0)) return "context_closures gate must be positive, drift and loop distance not negative";
   return "";
+}
+
+backend::RobustLoss RobustLossNamed(const std::string& name) {
+  if (name == "none") return backend::RobustLoss::kNone;
+  if (name == "huber") return backend::RobustLoss::kHuber;
+  return backend::RobustLoss::kCauchy;
 }
 
 frontend::Result<MapConfig> LoadMapConfig(const std::string& path, const MapConfig& defaults) {

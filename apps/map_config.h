@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "backend/fusion.h"
 #include "frontend/carmen_log_reader.h"
 #include "frontend/input_error.h"
 #include "mapping/grid_image.h"
@@ -25,7 +26,13 @@ struct MapConfig {
   // seed and threads come from the command line.
   mapping::RbpfOptions rbpf;
   mapping::ScanRefinementOptions refinement;
+  // The backend of --method fused; its context noise is taken from rbpf.context.
+  backend::FusionOptions backend;
+  std::string robust_loss = "cauchy";  // backend.solver.robust_loss: none, huber or cauchy
 };
+
+// backend::RobustLoss of a robust_loss name ('cauchy' for a name ValidateMapConfig rejects).
+backend::RobustLoss RobustLossNamed(const std::string& name);
 
 // Reads a YAML configuration over 'defaults'. Unknown sections or keys, wrong types and
 // out-of-range values are errors naming the file, line and key.

@@ -55,6 +55,43 @@ nlohmann::json FilterReportJson(const std::vector<mapping::RbpfUpdateRecord>& up
             {"p95", Quantile(seconds, 0.95)}}}};
 }
 
+nlohmann::json BackendReportJson(const backend::FusionResult& fusion, double seconds) {
+  nlohmann::json closures = nlohmann::json::array();
+  std::size_t scan = 0, context = 0, outliers = 0;
+  for (const backend::LoopClosure& c : fusion.closures) {
+    (c.kind == "scan" ? scan : context) += 1;
+    outliers += c.outlier ? 1 : 0;
+    nlohmann::json entry = {{"kind", c.kind}, {"from", c.from_id}, {"to", c.to_id}, {"score", c.score},
+                            {"chi2", c.chi2}, {"outlier", c.outlier}};
+    if (c.kind == "context") entry["text"] = c.text;
+    closures.push_back(entry);
+  }
+  const backend::CrossCheck& check = fusion.cross_check;
+  return {
+      {"keyframes", fusion.graph.poses.size()},
+      {"landmarks", fusion.graph.landmarks.size()},
+      {"pose_edges", fusion.graph.pose_edges.size()},
+      {"landmark_edges", fusion.graph.landmark_edges.size()},
+      {"scan_closure_attempts", fusion.scan_closure_attempts},
+      {"scan_closures", scan},
+      {"context_loop_closures", context},
+      {"outliers", outliers},
+      {"closures", closures},
+      {"resolves", fusion.resolves},
+      {"final_solve", {{"iterations", fusion.final_solve.iterations},
+                       {"initial_cost", fusion.final_solve.initial_cost},
+                       {"final_cost", fusion.final_solve.final_cost},
+                       {"seconds", fusion.final_solve.time_s}}},
+      {"cross_check", {{"mean_translation_m", check.mean_translation_m},
+                       {"max_translation_m", check.max_translation_m},
+                       {"mean_rotation_rad", check.mean_rotation_rad},
+                       {"max_rotation_rad", check.max_rotation_rad},
+                       {"disagreeing_keyframes", check.disagreeing_keyframes},
+                       {"verdict", check.verdict}}},
+      {"seconds", seconds},
+  };
+}
+
 nlohmann::json ContextMapJson(const std::vector<mapping::ContextLandmark>& landmarks) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& l : landmarks) {

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "backend/fusion.h"
 #include "frontend/carmen_log.h"
 #include "mapping/context_ekf.h"
 #include "mapping/rbpf.h"
@@ -16,6 +17,10 @@ nlohmann::json LogReportJson(const frontend::CarmenReadReport& report);
 // The filter's history: updates, N_eff per update, resamplings, failed matches, and the time per
 // update (mean, median, 95th percentile).
 nlohmann::json FilterReportJson(const std::vector<mapping::RbpfUpdateRecord>& updates, int particles);
+
+// The backend's graph, loop closures (with the outliers), solves and the cross-check of the
+// filter against the graph.
+nlohmann::json BackendReportJson(const backend::FusionResult& fusion, double seconds);
 
 // context.json: each landmark's text, mean, 2×2 covariance and observation count.
 nlohmann::json ContextMapJson(const std::vector<mapping::ContextLandmark>& landmarks);

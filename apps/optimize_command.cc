@@ -53,6 +53,10 @@ int RunOptimizeCommand(const OptimizeCommandOptions& options) {
   auto graph = backend::ReadG2o(options.graph_path);
   if (!graph) return Fail(graph.error().ToString());
 
+  if (loss->second != backend::RobustLoss::kNone) {  // g2o text has no robust flag: it is all or nothing here
+    for (auto& e : graph.value().pose_edges) e.robust = true;
+    for (auto& e : graph.value().landmark_edges) e.robust = true;
+  }
   backend::GraphOptimizerOptions optimizer_options;
   optimizer_options.max_iterations = options.max_iterations;
   optimizer_options.robust_loss = loss->second;

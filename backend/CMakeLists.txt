@@ -3,11 +3,19 @@
 add_library(contextslam_backend STATIC)
 add_library(contextslam::backend ALIAS contextslam_backend)
 target_sources(contextslam_backend PRIVATE
+  context_association.cc
+  correlative_matcher.cc
+  cross_check.cc
+  fusion.cc
   g2o_io.cc
   graph_optimizer.cc
+  keyframes.cc
+  likelihood_field.cc
   pose_graph.cc
+  scan_loop_closure.cc
+  submaps.cc
 )
 target_link_libraries(contextslam_backend
   PUBLIC contextslam::mapping Ceres::ceres
-  PRIVATE contextslam_suitesparse_cholmod)
+  PRIVATE contextslam_suitesparse_cholmod opencv_core opencv_imgproc)
 contextslam_target_options(contextslam_backend)

@@ -3,6 +3,7 @@
 #include <cassert>
 #include <map>
 
+#include <ceres/covariance.h>
 #include <ceres/loss_function.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
@@ -28,7 +29,32 @@ ceres::LossFunction* MakeLoss(const GraphOptimizerOptions& options) {
   return nullptr;
 }
 
+template <int kResiduals, typename Functor>
+double ChiSquared(const Functor& functor, const double* a, const double* b) {
+  Eigen::Matrix<double, kResiduals, 1> r;
+  functor(a, b, r.data());
+  return r.squaredNorm();
+}
+
 }  // namespace
+
+std::vector<double> EdgeChiSquared(const PoseGraph& graph) {
+  std::map<int, Eigen::Vector3d> poses;
+  std::map<int, Eigen::Vector2d> landmarks;
+  for (const Se2Vertex& v : graph.poses) poses[v.id] = {v.x_m, v.y_m, v.yaw_rad};
+  for (const XyVertex& v : graph.landmarks) landmarks[v.id] = {v.x_m, v.y_m};
+  std::vector<double> chi2;
+  chi2.reserve(graph.pose_edges.size() + graph.landmark_edges.size());
+  for (const Se2Edge& e : graph.pose_edges) {
+    const RelativePoseResidual residual({e.dx_m, e.dy_m, e.dyaw_rad}, e.information);
+    chi2.push_back(ChiSquared<3>(residual, poses.at(e.from_id).data(), poses.at(e.to_id).data()));
+  }
+  for (const Se2XyEdge& e : graph.landmark_edges) {
+    const PointInPoseResidual residual({e.x_m, e.y_m}, e.information);
+    chi2.push_back(ChiSquared<2>(residual, poses.at(e.pose_id).data(), landmarks.at(e.landmark_id).data()));
+  }
+  return chi2;
+}
 
 frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions& options, const std::string& graph_name,
                                                     PoseGraph* graph) {
@@ -48,10 +74,10 @@ frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions&
   ceres::Problem problem;  // owns the cost functions, losses and the manifold
   for (const Se2Edge& e : graph->pose_edges) {
     problem.AddResidualBlock(RelativePoseResidual::Create({e.dx_m, e.dy_m, e.dyaw_rad}, e.information),
-                             MakeLoss(options), poses.at(e.from_id).data(), poses.at(e.to_id).data());
+                             e.robust ? MakeLoss(options) : nullptr, poses.at(e.from_id).data(), poses.at(e.to_id).data());
   }
   for (const Se2XyEdge& e : graph->landmark_edges) {
-    problem.AddResidualBlock(PointInPoseResidual::Create({e.x_m, e.y_m}, e.information), MakeLoss(options),
+    problem.AddResidualBlock(PointInPoseResidual::Create({e.x_m, e.y_m}, e.information), e.robust ? MakeLoss(options) : nullptr,
                              poses.at(e.pose_id).data(), landmarks.at(e.landmark_id).data());
   }
   // Vertices without edges still become blocks, so that FIX and the gauge apply to them.
@@ -86,6 +112,21 @@ frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions&
     v.y_m = landmarks.at(v.id)(1);
   }
   OptimizationSummary result;
+  if (options.landmark_covariances && summary.IsSolutionUsable() && !landmarks.empty()) {
+    ceres::Covariance::Options covariance_options;
+    covariance_options.num_threads = 1;
+    ceres::Covariance covariance(covariance_options);
+    std::vector<std::pair<const double*, const double*>> blocks;
+    for (const auto& [id, landmark] : landmarks) blocks.emplace_back(landmark.data(), landmark.data());
+    if (covariance.Compute(blocks, &problem)) {
+      for (const auto& [id, landmark] : landmarks) {
+        Eigen::Matrix<double, 2, 2, Eigen::RowMajor> c;
+        if (covariance.GetCovarianceBlock(landmark.data(), landmark.data(), c.data())) {
+          result.landmark_covariances[id] = c;
+        }
+      }
+    }
+  }
   result.iterations = summary.num_successful_steps + summary.num_unsuccessful_steps;
   result.initial_cost = summary.initial_cost;
   result.final_cost = summary.final_cost;

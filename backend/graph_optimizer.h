@@ -1,13 +1,17 @@
 #pragma once
 
+#include <map>
 #include <string>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "backend/pose_graph.h"
 #include "frontend/input_error.h"
 
 namespace contextslam::backend {
 
-// The loss applied to every edge's whitened residual r (s = rᵀr, 'scale' = a):
+// The loss applied to the whitened residual r of every edge marked robust (s = rᵀr, 'scale' = a):
 // none ρ(s) = s; Huber ρ(s) = s for s <= a², 2a√s - a² beyond; Cauchy ρ(s) = a² log(1 + s/a²).
 enum class RobustLoss { kNone, kHuber, kCauchy };
 
@@ -15,6 +19,8 @@ struct GraphOptimizerOptions {
   int max_iterations = 100;               // Levenberg-Marquardt iterations at most
   RobustLoss robust_loss = RobustLoss::kNone;
   double robust_scale = 1.0;              // 'a' above, in whitened units (standard deviations)
+  // Also estimate each landmark's marginal covariance at the solution (ceres::Covariance).
+  bool landmark_covariances = false;
 };
 
 // What a solve did. Costs are Ceres' ½ Σ ρ(rᵀr).
@@ -25,7 +31,14 @@ struct OptimizationSummary {
   double time_s = 0.0;
   bool usable = false;       // Ceres' IsSolutionUsable()
   std::string report;        // Ceres' BriefReport()
+  // Per landmark vertex id, when asked for and computable (a landmark seen once from one pose
+  // is still determined: the pose fixes it in both axes).
+  std::map<int, Eigen::Matrix2d> landmark_covariances;
 };
+
+// Per edge of 'graph', in the order of graph.pose_edges then graph.landmark_edges: the squared
+// Mahalanobis error eᵀΩe (= rᵀr) at the current vertex estimates, without any robust loss.
+std::vector<double> EdgeChiSquared(const PoseGraph& graph);
 
 // Optimizes 'graph' in place with Ceres: a RelativePoseResidual per EDGE_SE2, a
 // PointInPoseResidual per EDGE_SE2_XY, each pose's yaw on the angle manifold

@@ -34,6 +34,8 @@ struct Se2Edge {
   double dy_m = 0.0;
   double dyaw_rad = 0.0;
   Eigen::Matrix3d information = Eigen::Matrix3d::Identity();
+  // Under the optimizer's robust loss (a loop closure that may be wrong). Not part of g2o text.
+  bool robust = false;
 };
 
 // A landmark seen from a pose (g2o EDGE_SE2_XY): the landmark 'landmark_id' as a point in the
@@ -44,6 +46,7 @@ struct Se2XyEdge {
   double x_m = 0.0;
   double y_m = 0.0;
   Eigen::Matrix2d information = Eigen::Matrix2d::Identity();
+  bool robust = false;  // as for Se2Edge
 };
 
 // A 2D pose graph as plain data. Vertex ids are unique across both vertex kinds (as in g2o) and

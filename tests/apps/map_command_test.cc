@@ -57,6 +57,44 @@ TEST(MapCommandTest, MapsTheSampleLogIntoEveryOutput) {
             frontend::ReadWholeFile(out + "/trajectory.tum").value());
 }
 
+TEST(MapCommandTest, FusedWritesTheGraphTheCrossCheckAndTheFilterResultBeside) {
+  testing::TempDir dir;
+  const std::string log = dir.File("store.clf");
+  const std::string world = std::string(CONTEXTSLAM_SOURCE_DIR) + "/eval/worlds/store-like.yaml";
+  ASSERT_EQ(RunContextslam("simulate " + world + " -o " + log + " --duration 60 --seed 1").exit_code, 0);
+  const std::string out = dir.File("fused");
+  const RunResult run = RunContextslam("map " + log + " -o " + out + " --method fused");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const char* name : {"map.pgm", "map.yaml", "trajectory.tum", "map.png", "context.json", "graph.g2o",
+                           "cross_check.png", "filter/map.pgm", "filter/map.yaml", "filter/trajectory.tum",
+                           "filter/map.png", "filter/context.json", "report.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + "/" + name)) << name;
+  }
+  const auto report = nlohmann::json::parse(frontend::ReadWholeFile(out + "/report.json").value());
+  const auto& backend = report["backend"];
+  EXPECT_GT(backend["keyframes"].get<int>(), 10);
+  EXPECT_GT(backend["landmarks"].get<int>(), 0);
+  EXPECT_TRUE(backend["cross_check"]["verdict"] == "agree" || backend["cross_check"]["verdict"] == "disagree");
+  EXPECT_EQ(backend["closures"].size(), backend["scan_closures"].get<std::size_t>() +
+                                            backend["context_loop_closures"].get<std::size_t>());
+  // graph.g2o is the solved graph: it reads back with as many vertices as the report says, and
+  // context.json holds its landmarks.
+  const RunResult optimized = RunContextslam("optimize " + out + "/graph.g2o -o " + dir.File("again.g2o"));
+  ASSERT_EQ(optimized.exit_code, 0) << optimized.output;
+  const auto context = nlohmann::json::parse(frontend::ReadWholeFile(out + "/context.json").value());
+  EXPECT_EQ(context["landmarks"].size(), backend["landmarks"].get<std::size_t>());
+  // Both trajectories have a pose per scan and stay near the simulated truth.
+  for (const std::string trajectory : {out + "/trajectory.tum", out + "/filter/trajectory.tum"}) {
+    const RunResult eval = RunContextslam("eval " + trajectory + " --truth " + log);
+    ASSERT_EQ(eval.exit_code, 0) << eval.output;
+    const auto at = eval.output.find("RMSE (Eq. 21): ");
+    ASSERT_NE(at, std::string::npos) << eval.output;
+    // A minute of the store run: the filter is within a decimetre or so (0.03-0.09 m seen over
+    // seeds); a broken graph or a misplaced interpolation would be off by metres.
+    EXPECT_LT(std::stod(eval.output.substr(at + 15)), 0.2) << trajectory;
+  }
+}
+
 TEST(MapCommandTest, BadLogStopsWithFileLineReasonAndWritesNothing) {
   testing::TempDir dir;
   const std::string log = dir.Write("bad.log",

@@ -54,6 +54,7 @@ TEST(GraphOptimizerTest, CauchyLossResistsAWrongLoopClosure) {
   g.landmarks.clear();
   g.landmark_edges.clear();
   g.pose_edges.push_back({0, 2, 1.0, -3.0, 0.0, 100.0 * Eigen::Matrix3d::Identity()});  // truth: (2, 2, pi)
+  g.pose_edges.back().robust = true;
   PoseGraph plain = g;
   GraphOptimizerOptions options;
   options.robust_loss = RobustLoss::kCauchy;
@@ -62,6 +63,33 @@ TEST(GraphOptimizerTest, CauchyLossResistsAWrongLoopClosure) {
   EXPECT_NEAR(g.poses[2].y_m, 2.0, 0.02);
   ASSERT_TRUE(OptimizeGraph(GraphOptimizerOptions{}, "square", &plain).ok());
   EXPECT_GT(std::hypot(plain.poses[2].x_m - 2.0, plain.poses[2].y_m - 2.0), 0.3);
+
+  // After the robust solve the wrong closure stands out by its error; the odometry edges agree.
+  const std::vector<double> chi2 = EdgeChiSquared(g);
+  ASSERT_EQ(chi2.size(), g.pose_edges.size());
+  EXPECT_GT(chi2.back(), 100.0);
+  for (std::size_t i = 0; i + 1 < chi2.size(); ++i) EXPECT_LT(chi2[i], 1.0) << "edge " << i;
+}
+
+TEST(GraphOptimizerTest, TheRobustLossAppliesOnlyToEdgesMarkedRobust) {
+  PoseGraph g = SquareWithLandmark();
+  g.landmarks.clear();
+  g.landmark_edges.clear();
+  g.pose_edges.push_back({0, 2, 1.0, -3.0, 0.0, 100.0 * Eigen::Matrix3d::Identity()});  // not marked
+  GraphOptimizerOptions options;
+  options.robust_loss = RobustLoss::kCauchy;
+  ASSERT_TRUE(OptimizeGraph(options, "square", &g).ok());
+  EXPECT_GT(std::hypot(g.poses[2].x_m - 2.0, g.poses[2].y_m - 2.0), 0.3);
+}
+
+TEST(GraphOptimizerTest, EdgeChiSquaredIsTheMahalanobisFormOfTheError) {
+  PoseGraph g;
+  g.poses = {{0, 0.0, 0.0, 0.0}, {1, 1.0, 0.5, 0.2}};
+  Eigen::Matrix3d information;
+  information << 4.0, 1.0, 0.0, 1.0, 9.0, 0.5, 0.0, 0.5, 16.0;
+  g.pose_edges.push_back({0, 1, 1.1, 0.4, 0.1, information});
+  const Eigen::Vector3d e(1.0 - 1.1, 0.5 - 0.4, 0.2 - 0.1);  // pose 0 at the origin: no rotation
+  EXPECT_NEAR(EdgeChiSquared(g).at(0), e.dot(information * e), 1e-12);
 }
 
 TEST(GraphOptimizerTest, InvalidGraphIsAnErrorAndLeavesItUntouched) {

@@ -1,0 +1,41 @@
+#include "backend/context_association.h"
+
+#include <Eigen/LU>
+
+namespace contextslam::backend {
+
+Association ContextAssociator::Associate(const std::string& text, const Eigen::Vector2d& point_world,
+                                         const Eigen::Matrix2d& covariance_world, double travel_m,
+                                         int new_vertex_id, PoseGraph* graph) {
+  Association best;
+  bool found = false;
+  for (std::size_t i = 0; i < tracks_.size(); ++i) {
+    const LandmarkTrack& track = tracks_[i];
+    if (track.text != text) continue;
+    const XyVertex& landmark = graph->landmarks[track.vertex];
+    const Eigen::Vector2d innovation = point_world - Eigen::Vector2d(landmark.x_m, landmark.y_m);
+    // The landmark's own uncertainty: about one detection's, averaged over its observations.
+    const double drift = options_.drift_per_m * (travel_m - track.last_seen_travel_m);
+    const Eigen::Matrix2d s = covariance_world * (1.0 + 1.0 / track.observations) +
+                              drift * drift * Eigen::Matrix2d::Identity();
+    const double d2 = innovation.dot(s.inverse() * innovation);
+    if (d2 > options_.gate_mahalanobis_squared || (found && d2 >= best.mahalanobis_squared)) continue;
+    found = true;
+    best.track = i;
+    best.mahalanobis_squared = d2;
+  }
+  if (!found) {
+    graph->landmarks.push_back({new_vertex_id, point_world.x(), point_world.y()});
+    tracks_.push_back({text, graph->landmarks.size() - 1, 1, travel_m});
+    best.track = tracks_.size() - 1;
+    best.new_landmark = true;
+    return best;
+  }
+  LandmarkTrack& track = tracks_[best.track];
+  best.loop_closure = travel_m - track.last_seen_travel_m >= options_.loop_min_distance_m;
+  ++track.observations;
+  track.last_seen_travel_m = travel_m;
+  return best;
+}
+
+}  // namespace contextslam::backend

@@ -1,0 +1,267 @@
+#include "backend/fusion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
+namespace contextslam::backend {
+namespace {
+
+frontend::Pose2 ToPose(const Se2Vertex& v) { return {v.x_m, v.y_m, v.yaw_rad}; }
+
+Eigen::Matrix2d Rotation(double theta) { return Eigen::Rotation2Dd(theta).toRotationMatrix(); }
+
+Eigen::Matrix3d RelativeInformation(const frontend::Pose2& motion, const RelativeEdgeNoise& noise) {
+  const double sigma_xy = noise.sigma_xy_m + noise.sigma_xy_per_m * std::hypot(motion.x_m, motion.y_m);
+  const double sigma_yaw = noise.sigma_yaw_rad + noise.sigma_yaw_per_rad * std::abs(motion.theta_rad);
+  return Eigen::Vector3d(1.0 / (sigma_xy * sigma_xy), 1.0 / (sigma_xy * sigma_xy), 1.0 / (sigma_yaw * sigma_yaw))
+      .asDiagonal();
+}
+
+// The filter's pose at time 't', linear between the frames around it ('frame' is the frame that
+// delivered a detection made at 't', so t lies between it and the frame before).
+frontend::Pose2 FilterPoseAt(const std::vector<frontend::StampedPose>& trajectory, std::size_t frame, double t) {
+  const frontend::StampedPose& after = trajectory[frame];
+  if (frame == 0 || t >= after.timestamp_s) return after.pose;
+  const frontend::StampedPose& before = trajectory[frame - 1];
+  const double span = after.timestamp_s - before.timestamp_s;
+  if (span <= 0.0 || t <= before.timestamp_s) return before.pose;
+  return frontend::Interpolate(before.pose, after.pose, (t - before.timestamp_s) / span);
+}
+
+// Covariance of a detection's planar position from its range-bearing noise: J R Jᵀ.
+Eigen::Matrix2d DetectionCovariance(const mapping::RangeBearing& rb, const mapping::ContextSensorNoise& noise) {
+  const double c = std::cos(rb(1)), s = std::sin(rb(1));
+  Eigen::Matrix2d j;
+  j << c, -rb(0) * s, s, rb(0) * c;
+  return j * noise.Covariance() * j.transpose();
+}
+
+// Cumulative path length of the filter's trajectory at each keyframe.
+std::vector<double> TravelAtKeyframes(const std::vector<frontend::StampedPose>& trajectory,
+                                      const std::vector<std::size_t>& keyframes) {
+  std::vector<double> travel;
+  travel.reserve(keyframes.size());
+  double total = 0.0;
+  std::size_t frame = 0;
+  for (std::size_t k : keyframes) {
+    for (; frame < k; ++frame) {
+      total += std::hypot(trajectory[frame + 1].pose.x_m - trajectory[frame].pose.x_m,
+                          trajectory[frame + 1].pose.y_m - trajectory[frame].pose.y_m);
+    }
+    travel.push_back(total);
+  }
+  return travel;
+}
+
+// The graph under construction and where its loop edges sit in it.
+class GraphBuilder {
+ public:
+  GraphBuilder(const std::vector<frontend::SensorFrame>& frames, const std::vector<frontend::StampedPose>& filter,
+               const mapping::ScanMatcher& matcher, std::vector<Submap> submaps, const FusionOptions& options,
+               FusionResult* result)
+      : frames_(frames),
+        filter_(filter),
+        matcher_(matcher),
+        submaps_(std::move(submaps)),
+        options_(options),
+        result_(result),
+        graph_(result->graph),
+        keyframes_(result->keyframe_frames),
+        travel_(TravelAtKeyframes(filter, keyframes_)),
+        associator_(options.context),
+        next_landmark_id_(static_cast<int>(keyframes_.size())) {}
+
+  void AddKeyframe(std::size_t k) {
+    const frontend::Pose2 filter_pose = filter_[keyframes_[k]].pose;
+    if (k == 0) {
+      graph_.poses.push_back({0, filter_pose.x_m, filter_pose.y_m, filter_pose.theta_rad});
+      graph_.fixed_ids.insert(0);  // the gauge: the graph starts where the filter does
+    } else {
+      const frontend::Pose2 motion = filter_[keyframes_[k - 1]].pose.Between(filter_pose);
+      // Warm start: the new keyframe continues from the latest solution of the one before.
+      const frontend::Pose2 guess = ToPose(graph_.poses[k - 1]).Compose(motion);
+      const int id = static_cast<int>(k);
+      graph_.poses.push_back({id, guess.x_m, guess.y_m, guess.theta_rad});
+      graph_.pose_edges.push_back(
+          {id - 1, id, motion.x_m, motion.y_m, motion.theta_rad, RelativeInformation(motion, options_.relative)});
+    }
+    if (options_.context_closures) AddDetections(k);
+    const int stride = std::max(1, options_.scan_closures.keyframe_stride);
+    if (options_.scan_closures.enabled && k % static_cast<std::size_t>(stride) == 0) AddScanClosures(k);
+  }
+
+  // Marks the loop edges whose final χ² the robust loss let go.
+  void RecordClosureErrors() {
+    const std::vector<double> chi2 = EdgeChiSquared(graph_);
+    for (std::size_t i = 0; i < result_->closures.size(); ++i) {
+      LoopClosure& closure = result_->closures[i];
+      const bool scan = closure.kind == "scan";
+      closure.chi2 = chi2[scan ? closure_edges_[i] : graph_.pose_edges.size() + closure_edges_[i]];
+      closure.outlier = closure.chi2 > (scan ? options_.outlier_chi2_pose : options_.outlier_chi2_landmark);
+    }
+  }
+
+  const std::vector<LandmarkTrack>& tracks() const { return associator_.tracks(); }
+
+ private:
+  void AddDetections(std::size_t k) {
+    const std::size_t frame = keyframes_[k];
+    const frontend::Pose2 filter_pose = filter_[frame].pose;
+    const frontend::Pose2 estimate = ToPose(graph_.poses[k]);
+    for (const frontend::ContextObservation& o : frames_[frame].context) {
+      const mapping::RangeBearing rb = mapping::ToRangeBearing(o.position_m);
+      // The detection in the keyframe's frame: the robot moved a little since the camera saw it.
+      const frontend::Pose2 offset = filter_pose.Between(FilterPoseAt(filter_, frame, o.timestamp_s));
+      const Eigen::Vector2d point = offset.TransformPoint({rb(0) * std::cos(rb(1)), rb(0) * std::sin(rb(1))});
+      const Eigen::Matrix2d r_offset = Rotation(offset.theta_rad);
+      const Eigen::Matrix2d covariance = r_offset * DetectionCovariance(rb, options_.context_noise) * r_offset.transpose();
+      const Eigen::Matrix2d r_world = Rotation(estimate.theta_rad);
+      const Association a = associator_.Associate(o.text, estimate.TransformPoint(point),
+                                                  r_world * covariance * r_world.transpose(), travel_[k],
+                                                  next_landmark_id_, &graph_);
+      if (a.new_landmark) ++next_landmark_id_;
+      const int landmark_id = graph_.landmarks[associator_.tracks()[a.track].vertex].id;
+      Se2XyEdge edge{static_cast<int>(k), landmark_id, point.x(), point.y(), covariance.inverse()};
+      edge.robust = true;
+      graph_.landmark_edges.push_back(edge);
+      ++result_->context_edges;
+      if (a.loop_closure) {
+        result_->closures.push_back({"context", edge.pose_id, landmark_id, o.text, a.mahalanobis_squared});
+        closure_edges_.push_back(graph_.landmark_edges.size() - 1);
+      }
+    }
+  }
+
+  void AddScanClosures(std::size_t k) {
+    const ScanLoopClosureOptions& o = options_.scan_closures;
+    const frontend::Pose2 query = ToPose(graph_.poses[k]);
+    std::vector<std::pair<double, std::size_t>> candidates;  // (distance, submap)
+    for (std::size_t s = 0; s < submaps_.size(); ++s) {
+      const Submap& submap = submaps_[s];
+      if (submap.last_keyframe >= k || travel_[k] - travel_[submap.last_keyframe] < o.min_travel_m) continue;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (std::size_t j = submap.first_keyframe; j <= submap.last_keyframe; ++j) {
+        nearest = std::min(nearest, std::hypot(graph_.poses[j].x_m - query.x_m, graph_.poses[j].y_m - query.y_m));
+      }
+      if (nearest <= o.search_radius_m) candidates.emplace_back(nearest, s);
+    }
+    std::sort(candidates.begin(), candidates.end());
+    if (candidates.size() > static_cast<std::size_t>(std::max(0, o.max_submaps_per_query))) {
+      candidates.resize(static_cast<std::size_t>(std::max(0, o.max_submaps_per_query)));
+    }
+    if (candidates.empty()) return;
+    const mapping::PreparedScan scan = mapping::PrepareScan(frames_[keyframes_[k]].scan, matcher_.options());
+    for (const auto& [distance, s] : candidates) {
+      const Submap& submap = submaps_[s];
+      const frontend::Pose2 anchor = ToPose(graph_.poses[submap.first_keyframe]);
+      ++result_->scan_closure_attempts;
+      const auto closure = MatchScanToSubmap(submap, scan, anchor.Between(query), matcher_, o);
+      if (!closure) continue;
+      const frontend::Pose2& z = closure->pose_in_anchor;
+      Se2Edge edge{static_cast<int>(submap.first_keyframe), static_cast<int>(k), z.x_m, z.y_m, z.theta_rad,
+                   Eigen::Vector3d(1.0 / (o.sigma_xy_m * o.sigma_xy_m), 1.0 / (o.sigma_xy_m * o.sigma_xy_m),
+                                   1.0 / (o.sigma_yaw_rad * o.sigma_yaw_rad))
+                       .asDiagonal()};
+      edge.robust = true;
+      graph_.pose_edges.push_back(edge);
+      result_->closures.push_back({"scan", edge.from_id, edge.to_id, "", closure->score});
+      closure_edges_.push_back(graph_.pose_edges.size() - 1);
+    }
+  }
+
+  const std::vector<frontend::SensorFrame>& frames_;
+  const std::vector<frontend::StampedPose>& filter_;
+  const mapping::ScanMatcher& matcher_;
+  std::vector<Submap> submaps_;
+  const FusionOptions& options_;
+  FusionResult* result_;
+  PoseGraph& graph_;
+  const std::vector<std::size_t>& keyframes_;
+  std::vector<double> travel_;
+  ContextAssociator associator_;
+  int next_landmark_id_;
+  std::vector<std::size_t> closure_edges_;  // per result_->closures: its index in its edge list
+};
+
+}  // namespace
+
+std::vector<frontend::StampedPose> InterpolateFromKeyframes(const std::vector<frontend::StampedPose>& filter_trajectory,
+                                                            const std::vector<std::size_t>& keyframe_frames,
+                                                            const std::vector<Se2Vertex>& keyframe_poses) {
+  std::vector<frontend::StampedPose> trajectory;
+  trajectory.reserve(filter_trajectory.size());
+  std::size_t a = 0;  // the keyframe at or before the frame
+  for (std::size_t f = 0; f < filter_trajectory.size(); ++f) {
+    while (a + 1 < keyframe_frames.size() && keyframe_frames[a + 1] <= f) ++a;
+    const frontend::StampedPose& frame = filter_trajectory[f];
+    const frontend::StampedPose& ka = filter_trajectory[keyframe_frames[a]];
+    const frontend::Pose2 from_a = ToPose(keyframe_poses[a]).Compose(ka.pose.Between(frame.pose));
+    if (keyframe_frames[a] == f || a + 1 == keyframe_frames.size()) {
+      trajectory.push_back({frame.timestamp_s, from_a});
+      continue;
+    }
+    const frontend::StampedPose& kb = filter_trajectory[keyframe_frames[a + 1]];
+    const frontend::Pose2 from_b = ToPose(keyframe_poses[a + 1]).Compose(kb.pose.Between(frame.pose));
+    const double span = kb.timestamp_s - ka.timestamp_s;
+    const double t = span > 0.0 ? std::clamp((frame.timestamp_s - ka.timestamp_s) / span, 0.0, 1.0) : 0.0;
+    trajectory.push_back({frame.timestamp_s, frontend::Interpolate(from_a, from_b, t)});
+  }
+  return trajectory;
+}
+
+frontend::Result<FusionResult> FuseFilterResult(const std::vector<frontend::SensorFrame>& frames,
+                                                const std::vector<frontend::StampedPose>& filter_trajectory,
+                                                const mapping::ScanMatcher& matcher,
+                                                const mapping::OccupancyGridOptions& grid_options,
+                                                const mapping::ScanInsertionOptions& insertion_options,
+                                                const FusionOptions& options) {
+  FusionResult result;
+  if (filter_trajectory.empty() || filter_trajectory.size() != frames.size()) {
+    return frontend::InputError{"backend", 0, "the filter's trajectory must hold one pose per frame"};
+  }
+  result.keyframe_frames = SelectKeyframes(filter_trajectory, frames, options.keyframes);
+  std::vector<Submap> submaps;
+  if (options.scan_closures.enabled) {
+    submaps = BuildSubmaps(frames, filter_trajectory, result.keyframe_frames, options.submaps, grid_options,
+                           insertion_options);
+  }
+  GraphBuilder builder(frames, filter_trajectory, matcher, std::move(submaps), options, &result);
+  GraphOptimizerOptions resolve = options.solver;
+  resolve.max_iterations = options.resolve_iterations;
+  resolve.landmark_covariances = false;
+  for (std::size_t k = 0; k < result.keyframe_frames.size(); ++k) {
+    builder.AddKeyframe(k);
+    if (options.resolve_every_keyframes > 0 && k > 0 &&
+        k % static_cast<std::size_t>(options.resolve_every_keyframes) == 0) {
+      auto solved = OptimizeGraph(resolve, "backend", &result.graph);
+      if (!solved) return solved.error();
+      ++result.resolves;
+    }
+  }
+  auto solved = OptimizeGraph(options.solver, "backend", &result.graph);
+  if (!solved) return solved.error();
+  result.final_solve = solved.value();
+  builder.RecordClosureErrors();
+
+  for (const LandmarkTrack& track : builder.tracks()) {
+    const XyVertex& v = result.graph.landmarks[track.vertex];
+    mapping::ContextLandmark landmark{track.text, {v.x_m, v.y_m}, Eigen::Matrix2d::Identity(), track.observations};
+    const auto covariance = result.final_solve.landmark_covariances.find(v.id);
+    if (covariance != result.final_solve.landmark_covariances.end()) landmark.covariance = covariance->second;
+    result.landmarks.push_back(landmark);
+  }
+  result.trajectory = InterpolateFromKeyframes(filter_trajectory, result.keyframe_frames, result.graph.poses);
+  std::vector<frontend::Pose2> filter_keyframes, graph_keyframes;
+  for (std::size_t k = 0; k < result.keyframe_frames.size(); ++k) {
+    filter_keyframes.push_back(filter_trajectory[result.keyframe_frames[k]].pose);
+    graph_keyframes.push_back(ToPose(result.graph.poses[k]));
+  }
+  result.cross_check = CompareTrajectories(filter_keyframes, graph_keyframes, options.cross_check);
+  return result;
+}
+
+}  // namespace contextslam::backend

@@ -1,0 +1,98 @@
+#pragma once
+
+// The pose-graph backend run over the particle filter's result: keyframes of the best
+// particle's trajectory, relative-pose edges from its scan-matched motion, text landmarks with
+// range-bearing detections (loop closures when a sign is read again after an excursion), scan
+// loop closures against submaps of earlier keyframes, an incremental re-solve every few
+// keyframes warm-started from the last solution and a final full solve; then every scan's pose
+// from the optimized keyframes, and a cross-check of the filter against the graph.
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "backend/context_association.h"
+#include "backend/cross_check.h"
+#include "backend/graph_optimizer.h"
+#include "backend/keyframes.h"
+#include "backend/pose_graph.h"
+#include "backend/scan_loop_closure.h"
+#include "backend/submaps.h"
+#include "frontend/sensor_frame.h"
+#include "frontend/trajectory_io.h"
+#include "mapping/context_ekf.h"
+#include "mapping/scan_matcher.h"
+
+namespace contextslam::backend {
+
+// Noise of the relative-pose edge between consecutive keyframes, taken from the filter's motion:
+// a floor plus a part that grows with the motion (the filter's proposal covariance is of a
+// particle's absolute pose in its own map, not of this motion, and frames between filter
+// updates have none).
+struct RelativeEdgeNoise {
+  double sigma_xy_m = 0.01;
+  double sigma_xy_per_m = 0.02;
+  double sigma_yaw_rad = 0.003;
+  double sigma_yaw_per_rad = 0.02;
+};
+
+struct FusionOptions {
+  KeyframeOptions keyframes;
+  RelativeEdgeNoise relative;
+  SubmapOptions submaps;
+  ScanLoopClosureOptions scan_closures;
+  bool context_closures = true;
+  ContextAssociationOptions context;
+  mapping::ContextSensorNoise context_noise;  // σ_r, σ_θ of the detections
+  // Re-solve after this many new keyframes (0: only the final solve).
+  int resolve_every_keyframes = 50;
+  int resolve_iterations = 10;
+  // The loss on loop-closure edges (context and scan); the relative-pose edges have none.
+  GraphOptimizerOptions solver{100, RobustLoss::kCauchy, 1.0, true};
+  // A loop edge whose final χ² exceeds these (99 % for 3 and 2 degrees of freedom) is reported
+  // as an outlier: the robust loss let it go.
+  double outlier_chi2_pose = 11.34;
+  double outlier_chi2_landmark = 9.21;
+  CrossCheckOptions cross_check;
+};
+
+// A loop-closure edge of the final graph.
+struct LoopClosure {
+  std::string kind;  // "scan" or "context"
+  int from_id = 0;   // pose vertex (a submap's anchor, or the observing keyframe)
+  int to_id = 0;     // pose vertex (the matched keyframe) or landmark vertex
+  std::string text;  // context only
+  double score = 0.0;  // scan: the match score; context: the gate's Mahalanobis distance²
+  double chi2 = 0.0;   // at the final solution
+  bool outlier = false;
+};
+
+struct FusionResult {
+  PoseGraph graph;                            // the final, optimized graph
+  std::vector<std::size_t> keyframe_frames;   // frame index of each pose vertex (id = position)
+  std::vector<frontend::StampedPose> trajectory;  // one optimized pose per frame
+  std::vector<mapping::ContextLandmark> landmarks;  // at the optimized positions, marginal covariances
+  std::vector<LoopClosure> closures;
+  std::size_t context_edges = 0;
+  std::size_t scan_closure_attempts = 0;
+  std::size_t resolves = 0;
+  OptimizationSummary final_solve;
+  CrossCheck cross_check;
+};
+
+// Runs the backend over 'frames' and the filter's per-frame poses 'filter_trajectory'.
+// Deterministic. 'matcher' refines scan closures.
+frontend::Result<FusionResult> FuseFilterResult(const std::vector<frontend::SensorFrame>& frames,
+                                                const std::vector<frontend::StampedPose>& filter_trajectory,
+                                                const mapping::ScanMatcher& matcher,
+                                                const mapping::OccupancyGridOptions& grid_options,
+                                                const mapping::ScanInsertionOptions& insertion_options,
+                                                const FusionOptions& options);
+
+// One pose per frame from the optimized keyframes: a frame between keyframes a and b is placed
+// by the filter's motion from each, the two blended linearly in time.
+std::vector<frontend::StampedPose> InterpolateFromKeyframes(const std::vector<frontend::StampedPose>& filter_trajectory,
+                                                            const std::vector<std::size_t>& keyframe_frames,
+                                                            const std::vector<Se2Vertex>& keyframe_poses);
+
+}  // namespace contextslam::backend

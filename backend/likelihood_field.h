@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "mapping/occupancy_grid.h"
+
+namespace contextslam::backend {
+
+// A precomputed scan-matching score over a grid's known area (Olson, "Real-time correlative scan
+// matching", ICRA 2009): per cell exp(-d² / (2σ²)), d the distance from the cell to the nearest
+// occupied cell, so scoring a candidate pose costs one lookup per beam.
+class LikelihoodField {
+ public:
+  // From 'grid': cells above 'occupied_log_odds' are obstacles; 'sigma_m' sets the kernel.
+  LikelihoodField(const mapping::OccupancyGrid& grid, double occupied_log_odds, double sigma_m);
+
+  // Score at world point 'p', or a negative value where the grid knows nothing (never observed,
+  // or outside): such beams neither support nor contradict a pose.
+  float At(const Eigen::Vector2d& p) const {
+    const int x = static_cast<int>(std::floor(p.x() * inverse_resolution_)) - min_x_;
+    const int y = static_cast<int>(std::floor(p.y() * inverse_resolution_)) - min_y_;
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) return -1.0f;
+    return values_[static_cast<std::size_t>(y) * width_ + x];
+  }
+
+  bool empty() const { return values_.empty(); }
+
+ private:
+  double inverse_resolution_ = 20.0;
+  int min_x_ = 0;
+  int min_y_ = 0;
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<float> values_;  // row-major, -1 for unknown cells
+};
+
+}  // namespace contextslam::backend

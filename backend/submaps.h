@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "backend/likelihood_field.h"
+#include "frontend/sensor_frame.h"
+#include "frontend/trajectory_io.h"
+#include "mapping/occupancy_grid.h"
+#include "mapping/scan_inserter.h"
+
+namespace contextslam::backend {
+
+struct SubmapOptions {
+  // Keyframes per submap; consecutive submaps share their boundary keyframe.
+  int keyframes = 20;
+  // Kernel of the submaps' likelihood fields (see LikelihoodField).
+  double field_sigma_m = 0.05;
+  double occupied_log_odds = 0.0;
+};
+
+// A local occupancy grid of a run of consecutive keyframes, in the frame of its first keyframe
+// (the anchor): rigid, so a scan matched against it gives a pose relative to the anchor however
+// the graph later moves the anchor.
+struct Submap {
+  std::size_t first_keyframe = 0;  // positions in the keyframe list, both included
+  std::size_t last_keyframe = 0;
+  mapping::OccupancyGrid grid;
+  LikelihoodField field;
+};
+
+// Submaps over 'keyframes' (frame indices, increasing): every frame from a submap's first to its
+// last keyframe inserted at its pose in 'trajectory' relative to the anchor's.
+std::vector<Submap> BuildSubmaps(const std::vector<frontend::SensorFrame>& frames,
+                                 const std::vector<frontend::StampedPose>& trajectory,
+                                 const std::vector<std::size_t>& keyframes, const SubmapOptions& options,
+                                 const mapping::OccupancyGridOptions& grid_options,
+                                 const mapping::ScanInsertionOptions& insertion_options);
+
+}  // namespace contextslam::backend

@@ -1,0 +1,119 @@
+// The pose-graph backend (backend/fusion.h) on a simulated run of the store-like world, fed a
+// trajectory that drifts: the true poses with their increments stretched by 1 % and turned by
+// 2 mrad per metre, as wheel odometry does (the simulator's own odometry noise is of this kind).
+// Loop closures, from re-read signs and from scans matched to earlier submaps, must pull the
+// trajectory back towards the truth; the keyframe chain alone cannot.
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "backend/fusion.h"
+#include "eval/simulator.h"
+#include "eval/world_loader.h"
+#include "frontend/sensor_frames.h"
+
+namespace contextslam {
+namespace {
+
+struct DriftingRun {
+  std::vector<frontend::SensorFrame> frames;
+  std::vector<frontend::Pose2> truth;              // per frame
+  std::vector<frontend::StampedPose> drifting;     // per frame
+};
+
+const DriftingRun& DriftRun() {
+  static const DriftingRun run = [] {
+    DriftingRun r;
+    auto world = eval::LoadWorld(std::string(CONTEXTSLAM_SOURCE_DIR) + "/eval/worlds/store-like.yaml");
+    EXPECT_TRUE(world.ok());
+    eval::SimulatorOptions options;
+    options.route = 0;
+    options.seed = 1;
+    auto simulation = eval::Simulate(world.value(), options);
+    EXPECT_TRUE(simulation.ok());
+    r.frames = frontend::BuildSensorFrames(simulation.value().log);
+    for (const auto& t : frontend::TruePoses(simulation.value().log)) r.truth.push_back(t.true_pose);
+    r.truth.resize(r.frames.size());
+    frontend::Pose2 pose = r.truth.front();
+    for (std::size_t i = 0; i < r.frames.size(); ++i) {
+      if (i > 0) {
+        const frontend::Pose2 step = r.truth[i - 1].Between(r.truth[i]);
+        const double length = std::hypot(step.x_m, step.y_m);
+        pose = pose.Compose({1.01 * step.x_m, 1.01 * step.y_m, step.theta_rad + 0.002 * length});
+      }
+      r.drifting.push_back({r.frames[i].timestamp_s, pose});
+    }
+    return r;
+  }();
+  return run;
+}
+
+double RmseToTruth(const std::vector<frontend::StampedPose>& trajectory) {
+  const DriftingRun& run = DriftRun();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    sum += std::pow(trajectory[i].pose.x_m - run.truth[i].x_m, 2) + std::pow(trajectory[i].pose.y_m - run.truth[i].y_m, 2);
+  }
+  return std::sqrt(sum / static_cast<double>(trajectory.size()));
+}
+
+backend::FusionResult Fuse(bool scans, bool context) {
+  const DriftingRun& run = DriftRun();
+  backend::FusionOptions options;
+  options.scan_closures.enabled = scans;
+  options.context_closures = context;
+  const mapping::ScanMatcher matcher{mapping::ScanMatcherOptions{}};
+  auto fused = backend::FuseFilterResult(run.frames, run.drifting, matcher, {}, {}, options);
+  EXPECT_TRUE(fused.ok()) << fused.error().ToString();
+  return fused.value();
+}
+
+TEST(FusionSimulatedTest, TheDriftIsLargeEnoughToMatter) {
+  // The drifting input is off by decimetres, well above what the tests below accept.
+  EXPECT_GT(RmseToTruth(DriftRun().drifting), 0.2);  // 0.25 m measured
+}
+
+TEST(FusionSimulatedTest, ScanLoopClosuresPullTheDriftBack) {
+  const backend::FusionResult fused = Fuse(true, false);
+  ASSERT_EQ(fused.trajectory.size(), DriftRun().frames.size());
+  EXPECT_GT(fused.closures.size(), 10u);
+  // Measured 0.06 m of 0.25: scans see every aisle again, and the scan noise (0.01 m) is far
+  // below the drift; 0.35 of the drift leaves room for a different world seed, not for a
+  // backend that merely smooths.
+  EXPECT_LT(RmseToTruth(fused.trajectory), 0.35 * RmseToTruth(DriftRun().drifting));
+}
+
+TEST(FusionSimulatedTest, ReReadSignsPullTheDriftBack) {
+  const backend::FusionResult fused = Fuse(false, true);
+  std::size_t context_closures = 0;
+  for (const auto& c : fused.closures) context_closures += c.kind == "context" ? 1 : 0;
+  EXPECT_GT(context_closures, 0u);
+  // Measured 0.16 m of 0.25: signs are few (three, six texts each, plus two single texts) and
+  // read at 0.05 m / 0.05 rad, so they correct less than scans do.
+  EXPECT_LT(RmseToTruth(fused.trajectory), 0.8 * RmseToTruth(DriftRun().drifting));
+}
+
+TEST(FusionSimulatedTest, WithoutClosuresTheGraphKeepsTheDrift) {
+  const backend::FusionResult fused = Fuse(false, false);
+  EXPECT_TRUE(fused.closures.empty());
+  EXPECT_NEAR(RmseToTruth(fused.trajectory), RmseToTruth(DriftRun().drifting), 0.01);
+}
+
+TEST(FusionSimulatedTest, BothKindsTogetherAndTheCrossCheckSeesTheDriftingInputDisagree) {
+  const backend::FusionResult fused = Fuse(true, true);
+  EXPECT_LT(RmseToTruth(fused.trajectory), 0.35 * RmseToTruth(DriftRun().drifting));
+  // The scene is static and the scans clean: few closures may end as outliers (those the drifting
+  // chain strains most), not a large share.
+  std::size_t outliers = 0;
+  for (const auto& c : fused.closures) outliers += c.outlier ? 1 : 0;
+  EXPECT_LT(outliers * 10, fused.closures.size());
+  EXPECT_EQ(fused.cross_check.verdict, "disagree");
+  EXPECT_GT(fused.cross_check.max_translation_m, 0.25);
+  EXPECT_EQ(fused.graph.poses.size(), fused.keyframe_frames.size());
+}
+
+}  // namespace
+}  // namespace contextslam
