@@ -13,6 +13,7 @@
 #include "apps/progress_bar.h"
 #include "backend/fusion.h"
 #include "backend/g2o_io.h"
+#include "backend/fused_map.h"
 #include "frontend/file_io.h"
 #include "frontend/sensor_frames.h"
 #include "frontend/trajectory_io.h"
@@ -176,13 +177,15 @@ int RunMapCommand(const MapCommandOptions& options) {
                                                config.insertion, fusion_options);
         if (!fused) return Fail(fused.error().ToString());
         filtered = std::move(product);
-        product = MapProduct{mapping::MappingResult{mapping::OccupancyGrid(config.grid), fused.value().trajectory},
+        backend::FusedMapOptions fused_map_options = config.fused_map;
+        fused_map_options.refinement.threads = options.threads;
+        std::size_t aligned_scans = 0;
+        product = MapProduct{backend::BuildFusedMap(frames, fused.value().trajectory, config.grid, config.insertion,
+                                                    config.rbpf.matcher, fused_map_options, &aligned_scans),
                              fused.value().landmarks, true};
-        for (std::size_t i = 0; i < frames.size(); ++i) {
-          mapping::InsertScan(product.result.trajectory[i].pose, frames[i].scan, config.insertion, &product.result.grid);
-        }
         graph_g2o = backend::FormatG2o(fused.value().graph);
         backend_report = BackendReportJson(fused.value(), SecondsSince(backend_start));
+        backend_report["aligned_scans"] = aligned_scans;
       }
     }
   }

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "backend/fused_map.h"
 #include "backend/fusion.h"
 #include "frontend/carmen_log_reader.h"
 #include "frontend/input_error.h"
@@ -28,6 +29,7 @@ struct MapConfig {
   mapping::ScanRefinementOptions refinement;
   // The backend of --method fused; its context noise is taken from rbpf.context.
   backend::FusionOptions backend;
+  backend::FusedMapOptions fused_map;
   std::string robust_loss = "cauchy";  // backend.solver.robust_loss: none, huber or cauchy
 };
 

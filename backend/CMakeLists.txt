@@ -13,9 +13,11 @@ target_sources(contextslam_backend PRIVATE
   likelihood_field.cc
   pose_graph.cc
   scan_loop_closure.cc
+  smooth_scan_refinement.cc
   submaps.cc
+  fused_map.cc
 )
 target_link_libraries(contextslam_backend
   PUBLIC contextslam::mapping Ceres::ceres
-  PRIVATE contextslam_suitesparse_cholmod opencv_core opencv_imgproc)
+  PRIVATE contextslam_suitesparse_cholmod opencv_core opencv_imgproc TBB::tbb)
 contextslam_target_options(contextslam_backend)

@@ -12,5 +12,6 @@ contextslam_add_test(backend_tests
     pose_prior_residual_test.cc
     range_bearing_residual_test.cc
     relative_pose_residual_test.cc
+    smooth_scan_refinement_test.cc
     square_loop_solve_test.cc
   LIBS contextslam::backend)

@@ -1,0 +1,147 @@
+#include "backend/smooth_scan_refinement.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <ceres/ceres.h>
+#include <ceres/cubic_interpolation.h>
+#include <opencv2/imgproc.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+namespace contextslam::backend {
+namespace {
+
+// The likelihood field of a grid as a dense array for ceres::BiCubicInterpolator: cell (x, y)
+// is sample (row y − min_y, column x − min_x), its value at the cell centre.
+struct DenseField {
+  int min_x = 0, min_y = 0, width = 0, height = 0;
+  double resolution = 0.05;
+  std::vector<double> values;
+};
+
+DenseField MakeDenseField(const mapping::OccupancyGrid& grid, double occupied_log_odds, double sigma_m) {
+  DenseField field;
+  const mapping::CellBox box = grid.KnownBounds();
+  if (box.empty) return field;
+  field.min_x = box.min.x;
+  field.min_y = box.min.y;
+  field.width = box.Width();
+  field.height = box.Height();
+  field.resolution = grid.resolution();
+  cv::Mat free(field.height, field.width, CV_8UC1, cv::Scalar(255));
+  for (int y = 0; y < field.height; ++y) {
+    for (int x = 0; x < field.width; ++x) {
+      if (grid.LogOdds({field.min_x + x, field.min_y + y}) > occupied_log_odds) free.at<std::uint8_t>(y, x) = 0;
+    }
+  }
+  cv::Mat distance;
+  cv::distanceTransform(free, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  field.values.resize(static_cast<std::size_t>(field.width) * field.height);
+  const double k = 1.0 / (2.0 * sigma_m * sigma_m);
+  for (int y = 0; y < field.height; ++y) {
+    for (int x = 0; x < field.width; ++x) {
+      const double d = distance.at<float>(y, x) * field.resolution;
+      field.values[static_cast<std::size_t>(y) * field.width + x] = std::exp(-d * d * k);
+    }
+  }
+  return field;
+}
+
+using FieldGrid = ceres::Grid2D<double, 1>;
+using FieldInterpolator = ceres::BiCubicInterpolator<FieldGrid>;
+
+// Residuals 1 − F(pose · p_i) / √n over the beams' end points p_i (robot frame).
+class BeamsResidual {
+ public:
+  BeamsResidual(const FieldInterpolator& field, const DenseField& dense, const std::vector<Eigen::Vector2d>& points)
+      : field_(field), dense_(dense), points_(points) {}
+
+  template <typename T>
+  bool operator()(const T* pose, T* residuals) const {
+    using std::cos;
+    using std::sin;
+    const T c = cos(pose[2]), s = sin(pose[2]);
+    const double inverse_resolution = 1.0 / dense_.resolution;
+    const double scale = 1.0 / std::sqrt(static_cast<double>(points_.size()));
+    for (std::size_t i = 0; i < points_.size(); ++i) {
+      const T x = pose[0] + c * points_[i].x() - s * points_[i].y();
+      const T y = pose[1] + s * points_[i].x() + c * points_[i].y();
+      T value;
+      field_.Evaluate(y * inverse_resolution - (dense_.min_y + 0.5), x * inverse_resolution - (dense_.min_x + 0.5),
+                      &value);
+      residuals[i] = scale * (1.0 - value);
+    }
+    return true;
+  }
+
+ private:
+  const FieldInterpolator& field_;
+  const DenseField& dense_;
+  const std::vector<Eigen::Vector2d>& points_;
+};
+
+// Pulls the pose towards where it started: w_t (x − x₀), w_t (y − y₀), w_r (θ − θ₀).
+struct StartResidual {
+  frontend::Pose2 start;
+  double translation_weight, rotation_weight;
+  template <typename T>
+  bool operator()(const T* pose, T* residuals) const {
+    residuals[0] = translation_weight * (pose[0] - start.x_m);
+    residuals[1] = translation_weight * (pose[1] - start.y_m);
+    residuals[2] = rotation_weight * (pose[2] - start.theta_rad);
+    return true;
+  }
+};
+
+}  // namespace
+
+std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, const mapping::OccupancyGrid& grid,
+                             const mapping::ScanMatcherOptions& beams, const SmoothRefinementOptions& options,
+                             std::vector<frontend::StampedPose>* trajectory) {
+  if (!options.enabled) return 0;
+  const DenseField dense = MakeDenseField(grid, options.occupied_log_odds, options.field_sigma_m);
+  if (dense.values.empty()) return 0;
+  const FieldGrid field_grid(dense.values.data(), 0, dense.height, 0, dense.width);
+  const FieldInterpolator field(field_grid);
+  const std::size_t count = std::min(frames.size(), trajectory->size());
+  std::vector<char> refined(count, 0);
+  auto refine = [&](std::size_t f) {
+    const mapping::PreparedScan scan = mapping::PrepareScan(frames[f].scan, beams);
+    if (scan.end_points.size() < 10) return;  // too few beams to fix a pose
+    const frontend::Pose2 start = (*trajectory)[f].pose;
+    double pose[3] = {start.x_m, start.y_m, start.theta_rad};
+    ceres::Problem problem;
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BeamsResidual, ceres::DYNAMIC, 3>(
+                                 new BeamsResidual(field, dense, scan.end_points),
+                                 static_cast<int>(scan.end_points.size())),
+                             nullptr, pose);
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<StartResidual, 3, 3>(
+                                 new StartResidual{start, options.translation_weight, options.rotation_weight}),
+                             nullptr, pose);
+    ceres::Solver::Options solver_options;
+    solver_options.linear_solver_type = ceres::DENSE_QR;
+    solver_options.max_num_iterations = options.max_iterations;
+    solver_options.num_threads = 1;
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver_options, &problem, &summary);
+    const frontend::Pose2 result(pose[0], pose[1], pose[2]);
+    const frontend::Pose2 shift = start.Between(result);
+    if (!summary.IsSolutionUsable() || std::hypot(shift.x_m, shift.y_m) > options.max_shift_m ||
+        std::abs(shift.theta_rad) > options.max_turn_rad) {
+      return;
+    }
+    (*trajectory)[f].pose = result;
+    refined[f] = 1;
+  };
+  tbb::task_arena arena(std::max(1, options.threads));
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count), [&](const tbb::blocked_range<std::size_t>& range) {
+      for (std::size_t f = range.begin(); f != range.end(); ++f) refine(f);
+    });
+  });
+  return static_cast<std::size_t>(std::count(refined.begin(), refined.end(), 1));
+}
+
+}  // namespace contextslam::backend

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <vector>
+
+#include "frontend/sensor_frame.h"
+#include "frontend/trajectory_io.h"
+#include "mapping/occupancy_grid.h"
+#include "mapping/scan_matcher.h"
+
+namespace contextslam::backend {
+
+struct SmoothRefinementOptions {
+  bool enabled = true;
+  // Kernel of the likelihood field the scans are aligned to.
+  double field_sigma_m = 0.05;
+  double occupied_log_odds = 0.0;
+  // Weights of staying at the starting pose, against the mean beam residual (Cartographer's
+  // ceres scan matcher has the same three terms).
+  double translation_weight = 1.0;
+  double rotation_weight = 1.0;
+  int max_iterations = 10;
+  // A refined pose further than this from its start is not trusted and the start is kept.
+  double max_shift_m = 0.1;
+  double max_turn_rad = 0.05;
+  // Frames are refined independently, in parallel; the result does not depend on this.
+  int threads = 1;
+};
+
+// Aligns every scan to 'grid' by minimising Σ (1 − F(pose · end point))² with Ceres, F the
+// grid's likelihood field under bicubic interpolation: a smooth objective, so the optimum is
+// found to well below a cell (the hill-climbing score is piecewise constant there). Returns how
+// many poses of 'trajectory' were replaced.
+std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, const mapping::OccupancyGrid& grid,
+                             const mapping::ScanMatcherOptions& beams, const SmoothRefinementOptions& options,
+                             std::vector<frontend::StampedPose>* trajectory);
+
+}  // namespace contextslam::backend
