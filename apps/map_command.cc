@@ -2,6 +2,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -76,6 +77,15 @@ std::vector<frontend::Pose2> Poses(const std::vector<frontend::StampedPose>& tra
   return poses;
 }
 
+// The poses in time order, those of equal stamps in frame order. Frames follow each sensor's
+// file order, whose stamps may step back (see frontend::CarmenReadOptions); a TUM file is read
+// as a time series.
+std::vector<frontend::StampedPose> SortedByTime(std::vector<frontend::StampedPose> trajectory) {
+  std::stable_sort(trajectory.begin(), trajectory.end(),
+                   [](const auto& a, const auto& b) { return a.timestamp_s < b.timestamp_s; });
+  return trajectory;
+}
+
 // map.pgm, map.yaml, trajectory.tum, map.png and (with context) context.json of 'product',
 // named under 'prefix'.
 std::vector<std::pair<std::string, std::string>> ProductFiles(const MapProduct& product, const mapping::GridImage& image,
@@ -86,7 +96,7 @@ std::vector<std::pair<std::string, std::string>> ProductFiles(const MapProduct& 
   std::vector<std::pair<std::string, std::string>> files = {
       {prefix + "map.pgm", mapping::FormatPgm(image)},
       {prefix + "map.yaml", mapping::FormatMapYaml(image, "map.pgm", config.map_image)},
-      {prefix + "trajectory.tum", frontend::FormatTum(product.result.trajectory)},
+      {prefix + "trajectory.tum", frontend::FormatTum(SortedByTime(product.result.trajectory))},
       {prefix + "map.png",
        mapping::RenderMapPng(image, {{Poses(product.result.trajectory), {30, 100, 220}, label}}, marks, title)},
   };
@@ -180,12 +190,15 @@ int RunMapCommand(const MapCommandOptions& options) {
         backend::FusedMapOptions fused_map_options = config.fused_map;
         fused_map_options.refinement.threads = options.threads;
         std::size_t aligned_scans = 0;
+        const auto fused_map_start = Clock::now();
         product = MapProduct{backend::BuildFusedMap(frames, fused.value().trajectory, config.grid, config.insertion,
                                                     config.rbpf.matcher, fused_map_options, &aligned_scans),
                              fused.value().landmarks, true};
+        const double fused_map_s = SecondsSince(fused_map_start);
         graph_g2o = backend::FormatG2o(fused.value().graph);
         backend_report = BackendReportJson(fused.value(), SecondsSince(backend_start));
         backend_report["aligned_scans"] = aligned_scans;
+        backend_report["seconds"]["fused_map"] = fused_map_s;
       }
     }
   }

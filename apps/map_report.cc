@@ -88,7 +88,8 @@ nlohmann::json BackendReportJson(const backend::FusionResult& fusion, double sec
                        {"max_rotation_rad", check.max_rotation_rad},
                        {"disagreeing_keyframes", check.disagreeing_keyframes},
                        {"verdict", check.verdict}}},
-      {"seconds", seconds},
+      {"seconds", {{"submaps", fusion.submaps_s}, {"graph", fusion.graph_s}, {"final_solve", fusion.final_solve_s},
+                   {"total", seconds}}},
   };
 }
 

@@ -13,7 +13,7 @@ struct CorrelativeSearchOptions {
   // The window searched around the initial pose: ± these, in these steps.
   double window_m = 0.3;
   double window_rad = 0.1;
-  double linear_step_m = 0.05;
+  double linear_step_m = 0.05;  // rounded to whole cells of the field
   double angular_step_rad = 0.01;
   // At least this fraction of the beams must end in known cells for a score to count.
   double min_known_fraction = 0.5;

@@ -1,6 +1,7 @@
 #include "backend/fusion.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -206,8 +207,9 @@ std::vector<frontend::StampedPose> InterpolateFromKeyframes(const std::vector<fr
     }
     const frontend::StampedPose& kb = filter_trajectory[keyframe_frames[a + 1]];
     const frontend::Pose2 from_b = ToPose(keyframe_poses[a + 1]).Compose(kb.pose.Between(frame.pose));
-    const double span = kb.timestamp_s - ka.timestamp_s;
-    const double t = span > 0.0 ? std::clamp((frame.timestamp_s - ka.timestamp_s) / span, 0.0, 1.0) : 0.0;
+    // By frame count, as the filter spreads its corrections (log stamps may step back).
+    const double t = static_cast<double>(f - keyframe_frames[a]) /
+                     static_cast<double>(keyframe_frames[a + 1] - keyframe_frames[a]);
     trajectory.push_back({frame.timestamp_s, frontend::Interpolate(from_a, from_b, t)});
   }
   return trajectory;
@@ -224,11 +226,16 @@ frontend::Result<FusionResult> FuseFilterResult(const std::vector<frontend::Sens
     return frontend::InputError{"backend", 0, "the filter's trajectory must hold one pose per frame"};
   }
   result.keyframe_frames = SelectKeyframes(filter_trajectory, frames, options.keyframes);
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  auto start = Clock::now();
   std::vector<Submap> submaps;
   if (options.scan_closures.enabled) {
     submaps = BuildSubmaps(frames, filter_trajectory, result.keyframe_frames, options.submaps, grid_options,
                            insertion_options);
   }
+  result.submaps_s = since(start);
+  start = Clock::now();
   GraphBuilder builder(frames, filter_trajectory, matcher, std::move(submaps), options, &result);
   GraphOptimizerOptions resolve = options.solver;
   resolve.max_iterations = options.resolve_iterations;
@@ -242,9 +249,12 @@ frontend::Result<FusionResult> FuseFilterResult(const std::vector<frontend::Sens
       ++result.resolves;
     }
   }
+  result.graph_s = since(start);
+  start = Clock::now();
   auto solved = OptimizeGraph(options.solver, "backend", &result.graph);
   if (!solved) return solved.error();
   result.final_solve = solved.value();
+  result.final_solve_s = since(start);
   builder.RecordClosureErrors();
 
   for (const LandmarkTrack& track : builder.tracks()) {

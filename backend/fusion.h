@@ -78,6 +78,10 @@ struct FusionResult {
   std::size_t resolves = 0;
   OptimizationSummary final_solve;
   CrossCheck cross_check;
+  // Wall time of the stages, seconds.
+  double submaps_s = 0.0;
+  double graph_s = 0.0;  // keyframes, loop-closure search and the incremental re-solves
+  double final_solve_s = 0.0;
 };
 
 // Runs the backend over 'frames' and the filter's per-frame poses 'filter_trajectory'.
@@ -90,7 +94,7 @@ frontend::Result<FusionResult> FuseFilterResult(const std::vector<frontend::Sens
                                                 const FusionOptions& options);
 
 // One pose per frame from the optimized keyframes: a frame between keyframes a and b is placed
-// by the filter's motion from each, the two blended linearly in time.
+// by the filter's motion from each, the two blended linearly by frame count.
 std::vector<frontend::StampedPose> InterpolateFromKeyframes(const std::vector<frontend::StampedPose>& filter_trajectory,
                                                             const std::vector<std::size_t>& keyframe_frames,
                                                             const std::vector<Se2Vertex>& keyframe_poses);

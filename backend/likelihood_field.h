@@ -27,6 +27,18 @@ class LikelihoodField {
   }
 
   bool empty() const { return values_.empty(); }
+  double resolution() const { return 1.0 / inverse_resolution_; }
+
+  // The same lookup in two steps, for searches that shift many points by whole cells: the cell
+  // (field coordinates) holding 'p', and the value of a cell, negative outside or unknown.
+  Eigen::Vector2i CellOf(const Eigen::Vector2d& p) const {
+    return {static_cast<int>(std::floor(p.x() * inverse_resolution_)) - min_x_,
+            static_cast<int>(std::floor(p.y() * inverse_resolution_)) - min_y_};
+  }
+  float ValueOfCell(int x, int y) const {
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) return -1.0f;
+    return values_[static_cast<std::size_t>(y) * width_ + x];
+  }
 
  private:
   double inverse_resolution_ = 20.0;

@@ -95,6 +95,20 @@ struct StartResidual {
   }
 };
 
+// Mean field value of the end points 'points' at 'pose'.
+double MeanField(const FieldInterpolator& field, const DenseField& dense, const std::vector<Eigen::Vector2d>& points,
+                 const frontend::Pose2& pose) {
+  double sum = 0.0;
+  for (const Eigen::Vector2d& p : points) {
+    const Eigen::Vector2d w = pose.TransformPoint(p);
+    double value = 0.0;
+    field.Evaluate(w.y() / dense.resolution - (dense.min_y + 0.5), w.x() / dense.resolution - (dense.min_x + 0.5),
+                   &value);
+    sum += value;
+  }
+  return points.empty() ? 0.0 : sum / static_cast<double>(points.size());
+}
+
 }  // namespace
 
 std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, const mapping::OccupancyGrid& grid,
@@ -107,10 +121,27 @@ std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, c
   const FieldInterpolator field(field_grid);
   const std::size_t count = std::min(frames.size(), trajectory->size());
   std::vector<char> refined(count, 0);
+  const std::vector<frontend::StampedPose> input(trajectory->begin(), trajectory->begin() + count);
   auto refine = [&](std::size_t f) {
     const mapping::PreparedScan scan = mapping::PrepareScan(frames[f].scan, beams);
     if (scan.end_points.size() < 10) return;  // too few beams to fix a pose
-    const frontend::Pose2 start = (*trajectory)[f].pose;
+    // Where to start: the frame's own pose, or where its neighbours' poses and the odometry
+    // between them put it, whichever fits the map best. A scan placed wrongly by more than the
+    // alignment can move it (a log's frames out of order, a match that slid) is so recovered
+    // from its neighbours.
+    frontend::Pose2 start = input[f].pose;
+    double best = MeanField(field, dense, scan.end_points, start);
+    for (const std::size_t n : {f - 1, f + 1}) {
+      if (f == 0 && n == f - 1) continue;
+      if (n >= count) continue;
+      const frontend::Pose2 candidate =
+          input[n].pose.Compose(frames[n].odometry.pose.Between(frames[f].odometry.pose));
+      const double score = MeanField(field, dense, scan.end_points, candidate);
+      if (score > best) {
+        best = score;
+        start = candidate;
+      }
+    }
     double pose[3] = {start.x_m, start.y_m, start.theta_rad};
     ceres::Problem problem;
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BeamsResidual, ceres::DYNAMIC, 3>(

@@ -234,7 +234,7 @@ MappingResult Rbpf::Result() const {
   for (std::size_t k = 0; k < nodes.size(); ++k) {
     const TrajectoryNode& a = *nodes[k];
     const std::size_t end = k + 1 < nodes.size() ? nodes[k + 1]->frame_index : frames;
-    // Poses by odometry from node a; with a next node b, its correction spread in time.
+    // Poses by odometry from node a; with a next node b, its correction spread over the frames.
     Eigen::Vector3d correction = Eigen::Vector3d::Zero();
     if (k + 1 < nodes.size()) {
       const TrajectoryNode& b = *nodes[k + 1];
@@ -242,11 +242,11 @@ MappingResult Rbpf::Result() const {
       correction = {b.pose.x_m - predicted_b.x_m, b.pose.y_m - predicted_b.y_m,
                     frontend::NormalizeAngle(b.pose.theta_rad - predicted_b.theta_rad)};
     }
-    const double t_a = frame_times_[a.frame_index];
-    const double t_b = end < frames ? frame_times_[end] : t_a;
+    // Spread by frame count, not time: scans come at a steady rate, and a log's stamps may step
+    // back (see frontend::CarmenReadOptions) where its frame order does not.
     for (std::size_t i = a.frame_index; i < end; ++i) {
       const frontend::Pose2 predicted = i == a.frame_index ? a.pose : a.pose.Compose(frame_motion_[i]);
-      const double t = t_b > t_a ? (frame_times_[i] - t_a) / (t_b - t_a) : 0.0;
+      const double t = static_cast<double>(i - a.frame_index) / static_cast<double>(end - a.frame_index);
       result.trajectory[i] = {frame_times_[i],
                               frontend::Pose2(predicted.x_m + t * correction.x(), predicted.y_m + t * correction.y(),
                                               predicted.theta_rad + t * correction.z())};

@@ -43,5 +43,21 @@ TEST(SmoothScanRefinementTest, KeepsTheStartWhenTheOptimumIsBeyondTheLimits) {
   EXPECT_EQ(RefineFrom(start, options).front().pose.theta_rad, start.theta_rad);
 }
 
+TEST(SmoothScanRefinementTest, AScanPlacedFarOffIsRecoveredFromItsNeighbourAndTheOdometry) {
+  // Frame 0 sits at its true pose; frame 1 was taken 0.4 m further on (so says the odometry)
+  // but its pose is 0.3 m off, beyond what the alignment may move it by itself.
+  const Pose2 first(2.4, 1.8, 0.2);
+  std::vector<frontend::SensorFrame> frames(2);
+  frames[0].scan = testing::SyntheticScan(first, 0.01, 5);
+  frames[1].scan = testing::SyntheticScan(kTruth, 0.01, 7);
+  frames[0].odometry.pose = {10.0, 5.0, 1.0};
+  frames[1].odometry.pose = frames[0].odometry.pose.Compose(first.Between(kTruth));
+  std::vector<frontend::StampedPose> trajectory = {{0.0, first}, {0.1, Pose2(2.8, 2.1, 0.2)}};
+  RefineScansOnMap(frames, testing::RoomMap(), mapping::ScanMatcherOptions{}, {}, &trajectory);
+  EXPECT_NEAR(trajectory[1].pose.x_m, kTruth.x_m, 0.01);
+  EXPECT_NEAR(trajectory[1].pose.y_m, kTruth.y_m, 0.01);
+  EXPECT_NEAR(trajectory[0].pose.x_m, first.x_m, 0.01);  // and the neighbour stays
+}
+
 }  // namespace
 }  // namespace contextslam::backend
