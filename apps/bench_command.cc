@@ -65,6 +65,8 @@ struct RunFigures {
   std::size_t updates = 0;
   double update_median_s = 0.0;
   double update_p95_s = 0.0;
+  bool has_backend = false;
+  double backend_s = 0.0;  // graph and fused map, part of mapping_time_s
 };
 
 frontend::Result<RunFigures> ReadRunReport(const std::string& path) {
@@ -84,6 +86,10 @@ frontend::Result<RunFigures> ReadRunReport(const std::string& path) {
       f.updates = filter.at("updates").get<std::size_t>();
       f.update_median_s = filter.at("update_time_s").at("median").get<double>();
       f.update_p95_s = filter.at("update_time_s").at("p95").get<double>();
+    }
+    if (report.contains("backend")) {
+      f.has_backend = true;
+      f.backend_s = report.at("backend").at("seconds").at("total").get<double>();
     }
     return f;
   } catch (const nlohmann::json::exception& e) {
@@ -109,7 +115,7 @@ CLI::App* AddBenchCommand(CLI::App& app, BenchCommandOptions* o) {
   CLI::App* bench = app.add_subcommand("bench", "Throughput and memory of a mapping run on a CARMEN log, as a table");
   bench->add_option("LOG", o->log_path, "CARMEN log file")->required()->check(CLI::ExistingFile);
   bench->add_option("--method", o->method, "Mapping method")
-      ->check(CLI::IsMember({"odometry", "rbpf", "contextslam"}))
+      ->check(CLI::IsMember({"odometry", "rbpf", "contextslam", "fused"}))
       ->capture_default_str();
   bench->add_option("--particles", o->particles, "Number of particles (rbpf.particles)")->check(CLI::PositiveNumber);
   bench->add_option("--threads", o->threads, "Worker threads")->check(CLI::PositiveNumber)->capture_default_str();
@@ -157,13 +163,14 @@ int RunBenchCommand(const BenchCommandOptions& options) {
     runs.push_back(figures.value());
   }
 
-  std::vector<double> wall_s, mapping_s, median_s, p95_s;
+  std::vector<double> wall_s, mapping_s, median_s, p95_s, backend_s;
   double peak_mb = 0.0;
   for (const RunFigures& f : runs) {
     wall_s.push_back(f.wall_time_s);
     mapping_s.push_back(f.mapping_time_s);
     median_s.push_back(f.update_median_s);
     p95_s.push_back(f.update_p95_s);
+    backend_s.push_back(f.backend_s);
     peak_mb = std::max(peak_mb, f.peak_memory_mb);
   }
   const RunFigures& first = runs.front();
@@ -177,6 +184,12 @@ int RunBenchCommand(const BenchCommandOptions& options) {
   PrintRow("filter updates", first.has_filter ? std::to_string(first.updates) : "-");
   PrintRow("wall time (s)", Fixed(wall, 3));
   PrintRow("  of which mapping (s)", Fixed(Median(mapping_s), 3));
+  if (first.has_backend) {
+    const double backend = Median(backend_s);
+    const double before = Median(mapping_s) - backend;
+    PrintRow("    of which backend (s)", Fixed(backend, 3));
+    PrintRow("    backend / rest of mapping (%)", before > 0.0 ? Fixed(100.0 * backend / before, 1) : "-");
+  }
   PrintRow("time per update, median (ms)", first.has_filter ? Fixed(1e3 * Median(median_s), 3) : "-");
   PrintRow("time per update, 95th percentile (ms)", first.has_filter ? Fixed(1e3 * Median(p95_s), 3) : "-");
   PrintRow("log duration (s)", Fixed(first.log_duration_s, 1));

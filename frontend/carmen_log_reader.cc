@@ -90,10 +90,6 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
   messages.reserve(line_estimate);
   lines.reserve(line_estimate);
   std::map<std::string, double> last_time_by_name;
-  // Per message, the time it is sorted by: the latest stamp of its kind so far (see
-  // CarmenReadOptions::reorder_window_s).
-  std::vector<double> order_times;
-  std::map<std::string, double> stream_time_by_name;
   double newest_time = -std::numeric_limits<double>::infinity();
 
   // Returns an error to stop with, or nothing when the line may be skipped.
@@ -150,9 +146,6 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
       largest = std::max(largest, step);
     }
     last_time_by_name[parsed.name] = time;
-    const auto stream = stream_time_by_name.try_emplace(parsed.name, time).first;
-    stream->second = std::max(stream->second, time);
-    order_times.push_back(stream->second);
     newest_time = std::max(newest_time, time);
     ++report.message_counts[parsed.name];
     messages.push_back(std::move(parsed.message));
@@ -169,12 +162,12 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
   if (auto error = InterpolateRawLaserPoses(messages, lines, name)) return *error;
   if (!options.file_order) {
     // Every message is within the window of all that came before it, so a stable sort gives
-    // what a bounded reorder buffer would emit: time order, ties in file order. The keys never
-    // decrease within one kind, so each kind keeps its file order.
+    // what a bounded reorder buffer would emit: time order, ties in file order.
     std::vector<std::size_t> order(messages.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t a, std::size_t b) { return order_times[a] < order_times[b]; });
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return MessageTime(messages[a]) < MessageTime(messages[b]);
+    });
     for (std::size_t i = 0; i < order.size(); ++i) report.reordered_messages += order[i] != i;
     ApplyPermutation(order, messages);
   }

@@ -11,14 +11,10 @@ namespace contextslam::frontend {
 
 struct CarmenReadOptions {
   LaserReadingOptions laser;
-  // Messages of different kinds reach the mapper in time order, those of one kind in file
-  // order. Real logs are written slightly out of order (FR079 stamps each scan before the ODOM
-  // line that precedes it), so messages are sorted within a window of this many seconds; a
-  // message older than the newest one by more than this is a bad line. A message stamped
-  // earlier than the one before it of its kind is sorted as if stamped at that one's time: a
-  // sensor does not measure the past, its stamp is what is wrong (Intel's scans step back by up
-  // to 0.9 s where the logger's clock stalled, and their odometry shows the file order is the
-  // order they were taken in).
+  // Messages reach the mapper in time order. Real logs are written slightly out of order
+  // (Intel's scans step back by up to 0.9 s; FR079 stamps each scan before the ODOM line that
+  // precedes it), so messages are sorted within a window of this many seconds; a message older
+  // than the newest one by more than this is a bad line.
   double reorder_window_s = 2.0;
   // Keep the file's order (no sorting, no window).
   bool file_order = false;

@@ -13,6 +13,7 @@ namespace contextslam::apps {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 using ::testing::MatchesRegex;
 
 using testing::RunContextslam;
@@ -53,6 +54,11 @@ TEST(BenchCommandTest, PassesTheParticleCountToTheFilter) {
   EXPECT_THAT(run.output, MatchesRegex("(.|\n)*filter updates +[0-9]+\n(.|\n)*"));
   EXPECT_THAT(run.output, MatchesRegex("(.|\n)*time per update, median \\(ms\\) +[0-9]+\\.[0-9]+\n(.|\n)*"));
   EXPECT_THAT(run.output, HasSubstr("real-time factor"));
+  EXPECT_THAT(run.output, Not(HasSubstr("backend")));
+
+  const RunResult fused = RunContextslam("bench " + log + " --method fused --particles 2");
+  ASSERT_EQ(fused.exit_code, 0) << fused.output;
+  EXPECT_THAT(fused.output, MatchesRegex("(.|\n)*of which backend \\(s\\) +[0-9]+\\.[0-9]+\n(.|\n)*"));
 }
 
 TEST(BenchCommandTest, MissingLogExitsNonZero) {

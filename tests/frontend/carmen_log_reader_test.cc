@@ -23,28 +23,19 @@ std::vector<double> Times(const CarmenLog& log) {
   return times;
 }
 
-TEST(CarmenLogReaderTest, PutsKindsInTimeOrderKeepsEachKindInFileOrderAndCountsBackwardJumps) {
-  // Like Intel: the second scan is stamped before the first, and stays second (sorted as if
-  // stamped 2.0); like FR079: a scan stamped before the ODOM line above it goes before it.
+TEST(CarmenLogReaderTest, PutsMessagesInTimeOrderAndCountsBackwardJumps) {
+  // Like Intel: the second scan is stamped before the first; like FR079: a scan stamped before
+  // the ODOM line above it.
   const std::string text = Odom(0, 1.0) + Flaser(2.0) + Flaser(1.5) + Odom(1, 3.0) + Flaser(2.9);
   auto log = ParseCarmenLog(text, "t.log", {});
   ASSERT_TRUE(log.ok()) << log.error().ToString();
-  EXPECT_EQ(Times(log.value()), (std::vector<double>{1.0, 2.0, 1.5, 2.9, 3.0}));
+  EXPECT_EQ(Times(log.value()), (std::vector<double>{1.0, 1.5, 2.0, 2.9, 3.0}));
   EXPECT_EQ(log.value().report.backward_jumps.at("FLASER"), 1u);
   EXPECT_NEAR(log.value().report.max_backward_jump_s.at("FLASER"), 0.5, 1e-9);
   EXPECT_EQ(log.value().report.backward_jumps.count("ODOM"), 0u);
   EXPECT_EQ(log.value().report.message_counts.at("FLASER"), 3u);
   EXPECT_EQ(log.value().report.message_counts.at("ODOM"), 2u);
-  EXPECT_EQ(log.value().report.reordered_messages, 2u);
-}
-
-TEST(CarmenLogReaderTest, AScanStampedBackGoesAfterItsPredecessorButBeforeLaterOdometry) {
-  // The second scan's stamp (1.2) is before its predecessor's (2.0) and before the ODOM at 1.8;
-  // it is sorted at 2.0, after that ODOM, and before the ODOM at 2.5.
-  const std::string text = Flaser(2.0) + Odom(0, 1.8) + Flaser(1.2) + Odom(1, 2.5);
-  auto log = ParseCarmenLog(text, "t.log", {});
-  ASSERT_TRUE(log.ok()) << log.error().ToString();
-  EXPECT_EQ(Times(log.value()), (std::vector<double>{1.8, 2.0, 1.2, 2.5}));
+  EXPECT_EQ(log.value().report.reordered_messages, 4u);
 }
 
 TEST(CarmenLogReaderTest, KeepsTiesInFileOrder) {

@@ -31,20 +31,9 @@ TEST(RealCarmenLogsTest, IntelCountsAndQuirks) {
   EXPECT_EQ(r.backward_jumps.at("FLASER"), 631u);
   EXPECT_GT(r.max_backward_jump_s.at("FLASER"), 0.85);
   EXPECT_LT(r.max_backward_jump_s.at("FLASER"), 0.9);
-  // Each kind keeps its file order (the scans' odometry runs on where their stamps step back):
-  // the scans' stamps come in the same sequence as when reading in file order.
-  CarmenReadOptions in_file_order;
-  in_file_order.file_order = true;
-  auto file_order = ReadCarmenLog(path, in_file_order);
-  ASSERT_TRUE(file_order.ok());
-  auto scan_times = [](const CarmenLog& l) {
-    std::vector<double> times;
-    for (const auto& m : l.messages) {
-      if (MessageName(m) == "FLASER") times.push_back(MessageTime(m));
-    }
-    return times;
-  };
-  EXPECT_EQ(scan_times(log.value()), scan_times(file_order.value()));
+  for (std::size_t i = 1; i < log.value().messages.size(); ++i) {
+    ASSERT_LE(MessageTime(log.value().messages[i - 1]), MessageTime(log.value().messages[i])) << i;
+  }
   const auto frames = BuildSensorFrames(log.value());
   ASSERT_EQ(frames.size(), 13631u);
   EXPECT_NEAR(frames.back().timestamp_s - frames.front().timestamp_s, 2691.3, 0.05);
