@@ -110,6 +110,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("fused_map", "translation_weight", c.fused_map.refinement.translation_weight);
   visit("fused_map", "rotation_weight", c.fused_map.refinement.rotation_weight);
   visit("fused_map", "max_iterations", c.fused_map.refinement.max_iterations);
+  visit("fused_map", "min_beam_spacing_rad", c.fused_map.refinement.min_beam_spacing_rad);
   visit("fused_map", "max_shift_m", c.fused_map.refinement.max_shift_m);
   visit("fused_map", "max_turn_rad", c.fused_map.refinement.max_turn_rad);
 }

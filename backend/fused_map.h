@@ -12,7 +12,8 @@ namespace contextslam::backend {
 struct FusedMapOptions {
   SmoothRefinementOptions refinement;
   // Rounds of: align every scan to the map, then rebuild the map from the aligned scans. On Intel
-  // one round takes the relation error from 0.043 to 0.031 m, a second only to 0.030 m.
+  // one round takes the relation error from 0.042 to 0.031 m, a second adds little (0.031 m,
+  // 0.49° -> 0.48°) for a third more backend time.
   int rounds = 1;
 };
 

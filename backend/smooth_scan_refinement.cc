@@ -119,11 +119,13 @@ std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, c
   if (dense.values.empty()) return 0;
   const FieldGrid field_grid(dense.values.data(), 0, dense.height, 0, dense.width);
   const FieldInterpolator field(field_grid);
+  mapping::ScanMatcherOptions thinned = beams;
+  thinned.min_beam_spacing_rad = options.min_beam_spacing_rad;
   const std::size_t count = std::min(frames.size(), trajectory->size());
   std::vector<char> refined(count, 0);
   const std::vector<frontend::StampedPose> input(trajectory->begin(), trajectory->begin() + count);
   auto refine = [&](std::size_t f) {
-    const mapping::PreparedScan scan = mapping::PrepareScan(frames[f].scan, beams);
+    const mapping::PreparedScan scan = mapping::PrepareScan(frames[f].scan, thinned);
     if (scan.end_points.size() < 10) return;  // too few beams to fix a pose
     // Where to start: the frame's own pose, or where its neighbours' poses and the odometry
     // between them put it, whichever fits the map best. A scan placed wrongly by more than the
@@ -152,7 +154,7 @@ std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, c
                                  new StartResidual{start, options.translation_weight, options.rotation_weight}),
                              nullptr, pose);
     ceres::Solver::Options solver_options;
-    solver_options.linear_solver_type = ceres::DENSE_QR;
+    solver_options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;  // 3 unknowns: the normal equations are tiny
     solver_options.max_num_iterations = options.max_iterations;
     solver_options.num_threads = 1;
     ceres::Solver::Summary summary;

@@ -19,6 +19,11 @@ struct SmoothRefinementOptions {
   double translation_weight = 1.0;
   double rotation_weight = 1.0;
   int max_iterations = 10;
+  // Beams closer in angle than this are thinned out before aligning. Every beam by default: the
+  // filter thins beams so that particle weights do not sharpen with a denser laser, but here each
+  // pose is a least-squares fit of its own that more beams only make less noisy (FR079's 0.5°
+  // laser: rotation error 0.548° with 1° thinning, 0.512° with every beam).
+  double min_beam_spacing_rad = 0.0;
   // A refined pose further than this from its start is not trusted and the start is kept.
   double max_shift_m = 0.1;
   double max_turn_rad = 0.05;
