@@ -111,6 +111,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("fused_map", "rotation_weight", c.fused_map.refinement.rotation_weight);
   visit("fused_map", "max_iterations", c.fused_map.refinement.max_iterations);
   visit("fused_map", "min_beam_spacing_rad", c.fused_map.refinement.min_beam_spacing_rad);
+  visit("fused_map", "neighbour_starts", c.fused_map.refinement.neighbour_starts);
   visit("fused_map", "max_shift_m", c.fused_map.refinement.max_shift_m);
   visit("fused_map", "max_turn_rad", c.fused_map.refinement.max_turn_rad);
 }
@@ -153,7 +154,7 @@ std::string ValidateMapConfig(const MapConfig& c) {
   if (!(s.search.min_known_fraction > 0.0 && s.search.min_known_fraction <= 1.0)) return "scan_closures.min_known_fraction must be in (0, 1]";
   if (!(b.context.gate_mahalanobis_squared > 0.0 && b.context.drift_per_m >= 0.0 && b.context.loop_min_distance_m >= 0.0)) return "context_closures gate must be positive, drift and loop distance not negative";
   const backend::FusedMapOptions& m = c.fused_map;
-  if (m.rounds < 0 || m.refinement.max_iterations < 0) return "fused_map.rounds and fused_map.max_iterations must not be negative";
+  if (m.rounds < 0 || m.refinement.max_iterations < 0 || m.refinement.neighbour_starts < 0) return "fused_map.rounds, max_iterations and neighbour_starts must not be negative";
   if (!(m.refinement.field_sigma_m > 0.0 && m.refinement.translation_weight >= 0.0 && m.refinement.rotation_weight >= 0.0 && m.refinement.max_shift_m >= 0.0 && m.refinement.max_turn_rad >= 0.0)) return "fused_map.field_sigma_m must be positive, its weights and limits not negative";
   return "";
 }

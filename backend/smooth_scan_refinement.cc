@@ -133,9 +133,9 @@ std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, c
     // from its neighbours.
     frontend::Pose2 start = input[f].pose;
     double best = MeanField(field, dense, scan.end_points, start);
-    for (const std::size_t n : {f - 1, f + 1}) {
-      if (f == 0 && n == f - 1) continue;
-      if (n >= count) continue;
+    const std::size_t reach = static_cast<std::size_t>(std::max(0, options.neighbour_starts));
+    for (std::size_t n = f > reach ? f - reach : 0; n <= f + reach && n < count; ++n) {
+      if (n == f) continue;
       const frontend::Pose2 candidate =
           input[n].pose.Compose(frames[n].odometry.pose.Between(frames[f].odometry.pose));
       const double score = MeanField(field, dense, scan.end_points, candidate);

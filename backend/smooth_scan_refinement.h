@@ -27,6 +27,9 @@ struct SmoothRefinementOptions {
   // A refined pose further than this from its start is not trusted and the start is kept.
   double max_shift_m = 0.1;
   double max_turn_rad = 0.05;
+  // Besides its own pose, a scan may start from where each of this many frames before and after
+  // it, with the odometry between them, put it: whichever fits the map best.
+  int neighbour_starts = 1;
   // Frames are refined independently, in parallel; the result does not depend on this.
   int threads = 1;
 };

@@ -5,6 +5,7 @@
 // trajectory back towards the truth; the keyframe chain alone cannot.
 
 #include <cmath>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -113,6 +114,48 @@ TEST(FusionSimulatedTest, BothKindsTogetherAndTheCrossCheckSeesTheDriftingInputD
   EXPECT_EQ(fused.cross_check.verdict, "disagree");
   EXPECT_GT(fused.cross_check.max_translation_m, 0.25);
   EXPECT_EQ(fused.graph.poses.size(), fused.keyframe_frames.size());
+}
+
+TEST(FusionSimulatedTest, AFalseReReadingEndsAsAnOutlierAndDoesNotPullTheMapApart) {
+  // Near the end of the run, a detection of a text seen early on is planted 1.2 m from where
+  // that text stands (as a misread sign would be): inside the drift-widened gate, so it becomes
+  // a loop closure, which the robust loss must let go.
+  DriftingRun run = DriftRun();
+  const backend::FusionResult clean = Fuse(true, true);
+  const std::size_t frame = run.frames.size() - 20;
+  // The text read longest before that frame, and where the clean solve put it (near the truth).
+  std::map<std::string, std::size_t> last_seen;
+  for (std::size_t i = 0; i < frame; ++i) {
+    for (const auto& o : run.frames[i].context) last_seen[o.text] = i;
+  }
+  std::string text;
+  for (const auto& [t, i] : last_seen) {
+    if (text.empty() || i < last_seen[text]) text = t;
+  }
+  ASSERT_FALSE(text.empty());
+  Eigen::Vector2d where = Eigen::Vector2d::Zero();
+  for (const auto& l : clean.landmarks) {
+    if (l.text == text) where = l.mean_m;
+  }
+  // Seen from the true pose, as a real (mis)reading would be.
+  const Eigen::Vector2d in_robot = run.truth[frame].Inverse().TransformPoint(where + Eigen::Vector2d(1.2, 0.0));
+  run.frames[frame].context.push_back({run.frames[frame].timestamp_s, text, {in_robot.x(), in_robot.y(), 1.5}});
+
+  backend::FusionOptions options;
+  const mapping::ScanMatcher matcher{mapping::ScanMatcherOptions{}};
+  auto fused = backend::FuseFilterResult(run.frames, run.drifting, matcher, {}, {}, options);
+  ASSERT_TRUE(fused.ok());
+  bool planted_found = false, planted_is_outlier = false;
+  for (const auto& c : fused.value().closures) {
+    const std::size_t keyframe_frame = fused.value().keyframe_frames[static_cast<std::size_t>(c.from_id)];
+    if (c.kind != "context" || keyframe_frame != frame) continue;
+    planted_found = true;
+    planted_is_outlier = c.outlier;
+  }
+  ASSERT_TRUE(planted_found) << "the planted detection did not become a loop closure";
+  EXPECT_TRUE(planted_is_outlier);
+  // Without the robust loss this one edge takes the RMSE from 0.06 to 0.11 m.
+  EXPECT_LT(RmseToTruth(fused.value().trajectory), RmseToTruth(clean.trajectory) + 0.02);
 }
 
 }  // namespace
