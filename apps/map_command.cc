@@ -182,6 +182,7 @@ int RunMapCommand(const MapCommandOptions& options) {
         const auto backend_start = Clock::now();
         backend::FusionOptions fusion_options = config.backend;
         fusion_options.context_noise = config.rbpf.context.noise;
+        fusion_options.threads = options.threads;
         fusion_options.solver.robust_loss = RobustLossNamed(config.robust_loss);
         auto fused = backend::FuseFilterResult(frames, product.result.trajectory, filter.matcher(), config.grid,
                                                config.insertion, fusion_options);
@@ -191,7 +192,8 @@ int RunMapCommand(const MapCommandOptions& options) {
         fused_map_options.refinement.threads = options.threads;
         std::size_t aligned_scans = 0;
         const auto fused_map_start = Clock::now();
-        product = MapProduct{backend::BuildFusedMap(frames, fused.value().trajectory, config.grid, config.insertion,
+        product = MapProduct{backend::BuildFusedMap(frames, fused.value().trajectory, fused.value().keyframe_frames,
+                                                    config.grid, config.insertion,
                                                     config.rbpf.matcher, fused_map_options, &aligned_scans),
                              fused.value().landmarks, true};
         const double fused_map_s = SecondsSince(fused_map_start);

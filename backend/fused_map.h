@@ -11,17 +11,22 @@ namespace contextslam::backend {
 
 struct FusedMapOptions {
   SmoothRefinementOptions refinement;
-  // Rounds of: align every scan to the map, then rebuild the map from the aligned scans. On Intel
-  // one round takes the relation error from 0.042 to 0.031 m, a second adds little (0.031 m,
-  // 0.49° -> 0.48°) for a third more backend time.
-  int rounds = 1;
+  // Alignment rounds (see BuildFusedMap). On Intel one round takes the relation error from
+  // 0.042 m, 0.70° to 0.027 m, 0.43°, three to 0.0255 m, 0.42°, five to 0.0254 m; the rounds
+  // before the last align only the keyframes, an eighth of the scans.
+  int rounds = 3;
 };
 
-// The fused occupancy grid: every scan inserted at its pose of 'trajectory' (the optimized one),
-// then refined against that map by RefineScansOnMap and inserted again, options.rounds times.
-// The result holds the final grid and the refined poses.
+// The fused occupancy grid. Scans are aligned by RefineScansOnMap to the map of the keyframes'
+// scans ('keyframe_frames') at their poses of 'trajectory' (the optimized one): the keyframes
+// alone in every round but the last, which moves the frames between them along and rebuilds the
+// keyframe map; in the last round every scan. Then all scans are inserted at the aligned poses.
+// The keyframes are the poses the graph solved for; a map of them alone is sharper than one of
+// every scan (Intel: 0.027 m relation error against 0.031 m), and a scan between keyframes is
+// not aligned to its own hits. The result holds the final grid and the aligned poses.
 mapping::MappingResult BuildFusedMap(const std::vector<frontend::SensorFrame>& frames,
                                      std::vector<frontend::StampedPose> trajectory,
+                                     const std::vector<std::size_t>& keyframe_frames,
                                      const mapping::OccupancyGridOptions& grid_options,
                                      const mapping::ScanInsertionOptions& insertion_options,
                                      const mapping::ScanMatcherOptions& beams, const FusedMapOptions& options,

@@ -4,9 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 
 namespace contextslam::backend {
 namespace {
@@ -74,7 +77,8 @@ class GraphBuilder {
         keyframes_(result->keyframe_frames),
         travel_(TravelAtKeyframes(filter, keyframes_)),
         associator_(options.context),
-        next_landmark_id_(static_cast<int>(keyframes_.size())) {}
+        next_landmark_id_(static_cast<int>(keyframes_.size())),
+        arena_(std::max(1, options.threads)) {}
 
   void AddKeyframe(std::size_t k) {
     const frontend::Pose2 filter_pose = filter_[keyframes_[k]].pose;
@@ -156,20 +160,27 @@ class GraphBuilder {
     }
     if (candidates.empty()) return;
     const mapping::PreparedScan scan = mapping::PrepareScan(frames_[keyframes_[k]].scan, matcher_.options());
-    for (const auto& [distance, s] : candidates) {
-      const Submap& submap = submaps_[s];
-      const frontend::Pose2 anchor = ToPose(graph_.poses[submap.first_keyframe]);
-      ++result_->scan_closure_attempts;
-      const auto closure = MatchScanToSubmap(submap, scan, anchor.Between(query), matcher_, o);
-      if (!closure) continue;
-      const frontend::Pose2& z = closure->pose_in_anchor;
+    // The candidates are matched independently (in parallel), then added in their order.
+    std::vector<std::optional<ScanClosure>> matches(candidates.size());
+    arena_.execute([&] {
+      tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t i) {
+        const Submap& submap = submaps_[candidates[i].second];
+        const frontend::Pose2 anchor = ToPose(graph_.poses[submap.first_keyframe]);
+        matches[i] = MatchScanToSubmap(submap, scan, anchor.Between(query), matcher_, o);
+      });
+    });
+    result_->scan_closure_attempts += candidates.size();
+    for (std::size_t i = 0; i < candidates.size(); ++i) {
+      if (!matches[i]) continue;
+      const Submap& submap = submaps_[candidates[i].second];
+      const frontend::Pose2& z = matches[i]->pose_in_anchor;
       Se2Edge edge{static_cast<int>(submap.first_keyframe), static_cast<int>(k), z.x_m, z.y_m, z.theta_rad,
                    Eigen::Vector3d(1.0 / (o.sigma_xy_m * o.sigma_xy_m), 1.0 / (o.sigma_xy_m * o.sigma_xy_m),
                                    1.0 / (o.sigma_yaw_rad * o.sigma_yaw_rad))
                        .asDiagonal()};
       edge.robust = true;
       graph_.pose_edges.push_back(edge);
-      result_->closures.push_back({"scan", edge.from_id, edge.to_id, "", closure->score});
+      result_->closures.push_back({"scan", edge.from_id, edge.to_id, "", matches[i]->score});
       closure_edges_.push_back(graph_.pose_edges.size() - 1);
     }
   }
@@ -186,6 +197,7 @@ class GraphBuilder {
   ContextAssociator associator_;
   int next_landmark_id_;
   std::vector<std::size_t> closure_edges_;  // per result_->closures: its index in its edge list
+  tbb::task_arena arena_;
 };
 
 }  // namespace
@@ -231,7 +243,9 @@ frontend::Result<FusionResult> FuseFilterResult(const std::vector<frontend::Sens
   auto start = Clock::now();
   std::vector<Submap> submaps;
   if (options.scan_closures.enabled) {
-    submaps = BuildSubmaps(frames, filter_trajectory, result.keyframe_frames, options.submaps, grid_options,
+    SubmapOptions submap_options = options.submaps;
+    submap_options.threads = options.threads;
+    submaps = BuildSubmaps(frames, filter_trajectory, result.keyframe_frames, submap_options, grid_options,
                            insertion_options);
   }
   result.submaps_s = since(start);

@@ -54,6 +54,8 @@ struct FusionOptions {
   double outlier_chi2_pose = 11.34;
   double outlier_chi2_landmark = 9.21;
   CrossCheckOptions cross_check;
+  // Submaps and the scan matches of one query run in parallel; the result does not depend on it.
+  int threads = 1;
 };
 
 // A loop-closure edge of the final graph.

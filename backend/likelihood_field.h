@@ -14,6 +14,7 @@ namespace contextslam::backend {
 // occupied cell, so scoring a candidate pose costs one lookup per beam.
 class LikelihoodField {
  public:
+  LikelihoodField() = default;  // empty: every lookup is unknown
   // From 'grid': cells above 'occupied_log_odds' are obstacles; 'sigma_m' sets the kernel.
   LikelihoodField(const mapping::OccupancyGrid& grid, double occupied_log_odds, double sigma_m);
 

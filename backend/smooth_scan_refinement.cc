@@ -113,7 +113,8 @@ double MeanField(const FieldInterpolator& field, const DenseField& dense, const 
 
 std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, const mapping::OccupancyGrid& grid,
                              const mapping::ScanMatcherOptions& beams, const SmoothRefinementOptions& options,
-                             std::vector<frontend::StampedPose>* trajectory) {
+                             std::vector<frontend::StampedPose>* trajectory,
+                             const std::vector<std::size_t>* which) {
   if (!options.enabled) return 0;
   const DenseField dense = MakeDenseField(grid, options.occupied_log_odds, options.field_sigma_m);
   if (dense.values.empty()) return 0;
@@ -170,8 +171,12 @@ std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, c
   };
   tbb::task_arena arena(std::max(1, options.threads));
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count), [&](const tbb::blocked_range<std::size_t>& range) {
-      for (std::size_t f = range.begin(); f != range.end(); ++f) refine(f);
+    const std::size_t jobs = which != nullptr ? which->size() : count;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, jobs), [&](const tbb::blocked_range<std::size_t>& range) {
+      for (std::size_t j = range.begin(); j != range.end(); ++j) {
+        const std::size_t f = which != nullptr ? (*which)[j] : j;
+        if (f < count) refine(f);
+      }
     });
   });
   return static_cast<std::size_t>(std::count(refined.begin(), refined.end(), 1));

@@ -36,10 +36,12 @@ struct SmoothRefinementOptions {
 
 // Aligns every scan to 'grid' by minimising Σ (1 − F(pose · end point))² with Ceres, F the
 // grid's likelihood field under bicubic interpolation: a smooth objective, so the optimum is
-// found to well below a cell (the hill-climbing score is piecewise constant there). Returns how
-// many poses of 'trajectory' were replaced.
+// found to well below a cell (the hill-climbing score is piecewise constant there). Only the
+// frames listed in 'which' are aligned, or all when it is null. Returns how many poses of
+// 'trajectory' were replaced.
 std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, const mapping::OccupancyGrid& grid,
                              const mapping::ScanMatcherOptions& beams, const SmoothRefinementOptions& options,
-                             std::vector<frontend::StampedPose>* trajectory);
+                             std::vector<frontend::StampedPose>* trajectory,
+                             const std::vector<std::size_t>* which = nullptr);
 
 }  // namespace contextslam::backend

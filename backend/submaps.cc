@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
 namespace contextslam::backend {
 
 std::vector<Submap> BuildSubmaps(const std::vector<frontend::SensorFrame>& frames,
@@ -14,14 +18,21 @@ std::vector<Submap> BuildSubmaps(const std::vector<frontend::SensorFrame>& frame
   const std::size_t span = static_cast<std::size_t>(std::max(1, options.keyframes));
   for (std::size_t first = 0; first + 1 < keyframes.size(); first += span) {
     const std::size_t last = std::min(first + span, keyframes.size() - 1);
-    mapping::OccupancyGrid grid(grid_options);
-    const frontend::Pose2 anchor = trajectory[keyframes[first]].pose;
-    for (std::size_t f = keyframes[first]; f <= keyframes[last]; ++f) {
-      mapping::InsertScan(anchor.Between(trajectory[f].pose), frames[f].scan, insertion_options, &grid);
-    }
-    LikelihoodField field(grid, options.occupied_log_odds, options.field_sigma_m);
-    submaps.push_back({first, last, std::move(grid), std::move(field)});
+    submaps.push_back({first, last, mapping::OccupancyGrid(grid_options), LikelihoodField{}});
   }
+  auto build = [&](Submap& submap) {
+    const frontend::Pose2 anchor = trajectory[keyframes[submap.first_keyframe]].pose;
+    for (std::size_t f = keyframes[submap.first_keyframe]; f <= keyframes[submap.last_keyframe]; ++f) {
+      mapping::InsertScan(anchor.Between(trajectory[f].pose), frames[f].scan, insertion_options, &submap.grid);
+    }
+    submap.field = LikelihoodField(submap.grid, options.occupied_log_odds, options.field_sigma_m);
+  };
+  tbb::task_arena arena(std::max(1, options.threads));
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, submaps.size()), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t i = r.begin(); i != r.end(); ++i) build(submaps[i]);
+    });
+  });
   return submaps;
 }
 

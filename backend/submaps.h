@@ -17,6 +17,8 @@ struct SubmapOptions {
   // Kernel of the submaps' likelihood fields (see LikelihoodField).
   double field_sigma_m = 0.05;
   double occupied_log_odds = 0.0;
+  // Submaps are built independently, in parallel; the result does not depend on this.
+  int threads = 1;
 };
 
 // A local occupancy grid of a run of consecutive keyframes, in the frame of its first keyframe
