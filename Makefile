@@ -20,8 +20,8 @@ build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
 demo: build
-	$(CONTEXTSLAM) map $(DEMO_LOG) -o out/demo --method contextslam
-	@echo "demo: open out/demo/map.png (map.pgm + map.yaml, context.json, trajectory.tum, report.json beside it)"
+	$(CONTEXTSLAM) map $(DEMO_LOG) -o out/demo --method fused
+	@echo "demo: open out/demo/map.png (map.pgm + map.yaml, context.json, trajectory.tum, graph.g2o, cross_check.png, filter/, report.json beside it)"
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

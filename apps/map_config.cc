@@ -103,6 +103,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("context_closures", "gate_mahalanobis_squared", c.backend.context.gate_mahalanobis_squared);
   visit("context_closures", "drift_per_m", c.backend.context.drift_per_m);
   visit("context_closures", "loop_min_distance_m", c.backend.context.loop_min_distance_m);
+  visit("context_closures", "detection_floor_m", c.backend.detection_floor_m);
   visit("fused_map", "align_scans", c.fused_map.refinement.enabled);
   visit("fused_map", "rounds", c.fused_map.rounds);
   visit("fused_map", "field_sigma_m", c.fused_map.refinement.field_sigma_m);
@@ -152,7 +153,7 @@ std::string ValidateMapConfig(const MapConfig& c) {
   if (!(b.submaps.field_sigma_m > 0.0 && s.search.linear_step_m > 0.0 && s.search.angular_step_rad > 0.0 && s.sigma_xy_m > 0.0 && s.sigma_yaw_rad > 0.0)) return "scan_closures sigmas and steps must be positive";
   if (!(s.search.window_m >= 0.0 && s.search.window_rad >= 0.0 && s.min_travel_m >= 0.0 && s.search_radius_m >= 0.0)) return "scan_closures windows, travel and radius must not be negative";
   if (!(s.search.min_known_fraction > 0.0 && s.search.min_known_fraction <= 1.0)) return "scan_closures.min_known_fraction must be in (0, 1]";
-  if (!(b.context.gate_mahalanobis_squared > 0.0 && b.context.drift_per_m >= 0.0 && b.context.loop_min_distance_m >= 0.0)) return "context_closures gate must be positive, drift and loop distance not negative";
+  if (!(b.context.gate_mahalanobis_squared > 0.0 && b.context.drift_per_m >= 0.0 && b.context.loop_min_distance_m >= 0.0 && b.detection_floor_m >= 0.0)) return "context_closures gate must be positive, drift, loop distance and detection floor not negative";
   const backend::FusedMapOptions& m = c.fused_map;
   if (m.rounds < 0 || m.refinement.max_iterations < 0 || m.refinement.neighbour_starts < 0) return "fused_map.rounds, max_iterations and neighbour_starts must not be negative";
   if (!(m.refinement.field_sigma_m > 0.0 && m.refinement.translation_weight >= 0.0 && m.refinement.rotation_weight >= 0.0 && m.refinement.max_shift_m >= 0.0 && m.refinement.max_turn_rad >= 0.0)) return "fused_map.field_sigma_m must be positive, its weights and limits not negative";

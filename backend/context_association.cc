@@ -33,6 +33,12 @@ Association ContextAssociator::Associate(const std::string& text, const Eigen::V
   }
   LandmarkTrack& track = tracks_[best.track];
   best.loop_closure = travel_m - track.last_seen_travel_m >= options_.loop_min_distance_m;
+  // Until the next solve, the landmark's estimate is the mean of its detections: the gate's
+  // 1/n term above assumes as much.
+  XyVertex& landmark = graph->landmarks[track.vertex];
+  const double weight = 1.0 / (track.observations + 1);
+  landmark.x_m += weight * (point_world.x() - landmark.x_m);
+  landmark.y_m += weight * (point_world.y() - landmark.y_m);
   ++track.observations;
   track.last_seen_travel_m = travel_m;
   return best;

@@ -49,7 +49,8 @@ class ContextAssociator {
 
   // A detection of 'text' at 'point_world' (the keyframe's estimate composed with the detection)
   // with covariance 'covariance_world', made after 'travel_m' metres of path. A new landmark is
-  // appended to graph->landmarks with vertex id 'new_vertex_id'.
+  // appended to graph->landmarks with vertex id 'new_vertex_id'; an associated one moves to the
+  // running mean of its detections (the next solve replaces it).
   Association Associate(const std::string& text, const Eigen::Vector2d& point_world,
                         const Eigen::Matrix2d& covariance_world, double travel_m, int new_vertex_id,
                         PoseGraph* graph);

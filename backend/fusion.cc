@@ -36,12 +36,14 @@ frontend::Pose2 FilterPoseAt(const std::vector<frontend::StampedPose>& trajector
   return frontend::Interpolate(before.pose, after.pose, (t - before.timestamp_s) / span);
 }
 
-// Covariance of a detection's planar position from its range-bearing noise: J R Jᵀ.
-Eigen::Matrix2d DetectionCovariance(const mapping::RangeBearing& rb, const mapping::ContextSensorNoise& noise) {
+// Covariance of a detection's planar position from its range-bearing noise, J R Jᵀ, plus the
+// floor σ_f² I.
+Eigen::Matrix2d DetectionCovariance(const mapping::RangeBearing& rb, const mapping::ContextSensorNoise& noise,
+                                    double floor_m) {
   const double c = std::cos(rb(1)), s = std::sin(rb(1));
   Eigen::Matrix2d j;
   j << c, -rb(0) * s, s, rb(0) * c;
-  return j * noise.Covariance() * j.transpose();
+  return j * noise.Covariance() * j.transpose() + floor_m * floor_m * Eigen::Matrix2d::Identity();
 }
 
 // Cumulative path length of the filter's trajectory at each keyframe.
@@ -123,7 +125,8 @@ class GraphBuilder {
       const frontend::Pose2 offset = filter_pose.Between(FilterPoseAt(filter_, frame, o.timestamp_s));
       const Eigen::Vector2d point = offset.TransformPoint({rb(0) * std::cos(rb(1)), rb(0) * std::sin(rb(1))});
       const Eigen::Matrix2d r_offset = Rotation(offset.theta_rad);
-      const Eigen::Matrix2d covariance = r_offset * DetectionCovariance(rb, options_.context_noise) * r_offset.transpose();
+      const Eigen::Matrix2d covariance =
+          r_offset * DetectionCovariance(rb, options_.context_noise, options_.detection_floor_m) * r_offset.transpose();
       const Eigen::Matrix2d r_world = Rotation(estimate.theta_rad);
       const Association a = associator_.Associate(o.text, estimate.TransformPoint(point),
                                                   r_world * covariance * r_world.transpose(), travel_[k],

@@ -44,6 +44,11 @@ struct FusionOptions {
   bool context_closures = true;
   ContextAssociationOptions context;
   mapping::ContextSensorNoise context_noise;  // σ_r, σ_θ of the detections
+  // A floor on a detection's position noise, added in every direction: close under a sign,
+  // r·σ_θ would claim millimetres, while where a text is read on a sign varies by its extent
+  // (store sample: re-readings of one sign scatter by 0.1-0.2 m, and without the floor one
+  // sign became two or three landmarks per text).
+  double detection_floor_m = 0.1;
   // Re-solve after this many new keyframes (0: only the final solve).
   int resolve_every_keyframes = 50;
   int resolve_iterations = 10;

@@ -22,6 +22,9 @@ TEST(ContextAssociationTest, TwoSignsWithTheSameTextStayTwoLandmarks) {
   EXPECT_EQ(a.track, 1u);
   EXPECT_FALSE(a.loop_closure);
   EXPECT_EQ(associator.tracks()[1].observations, 2);
+  // Until a solve moves it, the landmark is the mean of its two detections.
+  EXPECT_NEAR(graph.landmarks[1].x_m, 2.95, 1e-12);
+  EXPECT_NEAR(graph.landmarks[1].y_m, 0.05, 1e-12);
   // Another text at the same place is another landmark.
   EXPECT_TRUE(associator.Associate("RICE", {2.9, 0.1}, kDetection, 2.0, 102, &graph).new_landmark);
 }
