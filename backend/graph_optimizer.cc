@@ -65,32 +65,40 @@ frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions&
     return frontend::InputError{graph_name, 0, "the robust loss scale must be positive"};
   }
 
-  // Parameter blocks: [x, y, yaw] per pose and [x, y] per landmark, copied out of the graph.
-  std::map<int, Eigen::Vector3d> poses;
-  std::map<int, Eigen::Vector2d> landmarks;
-  for (const Se2Vertex& v : graph->poses) poses[v.id] = {v.x_m, v.y_m, v.yaw_rad};
-  for (const XyVertex& v : graph->landmarks) landmarks[v.id] = {v.x_m, v.y_m};
+  // Parameter blocks: [x, y, yaw] per pose and [x, y] per landmark, copied out of the graph into
+  // one array in the graph's order. Ceres orders some of its work (ceres::Covariance) by block
+  // address, so addresses must not depend on the allocator's state: same input, same output.
+  std::vector<double> values;
+  values.reserve(3 * graph->poses.size() + 2 * graph->landmarks.size());
+  for (const Se2Vertex& v : graph->poses) values.insert(values.end(), {v.x_m, v.y_m, v.yaw_rad});
+  for (const XyVertex& v : graph->landmarks) values.insert(values.end(), {v.x_m, v.y_m});
+  std::map<int, double*> poses;
+  std::map<int, double*> landmarks;
+  for (std::size_t i = 0; i < graph->poses.size(); ++i) poses[graph->poses[i].id] = &values[3 * i];
+  for (std::size_t i = 0; i < graph->landmarks.size(); ++i) {
+    landmarks[graph->landmarks[i].id] = &values[3 * graph->poses.size() + 2 * i];
+  }
 
   ceres::Problem problem;  // owns the cost functions, losses and the manifold
   for (const Se2Edge& e : graph->pose_edges) {
     problem.AddResidualBlock(RelativePoseResidual::Create({e.dx_m, e.dy_m, e.dyaw_rad}, e.information),
-                             e.robust ? MakeLoss(options) : nullptr, poses.at(e.from_id).data(), poses.at(e.to_id).data());
+                             e.robust ? MakeLoss(options) : nullptr, poses.at(e.from_id), poses.at(e.to_id));
   }
   for (const Se2XyEdge& e : graph->landmark_edges) {
     problem.AddResidualBlock(PointInPoseResidual::Create({e.x_m, e.y_m}, e.information), e.robust ? MakeLoss(options) : nullptr,
-                             poses.at(e.pose_id).data(), landmarks.at(e.landmark_id).data());
+                             poses.at(e.pose_id), landmarks.at(e.landmark_id));
   }
   // Vertices without edges still become blocks, so that FIX and the gauge apply to them.
   ceres::Manifold* pose_manifold = PoseManifold::Create();
-  for (auto& [id, pose] : poses) problem.AddParameterBlock(pose.data(), 3, pose_manifold);
-  for (auto& [id, landmark] : landmarks) problem.AddParameterBlock(landmark.data(), 2);
+  for (auto& [id, pose] : poses) problem.AddParameterBlock(pose, 3, pose_manifold);
+  for (auto& [id, landmark] : landmarks) problem.AddParameterBlock(landmark, 2);
 
   for (int id : graph->fixed_ids) {
-    if (poses.count(id)) problem.SetParameterBlockConstant(poses.at(id).data());
-    if (landmarks.count(id)) problem.SetParameterBlockConstant(landmarks.at(id).data());
+    if (poses.count(id)) problem.SetParameterBlockConstant(poses.at(id));
+    if (landmarks.count(id)) problem.SetParameterBlockConstant(landmarks.at(id));
   }
   if (graph->fixed_ids.empty() && !graph->poses.empty()) {
-    problem.SetParameterBlockConstant(poses.at(graph->poses.front().id).data());  // the gauge
+    problem.SetParameterBlockConstant(poses.at(graph->poses.front().id));  // the gauge
   }
 
   ceres::Solver::Options solver_options;
@@ -102,14 +110,14 @@ frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions&
   ceres::Solve(solver_options, &problem, &summary);
 
   for (Se2Vertex& v : graph->poses) {
-    const Eigen::Vector3d& p = poses.at(v.id);
-    v.x_m = p(0);
-    v.y_m = p(1);
-    v.yaw_rad = NormalizeAngle(p(2));
+    const double* p = poses.at(v.id);
+    v.x_m = p[0];
+    v.y_m = p[1];
+    v.yaw_rad = NormalizeAngle(p[2]);
   }
   for (XyVertex& v : graph->landmarks) {
-    v.x_m = landmarks.at(v.id)(0);
-    v.y_m = landmarks.at(v.id)(1);
+    v.x_m = landmarks.at(v.id)[0];
+    v.y_m = landmarks.at(v.id)[1];
   }
   OptimizationSummary result;
   if (options.landmark_covariances && summary.IsSolutionUsable() && !landmarks.empty()) {
@@ -117,11 +125,11 @@ frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions&
     covariance_options.num_threads = 1;
     ceres::Covariance covariance(covariance_options);
     std::vector<std::pair<const double*, const double*>> blocks;
-    for (const auto& [id, landmark] : landmarks) blocks.emplace_back(landmark.data(), landmark.data());
+    for (const auto& [id, landmark] : landmarks) blocks.emplace_back(landmark, landmark);
     if (covariance.Compute(blocks, &problem)) {
       for (const auto& [id, landmark] : landmarks) {
         Eigen::Matrix<double, 2, 2, Eigen::RowMajor> c;
-        if (covariance.GetCovarianceBlock(landmark.data(), landmark.data(), c.data())) {
+        if (covariance.GetCovarianceBlock(landmark, landmark, c.data())) {
           result.landmark_covariances[id] = c;
         }
       }

@@ -93,6 +93,14 @@ TEST(MapCommandTest, FusedWritesTheGraphTheCrossCheckAndTheFilterResultBeside) {
     // seeds); a broken graph or a misplaced interpolation would be off by metres.
     EXPECT_LT(std::stod(eval.output.substr(at + 15)), 0.2) << trajectory;
   }
+  // Same seed, same output, whatever the thread count: the filter, the submaps, the scan
+  // matches and the alignment all run in parallel.
+  const std::string two = dir.File("two-threads");
+  ASSERT_EQ(RunContextslam("map " + log + " -o " + two + " --method fused --threads 2").exit_code, 0);
+  for (const char* name : {"trajectory.tum", "graph.g2o", "context.json", "map.pgm"}) {
+    EXPECT_EQ(frontend::ReadWholeFile(two + "/" + name).value(), frontend::ReadWholeFile(out + "/" + name).value())
+        << name;
+  }
 }
 
 TEST(MapCommandTest, BadLogStopsWithFileLineReasonAndWritesNothing) {
