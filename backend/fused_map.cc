@@ -1,31 +1,24 @@
 #include "backend/fused_map.h"
 
+#include <algorithm>
+
 #include "backend/fusion.h"
 
 namespace contextslam::backend {
 namespace {
 
-mapping::OccupancyGrid InsertAll(const std::vector<frontend::SensorFrame>& frames,
-                                 const std::vector<frontend::StampedPose>& trajectory,
-                                 const mapping::OccupancyGridOptions& grid_options,
-                                 const mapping::ScanInsertionOptions& insertion_options) {
+// The scans of the frames 'which' (every frame when null) inserted at their poses of 'trajectory'.
+mapping::OccupancyGrid InsertFrames(const std::vector<frontend::SensorFrame>& frames,
+                                    const std::vector<frontend::StampedPose>& trajectory,
+                                    const std::vector<std::size_t>* which,
+                                    const mapping::OccupancyGridOptions& grid_options,
+                                    const mapping::ScanInsertionOptions& insertion_options) {
   mapping::OccupancyGrid grid(grid_options);
-  for (std::size_t i = 0; i < frames.size() && i < trajectory.size(); ++i) {
-    mapping::InsertScan(trajectory[i].pose, frames[i].scan, insertion_options, &grid);
-  }
-  return grid;
-}
-
-mapping::OccupancyGrid InsertKeyframes(const std::vector<frontend::SensorFrame>& frames,
-                                       const std::vector<frontend::StampedPose>& trajectory,
-                                       const std::vector<std::size_t>& keyframe_frames,
-                                       const mapping::OccupancyGridOptions& grid_options,
-                                       const mapping::ScanInsertionOptions& insertion_options) {
-  mapping::OccupancyGrid grid(grid_options);
-  for (std::size_t i : keyframe_frames) {
-    if (i < frames.size() && i < trajectory.size()) {
-      mapping::InsertScan(trajectory[i].pose, frames[i].scan, insertion_options, &grid);
-    }
+  const std::size_t count = std::min(frames.size(), trajectory.size());
+  const std::size_t jobs = which != nullptr ? which->size() : count;
+  for (std::size_t j = 0; j < jobs; ++j) {
+    const std::size_t i = which != nullptr ? (*which)[j] : j;
+    if (i < count) mapping::InsertScan(trajectory[i].pose, frames[i].scan, insertion_options, &grid);
   }
   return grid;
 }
@@ -42,7 +35,7 @@ mapping::MappingResult BuildFusedMap(const std::vector<frontend::SensorFrame>& f
   std::size_t refined = 0;
   for (int round = 0; options.refinement.enabled && round < options.rounds; ++round) {
     const mapping::OccupancyGrid target =
-        InsertKeyframes(frames, trajectory, keyframe_frames, grid_options, insertion_options);
+        InsertFrames(frames, trajectory, &keyframe_frames, grid_options, insertion_options);
     if (round + 1 == options.rounds) {
       refined = RefineScansOnMap(frames, target, beams, options.refinement, &trajectory);
       break;
@@ -58,7 +51,7 @@ mapping::MappingResult BuildFusedMap(const std::vector<frontend::SensorFrame>& f
     trajectory = InterpolateFromKeyframes(before, keyframe_frames, aligned);
   }
   if (refined_scans != nullptr) *refined_scans = refined;
-  mapping::MappingResult result{InsertAll(frames, trajectory, grid_options, insertion_options), {}};
+  mapping::MappingResult result{InsertFrames(frames, trajectory, nullptr, grid_options, insertion_options), {}};
   result.trajectory = std::move(trajectory);
   return result;
 }

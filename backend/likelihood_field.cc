@@ -6,6 +6,22 @@
 
 namespace contextslam::backend {
 
+std::vector<float> CellDistancesToObstacles(const mapping::OccupancyGrid& grid, const mapping::CellBox& box,
+                                        double occupied_log_odds) {
+  const int width = box.Width(), height = box.Height();
+  // distanceTransform measures the distance to the nearest zero pixel: obstacles are 0.
+  cv::Mat free(height, width, CV_8UC1, cv::Scalar(255));
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      if (grid.LogOdds({box.min.x + x, box.min.y + y}) > occupied_log_odds) free.at<std::uint8_t>(y, x) = 0;
+    }
+  }
+  cv::Mat distance_cells;
+  cv::distanceTransform(free, distance_cells, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const float* data = distance_cells.ptr<float>(0);  // a new cv::Mat is continuous
+  return std::vector<float>(data, data + static_cast<std::size_t>(width) * height);
+}
+
 LikelihoodField::LikelihoodField(const mapping::OccupancyGrid& grid, double occupied_log_odds, double sigma_m)
     : inverse_resolution_(1.0 / grid.resolution()) {
   const mapping::CellBox box = grid.KnownBounds();
@@ -14,15 +30,7 @@ LikelihoodField::LikelihoodField(const mapping::OccupancyGrid& grid, double occu
   min_y_ = box.min.y;
   width_ = box.Width();
   height_ = box.Height();
-  // distanceTransform measures the distance to the nearest zero pixel: obstacles are 0.
-  cv::Mat free(height_, width_, CV_8UC1, cv::Scalar(255));
-  for (int y = 0; y < height_; ++y) {
-    for (int x = 0; x < width_; ++x) {
-      if (grid.LogOdds({min_x_ + x, min_y_ + y}) > occupied_log_odds) free.at<std::uint8_t>(y, x) = 0;
-    }
-  }
-  cv::Mat distance_cells;
-  cv::distanceTransform(free, distance_cells, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const std::vector<float> distance = CellDistancesToObstacles(grid, box, occupied_log_odds);
   const double cells_to_m = grid.resolution();
   const double inverse_two_sigma2 = 1.0 / (2.0 * sigma_m * sigma_m);
   values_.resize(static_cast<std::size_t>(width_) * height_);
@@ -33,7 +41,7 @@ LikelihoodField::LikelihoodField(const mapping::OccupancyGrid& grid, double occu
         value = -1.0f;
         continue;
       }
-      const double d = distance_cells.at<float>(y, x) * cells_to_m;
+      const double d = distance[static_cast<std::size_t>(y) * width_ + x] * cells_to_m;
       value = static_cast<float>(std::exp(-d * d * inverse_two_sigma2));
     }
   }

@@ -5,10 +5,11 @@
 
 #include <ceres/ceres.h>
 #include <ceres/cubic_interpolation.h>
-#include <opencv2/imgproc.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+
+#include "backend/likelihood_field.h"
 
 namespace contextslam::backend {
 namespace {
@@ -30,21 +31,12 @@ DenseField MakeDenseField(const mapping::OccupancyGrid& grid, double occupied_lo
   field.width = box.Width();
   field.height = box.Height();
   field.resolution = grid.resolution();
-  cv::Mat free(field.height, field.width, CV_8UC1, cv::Scalar(255));
-  for (int y = 0; y < field.height; ++y) {
-    for (int x = 0; x < field.width; ++x) {
-      if (grid.LogOdds({field.min_x + x, field.min_y + y}) > occupied_log_odds) free.at<std::uint8_t>(y, x) = 0;
-    }
-  }
-  cv::Mat distance;
-  cv::distanceTransform(free, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
-  field.values.resize(static_cast<std::size_t>(field.width) * field.height);
+  const std::vector<float> distance = CellDistancesToObstacles(grid, box, occupied_log_odds);
+  field.values.resize(distance.size());
   const double k = 1.0 / (2.0 * sigma_m * sigma_m);
-  for (int y = 0; y < field.height; ++y) {
-    for (int x = 0; x < field.width; ++x) {
-      const double d = distance.at<float>(y, x) * field.resolution;
-      field.values[static_cast<std::size_t>(y) * field.width + x] = std::exp(-d * d * k);
-    }
+  for (std::size_t i = 0; i < distance.size(); ++i) {
+    const double d = distance[i] * field.resolution;
+    field.values[i] = std::exp(-d * d * k);
   }
   return field;
 }
