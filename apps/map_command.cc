@@ -16,6 +16,7 @@
 #include "backend/g2o_io.h"
 #include "backend/fused_map.h"
 #include "frontend/file_io.h"
+#include "frontend/odometry_repair.h"
 #include "frontend/sensor_frames.h"
 #include "frontend/trajectory_io.h"
 #include "mapping/dead_reckoning_mapper.h"
@@ -141,9 +142,10 @@ int RunMapCommand(const MapCommandOptions& options) {
   auto log_or_error = frontend::ReadCarmenLog(options.log_path, config.log);
   if (!log_or_error) return Fail(log_or_error.error().ToString());
   const frontend::CarmenReadReport log_report = log_or_error.value().report;
-  const std::vector<frontend::SensorFrame> frames = frontend::BuildSensorFrames(std::move(log_or_error.value()));
+  std::vector<frontend::SensorFrame> frames = frontend::BuildSensorFrames(std::move(log_or_error.value()));
   log_or_error = frontend::InputError{};  // the frames hold all that is needed: free the log
   if (frames.empty()) return Fail(options.log_path + ": holds no laser scan to map");
+  const std::size_t mirrored_steps = config.mirror_unsigned_reversing ? frontend::MirrorUnsignedReversing(&frames) : 0;
   const double read_s = SecondsSince(start);
 
   const auto mapping_start = Clock::now();
@@ -227,6 +229,7 @@ int RunMapCommand(const MapCommandOptions& options) {
       {"seed", options.seed},
       {"threads", options.threads},
       {"scans", frames.size()},
+      {"odometry_steps_mirrored", mirrored_steps},
       {"log_duration_s", frames.back().timestamp_s - frames.front().timestamp_s},
       {"log", LogReportJson(log_report)},
       {"map", {{"width", image.width}, {"height", image.height}, {"resolution_m", image.resolution_m},

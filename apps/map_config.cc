@@ -18,6 +18,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("log", "file_order", c.log.file_order);
   visit("log", "strict", c.log.strict);
   visit("log", "skip_bad_lines", c.log.skip_bad_lines);
+  visit("log", "mirror_unsigned_reversing", c.mirror_unsigned_reversing);
   visit("grid", "resolution_m", c.grid.resolution_m);
   visit("grid", "log_odds_hit", c.grid.log_odds_hit);
   visit("grid", "log_odds_miss", c.grid.log_odds_miss);

@@ -20,6 +20,9 @@ namespace contextslam::apps {
 // option structs' own; a YAML file given with --config overrides any of them.
 struct MapConfig {
   frontend::CarmenReadOptions log;
+  // Mirror odometry increments that move forward while the velocity says the robot backs up
+  // (frontend/odometry_repair.h).
+  bool mirror_unsigned_reversing = true;
   mapping::OccupancyGridOptions grid;
   mapping::ScanInsertionOptions insertion;
   mapping::GridImageOptions map_image;

@@ -6,6 +6,7 @@ target_sources(contextslam_frontend PRIVATE
   carmen_log_reader.cc
   carmen_log_writer.cc
   file_io.cc
+  odometry_repair.cc
   percent_encoding.cc
   pgm_reader.cc
   png_writer.cc

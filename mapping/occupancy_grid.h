@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -101,6 +102,26 @@ class OccupancyGrid {
   // Adds 'delta' to the log-odds of 'cell', clamped to the options' bounds; grows the grid and
   // copies a shared tile first.
   void AddLogOdds(const CellIndex& cell, float delta);
+
+  // The cells of tile (tx, ty), made to exist and to be owned by this grid alone, for loops that
+  // write many cells of one tile. The pointer stays valid until the grid is copied or destroyed.
+  GridCell* MutableTileCells(int tx, int ty) { return MutableTile(tx, ty).data(); }
+
+  // Adds 'delta' to the log-odds of 'cell' as AddLogOdds does, but remembers the tile written
+  // last in '*tile' (tile coordinates '*tx', '*ty'; null for none), so that runs of cells in one
+  // tile, as along a ray, skip the tile lookup. Use one cursor per run of writes, with no copy of
+  // the grid in between.
+  void AddLogOdds(const CellIndex& cell, float delta, int* tx, int* ty, GridCell** tile) {
+    const int cell_tx = TileOf(cell.x), cell_ty = TileOf(cell.y);
+    if (*tile == nullptr || cell_tx != *tx || cell_ty != *ty) {
+      *tile = MutableTileCells(cell_tx, cell_ty);
+      *tx = cell_tx;
+      *ty = cell_ty;
+    }
+    float& value = (*tile)[OffsetInTile(cell.y) * kTileSize + OffsetInTile(cell.x)].log_odds;
+    value = std::clamp(value + delta, static_cast<float>(options_.log_odds_min),
+                       static_cast<float>(options_.log_odds_max));
+  }
 
   // Records a beam ending at world point 'hit' (metres): the hit log-odds are added to its cell
   // and the point joins the cell's mean hit point (a running mean over at most kMaxHitsInMean).

@@ -21,8 +21,10 @@ void InsertScan(const frontend::Pose2& robot_pose, const frontend::LaserScan& sc
     const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
     const Eigen::Vector2d end_point = laser_pose.Translation() + free_length * direction;
     const CellIndex end = grid->WorldToCell(end_point);
+    int tx = 0, ty = 0;
+    GridCell* tile = nullptr;
     TraceLine(origin, end, [&](const CellIndex& cell) {
-      if (cell != end) grid->AddLogOdds(cell, miss);
+      if (cell != end) grid->AddLogOdds(cell, miss, &tx, &ty, &tile);
     });
     if (obstacle) {
       grid->AddHit(end_point);

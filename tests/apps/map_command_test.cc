@@ -84,7 +84,7 @@ TEST(MapCommandTest, FusedWritesTheGraphTheCrossCheckAndTheFilterResultBeside) {
   const auto context = nlohmann::json::parse(frontend::ReadWholeFile(out + "/context.json").value());
   EXPECT_EQ(context["landmarks"].size(), backend["landmarks"].get<std::size_t>());
   // Both trajectories have a pose per scan and stay near the simulated truth.
-  for (const std::string trajectory : {out + "/trajectory.tum", out + "/filter/trajectory.tum"}) {
+  for (const std::string& trajectory : {out + "/trajectory.tum", out + "/filter/trajectory.tum"}) {
     const RunResult eval = RunContextslam("eval " + trajectory + " --truth " + log);
     ASSERT_EQ(eval.exit_code, 0) << eval.output;
     const auto at = eval.output.find("RMSE (Eq. 21): ");

@@ -4,6 +4,7 @@ contextslam_add_test(frontend_tests
     carmen_log_reader_test.cc
     carmen_log_writer_test.cc
     file_io_test.cc
+    odometry_repair_test.cc
     percent_encoding_test.cc
     pose2_test.cc
     real_carmen_logs_test.cc

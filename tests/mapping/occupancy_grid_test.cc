@@ -1,5 +1,7 @@
 #include "mapping/occupancy_grid.h"
 
+#include <vector>
+
 #include <gtest/gtest.h>
 
 namespace contextslam::mapping {
@@ -82,6 +84,41 @@ TEST(OccupancyGridTest, CopyThenGrowKeepsSharedTiles) {
   EXPECT_TRUE(copy.SharesTileWith(original, {0, 0}));
   EXPECT_FLOAT_EQ(copy.LogOdds({0, 0}), 1.0f);
   EXPECT_FLOAT_EQ(original.LogOdds({-5000, 4000}), 0.0f);
+}
+
+
+// The tile cursor of the ray-tracing writer: the same cells and values as plain AddLogOdds, across
+// tile borders, with growth in between, clamped, and with copy on write of shared tiles.
+TEST(OccupancyGridTest, TileCursorWritesWhatAddLogOddsWrites) {
+  OccupancyGridOptions options;
+  options.log_odds_min = -1.0;
+  OccupancyGrid original(options);
+  original.AddLogOdds({62, 5}, 0.5f);
+  original.AddLogOdds({-70, 5}, 0.5f);
+  OccupancyGrid plain = original;
+  OccupancyGrid cursor = original;
+  int tx = 0, ty = 0;
+  GridCell* tile = nullptr;
+  // A run from x = 60 to 67 crosses the tile border at 64, then a jump far left grows the grid.
+  std::vector<CellIndex> cells;
+  for (int x = 60; x < 68; ++x) cells.push_back({x, 5});
+  cells.push_back({-70, 5});
+  cells.push_back({-70, 5});
+  for (int i = 0; i < 3; ++i) cells.push_back({-71, 5});
+  cells.push_back({62, 5});
+  for (const CellIndex& c : cells) {
+    plain.AddLogOdds(c, -0.4f);
+    cursor.AddLogOdds(c, -0.4f, &tx, &ty, &tile);
+  }
+  for (int x = -80; x < 80; ++x) EXPECT_FLOAT_EQ(cursor.LogOdds({x, 5}), plain.LogOdds({x, 5})) << x;
+  EXPECT_FLOAT_EQ(cursor.LogOdds({-70, 5}), -0.3f);  // 0.5 − 2 · 0.4
+  EXPECT_FLOAT_EQ(cursor.LogOdds({62, 5}), -0.3f);
+  EXPECT_FLOAT_EQ(cursor.LogOdds({60, 5}), -0.4f);
+  EXPECT_FLOAT_EQ(cursor.LogOdds({-71, 5}), -1.0f);  // clamped at log_odds_min
+  // The grid they were copied from saw none of it.
+  EXPECT_FLOAT_EQ(original.LogOdds({62, 5}), 0.5f);
+  EXPECT_FLOAT_EQ(original.LogOdds({60, 5}), 0.0f);
+  EXPECT_FALSE(cursor.SharesTileWith(original, {62, 5}));
 }
 
 }  // namespace
