@@ -1,8 +1,12 @@
 // Reads the real logs of ../shared/data/carmen/ and checks the counts its README gives.
 // Skips when the folder is absent (a user's fresh clone).
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "frontend/carmen_log_reader.h"
+#include "frontend/odometry_repair.h"
 #include "frontend/sensor_frames.h"
 #include "tests/testing/temp_dir.h"
 
@@ -77,6 +81,34 @@ TEST(RealCarmenLogsTest, Fr079CountsAndScansStampedBeforeTheirOdometry) {
     for (std::size_t i = 0; i < f.scan.size(); ++i) no_returns += f.scan.IsNoReturn(i);
   }
   EXPECT_EQ(no_returns, 36881u);
+}
+
+// FR079's odometry poses move forward while its velocity says the robot backs up (315 of its
+// ODOM increments, counted with awk over the raw lines); Intel's velocity is never negative.
+// After the repair no frame-to-frame increment contradicts the velocity's sign any more.
+TEST(RealCarmenLogsTest, Fr079ReversingOdometryIsMirroredAndIntelIsLeftAlone) {
+  for (const std::string name : {"fr079.clf.gz", "intel.clf.gz"}) {
+    const std::string path = CarmenFile(name);
+    SKIP_WITHOUT(path);
+    auto log = ReadCarmenLog(path, {});
+    ASSERT_TRUE(log.ok()) << log.error().ToString();
+    std::vector<SensorFrame> frames = BuildSensorFrames(log.value());
+    const std::size_t mirrored = MirrorUnsignedReversing(&frames);
+    if (name == "intel.clf.gz") {
+      EXPECT_EQ(mirrored, 0u);
+      continue;
+    }
+    EXPECT_GT(mirrored, 100u);
+    std::size_t contradicting = 0, reversing = 0;
+    for (std::size_t i = 1; i < frames.size(); ++i) {
+      if (frames[i].odometry.tv_mps >= 0.0) continue;
+      ++reversing;
+      // Re-chaining the poses rounds: a mirrored step of a few nanometres may come out positive.
+      contradicting += frames[i - 1].odometry.pose.Between(frames[i].odometry.pose).x_m > 1e-9;
+    }
+    EXPECT_GE(reversing, mirrored);
+    EXPECT_EQ(contradicting, 0u);
+  }
 }
 
 TEST(RealCarmenLogsTest, CorrectedLogsWithParamAndNeffLines) {
