@@ -121,6 +121,34 @@ TEST(MapCommandTest, BadLogStopsWithFileLineReasonAndWritesNothing) {
   EXPECT_EQ(report["log"]["bad_lines"][0]["line"], 2);
 }
 
+TEST(MapCommandTest, ReversingOdometryIntegratedFromTheUnsignedSpeedIsMirrored) {
+  testing::TempDir dir;
+  // The robot backs up at 0.5 m/s (negative ODOM velocity) but the scans' odometry poses move
+  // forward along the heading, 0.1 m per scan: the true path is x = 0, -0.1, -0.2.
+  const std::string log = dir.Write("reversing.log",
+                                    "ODOM 0 0 0 0 0 0 1.0 h 1.0\n"
+                                    "FLASER 2 1 1 0 0 0 0 0 0 1.0 h 1.0\n"
+                                    "ODOM 0.1 0 0 -0.5 0 0 1.2 h 1.2\n"
+                                    "FLASER 2 1 1 0.1 0 0 0.1 0 0 1.2 h 1.2\n"
+                                    "ODOM 0.2 0 0 -0.5 0 0 1.4 h 1.4\n"
+                                    "FLASER 2 1 1 0.2 0 0 0.2 0 0 1.4 h 1.4\n");
+  const std::string off = dir.Write("off.yaml", "log:\n  mirror_unsigned_reversing: false\n");
+  for (const bool mirror : {true, false}) {
+    const std::string out = dir.File(mirror ? "mirrored" : "raw");
+    const RunResult run = RunContextslam("map " + log + " -o " + out + " --method odometry" +
+                                         (mirror ? std::string() : " --config " + off));
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const auto report = nlohmann::json::parse(frontend::ReadWholeFile(out + "/report.json").value());
+    EXPECT_EQ(report["odometry_steps_mirrored"], mirror ? 2 : 0);
+    auto trajectory = frontend::ParseTum(frontend::ReadWholeFile(out + "/trajectory.tum").value(), "t");
+    ASSERT_TRUE(trajectory.ok());
+    ASSERT_EQ(trajectory.value().size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
+      EXPECT_NEAR(trajectory.value()[i].pose.x_m, (mirror ? -0.1 : 0.1) * static_cast<double>(i), 1e-9) << i;
+    }
+  }
+}
+
 TEST(MapCommandTest, LogWithoutScansIsAnError) {
   testing::TempDir dir;
   const std::string log = dir.Write("odom.log", "ODOM 0 0 0 0 0 0 1 h 1\n");
