@@ -71,9 +71,9 @@ GridCell& OccupancyGrid::MutableCell(const CellIndex& cell) {
 }
 
 void OccupancyGrid::AddLogOdds(const CellIndex& cell, float delta) {
-  float& value = MutableCell(cell).log_odds;
-  value = std::clamp(value + delta, static_cast<float>(options_.log_odds_min),
-                     static_cast<float>(options_.log_odds_max));
+  int tx = 0, ty = 0;
+  GridCell* tile = nullptr;
+  AddLogOdds(cell, delta, &tx, &ty, &tile);
 }
 
 void OccupancyGrid::AddHit(const Eigen::Vector2d& hit) {

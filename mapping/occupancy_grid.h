@@ -104,7 +104,8 @@ class OccupancyGrid {
   void AddLogOdds(const CellIndex& cell, float delta);
 
   // The cells of tile (tx, ty), made to exist and to be owned by this grid alone, for loops that
-  // write many cells of one tile. The pointer stays valid until the grid is copied or destroyed.
+  // write many cells of one tile. Writes through the pointer are this grid's alone until the
+  // grid is copied (the copy shares the tile again) or destroyed.
   GridCell* MutableTileCells(int tx, int ty) { return MutableTile(tx, ty).data(); }
 
   // Adds 'delta' to the log-odds of 'cell' as AddLogOdds does, but remembers the tile written
