@@ -19,3 +19,15 @@ function(contextslam_target_options target)
     target_compile_definitions(${target} PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
   endif()
 endfunction()
+
+# contextslam_add_benchmark(name source lib ...): a Google Benchmark executable, built only when
+# the library is installed; CONTEXTSLAM_SOURCE_DIR lets it find the bundled data.
+function(contextslam_add_benchmark name source)
+  if(NOT CONTEXTSLAM_HAVE_BENCHMARK)
+    return()
+  endif()
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE CONTEXTSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  contextslam_target_options(${name})
+endfunction()

@@ -21,10 +21,5 @@ target_link_libraries(contextslam_eval
   PRIVATE ${CONTEXTSLAM_YAML_TARGET} opencv_core opencv_imgproc)
 contextslam_target_options(contextslam_eval)
 
-# Throughput of the simulator (Google Benchmark), when the library is installed.
-if(CONTEXTSLAM_HAVE_BENCHMARK)
-  add_executable(bench_simulator bench_simulator.cc)
-  target_link_libraries(bench_simulator PRIVATE contextslam::eval benchmark::benchmark)
-  target_compile_definitions(bench_simulator PRIVATE CONTEXTSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  contextslam_target_options(bench_simulator)
-endif()
+# Throughput of the simulator (Google Benchmark).
+contextslam_add_benchmark(bench_simulator bench_simulator.cc contextslam::eval)

@@ -20,10 +20,5 @@ target_link_libraries(contextslam_mapping
   PRIVATE TBB::tbb opencv_core opencv_imgproc)
 contextslam_target_options(contextslam_mapping)
 
-# Throughput of the scan matcher on real data (Google Benchmark), when the library is installed.
-if(CONTEXTSLAM_HAVE_BENCHMARK)
-  add_executable(bench_scan_matcher bench_scan_matcher.cc)
-  target_link_libraries(bench_scan_matcher PRIVATE contextslam::mapping benchmark::benchmark)
-  target_compile_definitions(bench_scan_matcher PRIVATE CONTEXTSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  contextslam_target_options(bench_scan_matcher)
-endif()
+# Throughput of the scan matcher on real data (Google Benchmark).
+contextslam_add_benchmark(bench_scan_matcher bench_scan_matcher.cc contextslam::mapping)

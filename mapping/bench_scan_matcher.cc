@@ -55,37 +55,38 @@ const Scene& IntelScene() {
   return scene;
 }
 
-void BM_Score(benchmark::State& state) {
+// Runs 'measure(matcher, grid, pose, scan)' once per iteration, cycling over the matched scans
+// from their odometry poses.
+template <typename Measure>
+void OverMatchedScans(benchmark::State& state, Measure&& measure) {
   const Scene& scene = IntelScene();
   const ScanMatcher matcher{ScanMatcherOptions()};
   std::size_t i = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(matcher.Score(scene.grid, scene.poses[i], scene.scans[i]));
+    benchmark::DoNotOptimize(measure(matcher, scene.grid, scene.poses[i], scene.scans[i]));
     i = (i + 1) % kMatchedScans;
   }
+}
+
+void BM_Score(benchmark::State& state) {
+  OverMatchedScans(state, [](const ScanMatcher& m, const OccupancyGrid& g, const Pose2& p, const PreparedScan& s) {
+    return m.Score(g, p, s);
+  });
 }
 BENCHMARK(BM_Score);
 
 void BM_LogLikelihood(benchmark::State& state) {
-  const Scene& scene = IntelScene();
-  const ScanMatcher matcher{ScanMatcherOptions()};
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(matcher.LogLikelihood(scene.grid, scene.poses[i], scene.scans[i]));
-    i = (i + 1) % kMatchedScans;
-  }
+  OverMatchedScans(state, [](const ScanMatcher& m, const OccupancyGrid& g, const Pose2& p, const PreparedScan& s) {
+    return m.LogLikelihood(g, p, s);
+  });
 }
 BENCHMARK(BM_LogLikelihood);
 
 // One hill climb from the odometry pose, as each particle does per filter update.
 void BM_Match(benchmark::State& state) {
-  const Scene& scene = IntelScene();
-  const ScanMatcher matcher{ScanMatcherOptions()};
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(matcher.Match(scene.grid, scene.poses[i], scene.scans[i]));
-    i = (i + 1) % kMatchedScans;
-  }
+  OverMatchedScans(state, [](const ScanMatcher& m, const OccupancyGrid& g, const Pose2& p, const PreparedScan& s) {
+    return m.Match(g, p, s).score;
+  });
 }
 BENCHMARK(BM_Match)->Unit(benchmark::kMicrosecond);
 
