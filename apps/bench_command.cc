@@ -65,6 +65,9 @@ struct RunFigures {
   std::size_t updates = 0;
   double update_median_s = 0.0;
   double update_p95_s = 0.0;
+  double updates_total_s = 0.0;  // these three are parts of mapping_time_s
+  double tracking_s = 0.0;
+  double refinement_s = 0.0;
   bool has_backend = false;
   double backend_s = 0.0;  // graph and fused map, part of mapping_time_s
 };
@@ -86,6 +89,9 @@ frontend::Result<RunFigures> ReadRunReport(const std::string& path) {
       f.updates = filter.at("updates").get<std::size_t>();
       f.update_median_s = filter.at("update_time_s").at("median").get<double>();
       f.update_p95_s = filter.at("update_time_s").at("p95").get<double>();
+      f.updates_total_s = filter.at("update_time_s").at("total").get<double>();
+      f.tracking_s = filter.at("tracking_time_s").get<double>();
+      f.refinement_s = filter.at("refinement_time_s").get<double>();
     }
     if (report.contains("backend")) {
       f.has_backend = true;
@@ -163,7 +169,7 @@ int RunBenchCommand(const BenchCommandOptions& options) {
     runs.push_back(figures.value());
   }
 
-  std::vector<double> wall_s, mapping_s, median_s, p95_s, backend_s;
+  std::vector<double> wall_s, mapping_s, median_s, p95_s, backend_s, updates_s, tracking_s, refinement_s;
   double peak_mb = 0.0;
   for (const RunFigures& f : runs) {
     wall_s.push_back(f.wall_time_s);
@@ -171,6 +177,9 @@ int RunBenchCommand(const BenchCommandOptions& options) {
     median_s.push_back(f.update_median_s);
     p95_s.push_back(f.update_p95_s);
     backend_s.push_back(f.backend_s);
+    updates_s.push_back(f.updates_total_s);
+    tracking_s.push_back(f.tracking_s);
+    refinement_s.push_back(f.refinement_s);
     peak_mb = std::max(peak_mb, f.peak_memory_mb);
   }
   const RunFigures& first = runs.front();
@@ -184,6 +193,11 @@ int RunBenchCommand(const BenchCommandOptions& options) {
   PrintRow("filter updates", first.has_filter ? std::to_string(first.updates) : "-");
   PrintRow("wall time (s)", Fixed(wall, 3));
   PrintRow("  of which mapping (s)", Fixed(Median(mapping_s), 3));
+  if (first.has_filter) {
+    PrintRow("    of which filter updates (s)", Fixed(Median(updates_s), 3));
+    PrintRow("    of which between-update tracking (s)", Fixed(Median(tracking_s), 3));
+    PrintRow("    of which final refinement (s)", Fixed(Median(refinement_s), 3));
+  }
   if (first.has_backend) {
     const double backend = Median(backend_s);
     const double before = Median(mapping_s) - backend;

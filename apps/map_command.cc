@@ -175,11 +175,15 @@ int RunMapCommand(const MapCommandOptions& options) {
       product.result = filter.Result();
       mapping::ScanRefinementOptions refinement = config.refinement;
       refinement.threads = options.threads;
+      const auto refinement_start = Clock::now();
       refined_scans = mapping::RefineScansBetweenUpdates(frames, filter.UpdateFrames(), filter.matcher(), refinement,
                                                          &product.result);
+      const double refinement_s = SecondsSince(refinement_start);
       product.landmarks = filter.BestParticle().context->landmarks();
       product.has_context = rbpf_options.use_context;
       filter_report = FilterReportJson(filter.updates(), rbpf_options.particles);
+      filter_report["tracking_time_s"] = filter.tracking_seconds();
+      filter_report["refinement_time_s"] = refinement_s;
       if (options.method == "fused") {
         const auto backend_start = Clock::now();
         backend::FusionOptions fusion_options = config.backend;

@@ -65,20 +65,16 @@ OccupancyGrid::Tile& OccupancyGrid::MutableTile(int tx, int ty) {
   return *tile;
 }
 
-GridCell& OccupancyGrid::MutableCell(const CellIndex& cell) {
-  Tile& tile = MutableTile(TileOf(cell.x), TileOf(cell.y));
-  return tile[OffsetInTile(cell.y) * kTileSize + OffsetInTile(cell.x)];
-}
-
 void OccupancyGrid::AddLogOdds(const CellIndex& cell, float delta) {
-  int tx = 0, ty = 0;
-  GridCell* tile = nullptr;
-  AddLogOdds(cell, delta, &tx, &ty, &tile);
+  WriteCursor cursor;
+  AddLogOdds(cell, delta, &cursor);
 }
 
 void OccupancyGrid::AddHit(const Eigen::Vector2d& hit) {
   const CellIndex index = WorldToCell(hit);
-  GridCell& cell = MutableCell(index);
+  Tile& tile = MutableTile(TileOf(index.x), TileOf(index.y));
+  const int ox = OffsetInTile(index.x), oy = OffsetInTile(index.y);
+  GridCell& cell = tile.cells[oy * kTileSize + ox];
   cell.log_odds = std::clamp(cell.log_odds + static_cast<float>(options_.log_odds_hit),
                              static_cast<float>(options_.log_odds_min),
                              static_cast<float>(options_.log_odds_max));
@@ -92,6 +88,7 @@ void OccupancyGrid::AddHit(const Eigen::Vector2d& hit) {
   };
   cell.hit_dx = blend(cell.hit_dx, offset.x());
   cell.hit_dy = blend(cell.hit_dy, offset.y());
+  SetHitBit(&tile, ox, oy);
 }
 
 CellBox OccupancyGrid::KnownBounds() const {
@@ -102,7 +99,7 @@ CellBox OccupancyGrid::KnownBounds() const {
       if (!tile) continue;
       for (int j = 0; j < kTileSize; ++j) {
         for (int i = 0; i < kTileSize; ++i) {
-          if ((*tile)[j * kTileSize + i].log_odds == 0.0f) continue;
+          if (tile->cells[j * kTileSize + i].log_odds == 0.0f) continue;
           const CellIndex cell{(tile_min_x_ + col) * kTileSize + i,
                                (tile_min_y_ + row) * kTileSize + j};
           if (box.empty) {

@@ -85,14 +85,27 @@ class OccupancyGrid {
   const GridCell& Cell(const CellIndex& cell) const {
     const long slot = TileSlot(TileOf(cell.x), TileOf(cell.y));
     if (slot < 0 || !tiles_[slot]) return kUnknownCell;
-    return (*tiles_[slot])[OffsetInTile(cell.y) * kTileSize + OffsetInTile(cell.x)];
+    return tiles_[slot]->cells[OffsetInTile(cell.y) * kTileSize + OffsetInTile(cell.x)];
   }
 
-  // The cells of the tile at tile coordinates (tx, ty), row-major (kTileSize per row), or null
-  // when that tile was never written. For loops that stay inside one tile.
-  const GridCell* TileCells(int tx, int ty) const {
+  // Whether a cell can be a scan matcher's hit: hit at least once and of positive log-odds
+  // (occupied at the matcher's default threshold).
+  static bool IsHitAndPositive(const GridCell& cell) { return cell.hits > 0 && cell.log_odds > 0.0f; }
+
+  // A square of kTileSize² cells, row-major, and per row one bit per cell (bit i of row j for
+  // cell (i, j)) that says IsHitAndPositive: a kernel search reads these bits instead of
+  // testing each cell, most of which are free or unknown.
+  struct Tile {
+    std::array<GridCell, kTileSize * kTileSize> cells;
+    std::array<std::uint64_t, kTileSize> hit_and_positive_rows{};
+  };
+  static_assert(kTileSize == 64, "a row of hit bits is one 64-bit word");
+
+  // The tile at tile coordinates (tx, ty), or null when it was never written. For loops that
+  // stay inside one tile.
+  const Tile* FindTile(int tx, int ty) const {
     const long slot = TileSlot(tx, ty);
-    return slot < 0 || !tiles_[slot] ? nullptr : tiles_[slot]->data();
+    return slot < 0 ? nullptr : tiles_[slot].get();
   }
   // Tile coordinate of a cell index (floor division, right for negative indices too) and the
   // index's offset inside its tile.
@@ -103,25 +116,25 @@ class OccupancyGrid {
   // copies a shared tile first.
   void AddLogOdds(const CellIndex& cell, float delta);
 
-  // The cells of tile (tx, ty), made to exist and to be owned by this grid alone, for loops that
-  // write many cells of one tile. Writes through the pointer are this grid's alone until the
-  // grid is copied (the copy shares the tile again) or destroyed.
-  GridCell* MutableTileCells(int tx, int ty) { return MutableTile(tx, ty).data(); }
-
-  // Adds 'delta' to the log-odds of 'cell' as AddLogOdds does, but remembers the tile written
-  // last in '*tile' (tile coordinates '*tx', '*ty'; null for none), so that runs of cells in one
-  // tile, as along a ray, skip the tile lookup. Use one cursor per run of writes, with no copy of
-  // the grid in between.
-  void AddLogOdds(const CellIndex& cell, float delta, int* tx, int* ty, GridCell** tile) {
+  // The tile written last by a run of AddLogOdds calls, so that runs of cells in one tile, as
+  // along a ray, skip the tile lookup. Use one cursor per run of writes, with no copy of the grid
+  // in between (a copy shares the tile again, and the next write must copy it).
+  struct WriteCursor {
+    int tx = 0;
+    int ty = 0;
+    Tile* tile = nullptr;
+  };
+  // AddLogOdds through 'cursor'.
+  void AddLogOdds(const CellIndex& cell, float delta, WriteCursor* cursor) {
     const int cell_tx = TileOf(cell.x), cell_ty = TileOf(cell.y);
-    if (*tile == nullptr || cell_tx != *tx || cell_ty != *ty) {
-      *tile = MutableTileCells(cell_tx, cell_ty);
-      *tx = cell_tx;
-      *ty = cell_ty;
+    if (cursor->tile == nullptr || cell_tx != cursor->tx || cell_ty != cursor->ty) {
+      *cursor = {cell_tx, cell_ty, &MutableTile(cell_tx, cell_ty)};
     }
-    float& value = (*tile)[OffsetInTile(cell.y) * kTileSize + OffsetInTile(cell.x)].log_odds;
-    value = std::clamp(value + delta, static_cast<float>(options_.log_odds_min),
-                       static_cast<float>(options_.log_odds_max));
+    const int ox = OffsetInTile(cell.x), oy = OffsetInTile(cell.y);
+    GridCell& content = cursor->tile->cells[oy * kTileSize + ox];
+    content.log_odds = std::clamp(content.log_odds + delta, static_cast<float>(options_.log_odds_min),
+                                  static_cast<float>(options_.log_odds_max));
+    SetHitBit(cursor->tile, ox, oy);
   }
 
   // Records a beam ending at world point 'hit' (metres): the hit log-odds are added to its cell
@@ -147,8 +160,6 @@ class OccupancyGrid {
   bool SharesTileWith(const OccupancyGrid& other, const CellIndex& cell) const;
 
  private:
-  using Tile = std::array<GridCell, kTileSize * kTileSize>;
-
   // Index into tiles_ of the tile holding tile coordinates (tx, ty), or -1 outside.
   long TileSlot(int tx, int ty) const {
     const int col = tx - tile_min_x_;
@@ -159,7 +170,12 @@ class OccupancyGrid {
   static const GridCell kUnknownCell;
   // Makes tile (tx, ty) exist and be owned by this grid alone; returns it.
   Tile& MutableTile(int tx, int ty);
-  GridCell& MutableCell(const CellIndex& cell);
+  // Brings the hit bit of cell (ox, oy) of 'tile' up to date with the cell.
+  static void SetHitBit(Tile* tile, int ox, int oy) {
+    std::uint64_t& row = tile->hit_and_positive_rows[oy];
+    const std::uint64_t bit = std::uint64_t{1} << ox;
+    row = IsHitAndPositive(tile->cells[oy * kTileSize + ox]) ? row | bit : row & ~bit;
+  }
   void GrowToInclude(int tx, int ty);
 
   OccupancyGridOptions options_;

@@ -6,7 +6,6 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
 #include "mapping/resampling.h"
 
@@ -29,7 +28,7 @@ std::mt19937_64 StreamFor(std::uint64_t seed, std::size_t update, std::size_t pa
 }  // namespace
 
 Rbpf::Rbpf(const RbpfOptions& options)
-    : options_(options), motion_model_(options.motion), matcher_(options.matcher), tracking_map_(options.grid) {}
+    : options_(options), arena_(std::max(1, options.threads)), motion_model_(options.motion), matcher_(options.matcher), tracking_map_(options.grid) {}
 
 void Rbpf::ResetTracking() {
   const Particle& best = BestParticle();
@@ -44,7 +43,13 @@ void Rbpf::TrackFrame(const frontend::SensorFrame& frame) {
   tracked_pose_ = predicted;
   if (!options_.match_between_updates) return;
   const PreparedScan prepared = PrepareScan(frame.scan, options_.matcher);
-  const ScanMatch match = matcher_.Match(tracking_map_, predicted, prepared);
+  ScanMatch match;
+  if (options_.threads > 1) {
+    // The one match of this frame: the threads share its moves.
+    arena_.execute([&] { match = matcher_.Match(tracking_map_, predicted, prepared, true); });
+  } else {
+    match = matcher_.Match(tracking_map_, predicted, prepared);
+  }
   if (!match.ok) return;
   const frontend::Pose2 shift = predicted.Between(match.pose);
   const double shift_m = std::hypot(shift.x_m, shift.y_m);
@@ -90,7 +95,9 @@ void Rbpf::ProcessFrame(const frontend::SensorFrame& frame) {
       pending_context_.push_back({o, frontend::Interpolate(previous_frame_odometry_, frame.odometry.pose, t)});
     }
   }
+  const auto tracking_start = std::chrono::steady_clock::now();
   TrackFrame(frame);
+  tracking_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - tracking_start).count();
   frame_motion_.push_back(tracked_since_pose_.Between(tracked_pose_));
   previous_frame_odometry_ = frame.odometry.pose;
   previous_frame_time_ = frame.timestamp_s;
@@ -165,8 +172,7 @@ void Rbpf::Update(const frontend::SensorFrame& frame) {
   pending_context_.clear();
 
   std::vector<int> failed(particles_.size(), 0);
-  tbb::task_arena arena(std::max(1, options_.threads));
-  arena.execute([&] {
+  arena_.execute([&] {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, particles_.size()),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                         for (std::size_t i = range.begin(); i != range.end(); ++i) {

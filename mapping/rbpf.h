@@ -20,6 +20,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <tbb/task_arena.h>
+
 #include "frontend/sensor_frame.h"
 #include "mapping/gaussian_proposal.h"
 #include "mapping/mapping_result.h"
@@ -98,6 +100,8 @@ class Rbpf {
   const ScanMatcher& matcher() const { return matcher_; }
   // How many between-update scans the scan-matched odometry accepted.
   std::size_t tracked_matches() const { return tracked_matches_; }
+  // Wall time spent matching between-update scans (the rest of the filter's time is in updates()).
+  double tracking_seconds() const { return tracking_seconds_; }
   const std::vector<Particle>& particles() const { return particles_; }
 
  private:
@@ -120,6 +124,9 @@ class Rbpf {
   void ResetTracking();
 
   RbpfOptions options_;
+  // options_.threads worker threads, for the particles of an update and for the moves of a
+  // between-update match.
+  tbb::task_arena arena_;
   MotionModel motion_model_;
   ScanMatcher matcher_;
   std::vector<Particle> particles_;
@@ -138,6 +145,7 @@ class Rbpf {
   frontend::Pose2 previous_frame_odometry_;
   double previous_frame_time_ = 0.0;
   std::size_t tracked_matches_ = 0;
+  double tracking_seconds_ = 0.0;
   std::vector<PendingObservation> pending_context_;
   std::vector<RbpfUpdateRecord> updates_;
   std::size_t update_count_ = 0;

@@ -21,10 +21,9 @@ void InsertScan(const frontend::Pose2& robot_pose, const frontend::LaserScan& sc
     const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
     const Eigen::Vector2d end_point = laser_pose.Translation() + free_length * direction;
     const CellIndex end = grid->WorldToCell(end_point);
-    int tx = 0, ty = 0;
-    GridCell* tile = nullptr;
+    OccupancyGrid::WriteCursor cursor;
     TraceLine(origin, end, [&](const CellIndex& cell) {
-      if (cell != end) grid->AddLogOdds(cell, miss, &tx, &ty, &tile);
+      if (cell != end) grid->AddLogOdds(cell, miss, &cursor);
     });
     if (obstacle) {
       grid->AddHit(end_point);

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+
+#include <tbb/parallel_invoke.h>
 
 namespace contextslam::mapping {
 
@@ -50,6 +53,10 @@ void ScanMatcher::ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& 
   const auto occupied = static_cast<float>(options_.occupied_log_odds);
   constexpr int kTile = OccupancyGrid::kTileSize;
   const int reach = k + 2;  // kernel plus the free cell, at most 2 cells back
+  // The grid's hit bits are exactly the candidates (hit, log-odds above 'occupied') when the
+  // threshold is theirs, zero.
+  const bool use_hit_bits = options_.occupied_log_odds == 0.0;
+  const std::uint64_t kernel_bits = (std::uint64_t{1} << (2 * k + 1)) - 1;
   for (std::size_t b = 0; b < scan.beams; b += stride) {
     const Eigen::Vector2d& p = scan.end_points[b];
     const Eigen::Vector2d& d = scan.directions[b];
@@ -70,10 +77,23 @@ void ScanMatcher::ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& 
     const int ox = OccupancyGrid::OffsetInTile(hit_cell.x), oy = OccupancyGrid::OffsetInTile(hit_cell.y);
     if (ox >= reach && oy >= reach && ox < kTile - reach && oy < kTile - reach) {
       // Fast path: kernel and free cells all inside one tile, read straight from its array.
-      const GridCell* tile = grid.TileCells(OccupancyGrid::TileOf(hit_cell.x), OccupancyGrid::TileOf(hit_cell.y));
-      if (tile != nullptr) {
+      const OccupancyGrid::Tile* tile =
+          grid.FindTile(OccupancyGrid::TileOf(hit_cell.x), OccupancyGrid::TileOf(hit_cell.y));
+      if (tile != nullptr && use_hit_bits) {
+        // Only the cells whose hit bit is set can match: visit those, in the order of the loop
+        // below (rows up, then bits right), so ties resolve the same way.
         for (int dy = -k; dy <= k; ++dy) {
-          const GridCell* row = tile + (oy + dy) * kTile + ox;
+          std::uint64_t bits = (tile->hit_and_positive_rows[oy + dy] >> (ox - k)) & kernel_bits;
+          const GridCell* row = tile->cells.data() + (oy + dy) * kTile + ox;
+          while (bits != 0) {
+            const int dx = __builtin_ctzll(bits) - k;
+            bits &= bits - 1;
+            consider(hit_cell.x + dx, hit_cell.y + dy, row[dx], row[fy * kTile + dx + fx].log_odds);
+          }
+        }
+      } else if (tile != nullptr) {
+        for (int dy = -k; dy <= k; ++dy) {
+          const GridCell* row = tile->cells.data() + (oy + dy) * kTile + ox;
           for (int dx = -k; dx <= k; ++dx) {
             if (row[dx].hits == 0) continue;
             consider(hit_cell.x + dx, hit_cell.y + dy, row[dx], row[fy * kTile + dx + fx].log_odds);
@@ -118,23 +138,23 @@ double ScanMatcher::LogLikelihood(const OccupancyGrid& grid, const frontend::Pos
   return log_likelihood;
 }
 
-ScanMatch ScanMatcher::Match(const OccupancyGrid& grid, const frontend::Pose2& initial,
-                             const PreparedScan& scan) const {
+ScanMatch ScanMatcher::Match(const OccupancyGrid& grid, const frontend::Pose2& initial, const PreparedScan& scan,
+                             bool parallel_moves) const {
   // Optionally coarse to fine: the first levels, whose steps are several cells, see every other
   // beam; the fine levels see them all. Same levels and steps as one climb.
   const int coarse = std::min(options_.coarse_refinements, options_.refinements);
   double linear = options_.linear_step_m;
   double angular = options_.angular_step_rad;
   frontend::Pose2 pose = initial;
-  if (coarse > 0) pose = HillClimb(grid, pose, scan, 2, coarse, &linear, &angular);
-  pose = HillClimb(grid, pose, scan, 1, options_.refinements - coarse, &linear, &angular);
+  if (coarse > 0) pose = HillClimb(grid, pose, scan, 2, coarse, parallel_moves, &linear, &angular);
+  pose = HillClimb(grid, pose, scan, 1, options_.refinements - coarse, parallel_moves, &linear, &angular);
   const double score = Score(grid, pose, scan, 1);
   return {pose, score, score > options_.min_score};
 }
 
 frontend::Pose2 ScanMatcher::HillClimb(const OccupancyGrid& grid, const frontend::Pose2& initial,
                                        const PreparedScan& scan, std::size_t stride, int refinements,
-                                       double* linear_step, double* angular_step) const {
+                                       bool parallel_moves, double* linear_step, double* angular_step) const {
   frontend::Pose2 current = initial;
   double current_score = Score(grid, current, scan, stride);
   double& linear = *linear_step;
@@ -164,11 +184,22 @@ frontend::Pose2 ScanMatcher::HillClimb(const OccupancyGrid& grid, const frontend
         {current.x_m, current.y_m, current.theta_rad + angular},
         {current.x_m, current.y_m, current.theta_rad - angular},
     };
+    double scores[6];
+    auto evaluate = [&](int first) {
+      for (int m = first; m < 6; m += 2) {
+        scores[m] = m == undo_move ? -1.0 : Score(grid, moves[m], scan, stride);
+      }
+    };
+    if (parallel_moves) {
+      // Opposite moves go to different tasks, so the skipped undo move leaves them balanced.
+      tbb::parallel_invoke([&] { evaluate(0); }, [&] { evaluate(1); });
+    } else {
+      evaluate(0);
+      evaluate(1);
+    }
     for (int m = 0; m < 6; ++m) {
-      if (m == undo_move) continue;
-      const double score = Score(grid, moves[m], scan, stride);
-      if (score > current_score) {
-        current_score = score;
+      if (scores[m] > current_score) {
+        current_score = scores[m];
         best_pose = moves[m];
         accepted = m;
       }

@@ -70,9 +70,12 @@ class ScanMatcher {
   double LogLikelihood(const OccupancyGrid& grid, const frontend::Pose2& pose,
                        const PreparedScan& scan) const;
 
-  // Hill climbing from 'initial' (world frame) to the pose of best score.
-  ScanMatch Match(const OccupancyGrid& grid, const frontend::Pose2& initial,
-                  const PreparedScan& scan) const;
+  // Hill climbing from 'initial' (world frame) to the pose of best score. With 'parallel_moves'
+  // the candidate moves of each step are scored concurrently (in the calling TBB arena); the
+  // result is the same, bit for bit, as the choice among the scores stays sequential. Worth it
+  // only where nothing else runs in parallel: one move is a few microseconds of work.
+  ScanMatch Match(const OccupancyGrid& grid, const frontend::Pose2& initial, const PreparedScan& scan,
+                  bool parallel_moves = false) const;
 
  private:
   double Score(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan,
@@ -80,7 +83,8 @@ class ScanMatcher {
   // GMapping's hill climbing from 'initial' with steps *linear_step / *angular_step, halved
   // 'refinements' times (left at their final values), on every 'stride'-th beam.
   frontend::Pose2 HillClimb(const OccupancyGrid& grid, const frontend::Pose2& initial, const PreparedScan& scan,
-                            std::size_t stride, int refinements, double* linear_step, double* angular_step) const;
+                            std::size_t stride, int refinements, bool parallel_moves, double* linear_step,
+                            double* angular_step) const;
 
   // Squared distance from each end point to the nearest occupied mean hit point, or a negative
   // value when none is within the kernel; 'visit(d2)' is called per beam.

@@ -55,6 +55,12 @@ TEST(BenchCommandTest, PassesTheParticleCountToTheFilter) {
   EXPECT_THAT(run.output, MatchesRegex("(.|\n)*time per update, median \\(ms\\) +[0-9]+\\.[0-9]+\n(.|\n)*"));
   EXPECT_THAT(run.output, HasSubstr("real-time factor"));
   EXPECT_THAT(run.output, Not(HasSubstr("backend")));
+  // Where the mapping time went: the filter's updates, the matching between them, the final
+  // refinement of the scans in between.
+  for (const char* part : {"filter updates", "between-update tracking", "final refinement"}) {
+    EXPECT_THAT(run.output, MatchesRegex(std::string("(.|\n)*    of which ") + part + " \\(s\\) +[0-9]+\\.[0-9]+\n(.|\n)*"))
+        << part;
+  }
 
   const RunResult fused = RunContextslam("bench " + log + " --method fused --particles 2");
   ASSERT_EQ(fused.exit_code, 0) << fused.output;

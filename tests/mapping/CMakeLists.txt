@@ -11,4 +11,4 @@ contextslam_add_test(mapping_tests
     resampling_test.cc
     scan_matcher_test.cc
     scan_inserter_test.cc
-  LIBS contextslam::mapping opencv_core opencv_imgcodecs)
+  LIBS contextslam::mapping TBB::tbb opencv_core opencv_imgcodecs)

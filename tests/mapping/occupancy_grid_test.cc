@@ -1,5 +1,6 @@
 #include "mapping/occupancy_grid.h"
 
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -97,8 +98,7 @@ TEST(OccupancyGridTest, TileCursorWritesWhatAddLogOddsWrites) {
   original.AddLogOdds({-70, 5}, 0.5f);
   OccupancyGrid plain = original;
   OccupancyGrid cursor = original;
-  int tx = 0, ty = 0;
-  GridCell* tile = nullptr;
+  OccupancyGrid::WriteCursor write_cursor;
   // A run from x = 60 to 67 crosses the tile border at 64, then a jump far left grows the grid.
   std::vector<CellIndex> cells;
   for (int x = 60; x < 68; ++x) cells.push_back({x, 5});
@@ -108,7 +108,7 @@ TEST(OccupancyGridTest, TileCursorWritesWhatAddLogOddsWrites) {
   cells.push_back({62, 5});
   for (const CellIndex& c : cells) {
     plain.AddLogOdds(c, -0.4f);
-    cursor.AddLogOdds(c, -0.4f, &tx, &ty, &tile);
+    cursor.AddLogOdds(c, -0.4f, &write_cursor);
   }
   for (int x = -80; x < 80; ++x) EXPECT_FLOAT_EQ(cursor.LogOdds({x, 5}), plain.LogOdds({x, 5})) << x;
   EXPECT_FLOAT_EQ(cursor.LogOdds({-70, 5}), -0.3f);  // 0.5 − 2 · 0.4
@@ -119,6 +119,47 @@ TEST(OccupancyGridTest, TileCursorWritesWhatAddLogOddsWrites) {
   EXPECT_FLOAT_EQ(original.LogOdds({62, 5}), 0.5f);
   EXPECT_FLOAT_EQ(original.LogOdds({60, 5}), 0.0f);
   EXPECT_FALSE(cursor.SharesTileWith(original, {62, 5}));
+}
+
+// The hit bit the grid keeps for 'cell' (false for a tile never written).
+bool HitBit(const OccupancyGrid& grid, const CellIndex& cell) {
+  const OccupancyGrid::Tile* tile = grid.FindTile(OccupancyGrid::TileOf(cell.x), OccupancyGrid::TileOf(cell.y));
+  if (tile == nullptr) return false;
+  return (tile->hit_and_positive_rows[OccupancyGrid::OffsetInTile(cell.y)] >> OccupancyGrid::OffsetInTile(cell.x)) & 1u;
+}
+
+TEST(OccupancyGridTest, HitBitsFollowHitsAndLogOddsThroughCopies) {
+  OccupancyGrid grid;  // 0.05 m cells: a 10 × 10 m square spans several tiles of 3.2 m
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> coordinate(-5.0, 5.0);
+  std::uniform_int_distribution<int> kind(0, 3);
+  std::vector<OccupancyGrid> copies;
+  int positive_without_hit = 0, hit_but_not_positive = 0, set = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector2d p(coordinate(rng), coordinate(rng));
+    switch (kind(rng)) {
+      case 0: grid.AddHit(p); break;
+      case 1: grid.AddLogOdds(grid.WorldToCell(p), 1.5f); break;  // positive, but not a hit
+      default: grid.AddLogOdds(grid.WorldToCell(p), -0.9f); break;
+    }
+    if (i % 5000 == 0) copies.push_back(grid);  // later writes copy the shared tiles
+  }
+  for (int y = -110; y < 110; ++y) {
+    for (int x = -110; x < 110; ++x) {
+      const GridCell& cell = grid.Cell({x, y});
+      ASSERT_EQ(HitBit(grid, {x, y}), OccupancyGrid::IsHitAndPositive(cell)) << x << " " << y;
+      positive_without_hit += cell.hits == 0 && cell.log_odds > 0.0f;
+      hit_but_not_positive += cell.hits > 0 && cell.log_odds <= 0.0f;
+      set += HitBit(grid, {x, y});
+      for (const OccupancyGrid& copy : copies) {
+        ASSERT_EQ(HitBit(copy, {x, y}), OccupancyGrid::IsHitAndPositive(copy.Cell({x, y}))) << x << " " << y;
+      }
+    }
+  }
+  // Every case came up.
+  EXPECT_GT(positive_without_hit, 100);
+  EXPECT_GT(hit_but_not_positive, 100);
+  EXPECT_GT(set, 100);
 }
 
 }  // namespace

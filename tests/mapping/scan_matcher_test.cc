@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include "tests/testing/synthetic_room.h"
 
@@ -104,6 +105,60 @@ TEST_F(ScanMatcherTest, ScoreIsMaximalNearTheTruth) {
   const double log_likelihood = matcher_.LogLikelihood(grid_, kTruth, scan_);
   EXPECT_GT(log_likelihood, matcher_.LogLikelihood(grid_, Pose2(kTruth.x_m + 0.05, kTruth.y_m, kTruth.theta_rad), scan_));
   EXPECT_GT(log_likelihood, matcher_.LogLikelihood(grid_, Pose2(kTruth.x_m, kTruth.y_m, kTruth.theta_rad + 0.05), scan_));
+}
+
+// GMapping's score written out plainly, in metres, cell by cell through the grid's public
+// reads: the matcher's tile-and-bit fast path must give the same sum.
+double ReferenceScore(const OccupancyGrid& grid, const Pose2& pose, const PreparedScan& scan, double sigma) {
+  const double c = std::cos(pose.theta_rad), s = std::sin(pose.theta_rad);
+  double score = 0.0;
+  for (std::size_t b = 0; b < scan.beams; ++b) {
+    const Eigen::Vector2d& p = scan.end_points[b];
+    const Eigen::Vector2d& d = scan.directions[b];
+    const Eigen::Vector2d hit(pose.x_m + c * p.x() - s * p.y(), pose.y_m + s * p.x() + c * p.y());
+    const Eigen::Vector2d direction(c * d.x() - s * d.y(), s * d.x() + c * d.y());
+    const CellIndex hit_cell = grid.WorldToCell(hit);
+    const CellIndex free_cell = grid.WorldToCell(hit - std::sqrt(2.0) * grid.resolution() * direction);
+    double best = std::numeric_limits<double>::infinity();
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const CellIndex cell{hit_cell.x + dx, hit_cell.y + dy};
+        const GridCell& content = grid.Cell(cell);
+        if (content.hits == 0 || content.log_odds <= 0.0f) continue;
+        if (grid.LogOdds({cell.x + free_cell.x - hit_cell.x, cell.y + free_cell.y - hit_cell.y}) > 0.0f) continue;
+        best = std::min(best, (hit - grid.MeanHitPoint(cell, content)).squaredNorm());
+      }
+    }
+    if (std::isfinite(best)) score += std::exp(-best / sigma);
+  }
+  return score;
+}
+
+TEST_F(ScanMatcherTest, ScoreIsGMappingsKernelSearch) {
+  // Cells with positive log-odds but no hit are no candidates: mark some along the walls' inside.
+  OccupancyGrid grid = grid_;
+  for (int x = 0; x < 100; x += 3) grid.AddLogOdds({x, 3}, 2.0f);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> offset(-0.2, 0.2);
+  for (int i = 0; i < 200; ++i) {
+    const Pose2 pose(kTruth.x_m + offset(rng), kTruth.y_m + offset(rng), kTruth.theta_rad + offset(rng));
+    const double expected = ReferenceScore(grid, pose, scan_, matcher_.options().score_sigma);
+    EXPECT_NEAR(matcher_.Score(grid, pose, scan_), expected, 1e-9 * expected) << i;
+  }
+}
+
+TEST_F(ScanMatcherTest, ScoringTheMovesInParallelChangesNothing) {
+  tbb::task_arena two_threads(2);
+  for (const Pose2& start : {kTruth, Pose2(kTruth.x_m + 0.3, kTruth.y_m, kTruth.theta_rad + 0.1),
+                             Pose2(kTruth.x_m - 0.15, kTruth.y_m + 0.15, kTruth.theta_rad - 0.05)}) {
+    const ScanMatch sequential = matcher_.Match(grid_, start, scan_);
+    ScanMatch parallel;
+    two_threads.execute([&] { parallel = matcher_.Match(grid_, start, scan_, true); });
+    EXPECT_EQ(parallel.pose.x_m, sequential.pose.x_m);
+    EXPECT_EQ(parallel.pose.y_m, sequential.pose.y_m);
+    EXPECT_EQ(parallel.pose.theta_rad, sequential.pose.theta_rad);
+    EXPECT_EQ(parallel.score, sequential.score);
+  }
 }
 
 }  // namespace
