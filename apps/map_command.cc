@@ -176,8 +176,7 @@ int RunMapCommand(const MapCommandOptions& options) {
       mapping::ScanRefinementOptions refinement = config.refinement;
       refinement.threads = options.threads;
       const auto refinement_start = Clock::now();
-      refined_scans = mapping::RefineScansBetweenUpdates(frames, filter.UpdateFrames(), filter.matcher(), refinement,
-                                                         &product.result);
+      refined_scans = mapping::RefineScansOnFinalMap(frames, filter.matcher(), refinement, &product.result);
       const double refinement_s = SecondsSince(refinement_start);
       product.landmarks = filter.BestParticle().context->landmarks();
       product.has_context = rbpf_options.use_context;

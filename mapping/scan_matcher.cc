@@ -146,15 +146,17 @@ ScanMatch ScanMatcher::Match(const OccupancyGrid& grid, const frontend::Pose2& i
   double linear = options_.linear_step_m;
   double angular = options_.angular_step_rad;
   frontend::Pose2 pose = initial;
-  if (coarse > 0) pose = HillClimb(grid, pose, scan, 2, coarse, parallel_moves, &linear, &angular);
-  pose = HillClimb(grid, pose, scan, 1, options_.refinements - coarse, parallel_moves, &linear, &angular);
-  const double score = Score(grid, pose, scan, 1);
+  double score = 0.0;
+  if (coarse > 0) pose = HillClimb(grid, pose, scan, 2, coarse, parallel_moves, &linear, &angular, &score);
+  // The last climb sees every beam, so its score is the pose's full score.
+  pose = HillClimb(grid, pose, scan, 1, options_.refinements - coarse, parallel_moves, &linear, &angular, &score);
   return {pose, score, score > options_.min_score};
 }
 
 frontend::Pose2 ScanMatcher::HillClimb(const OccupancyGrid& grid, const frontend::Pose2& initial,
                                        const PreparedScan& scan, std::size_t stride, int refinements,
-                                       bool parallel_moves, double* linear_step, double* angular_step) const {
+                                       bool parallel_moves, double* linear_step, double* angular_step,
+                                       double* final_score) const {
   frontend::Pose2 current = initial;
   double current_score = Score(grid, current, scan, stride);
   double& linear = *linear_step;
@@ -207,6 +209,7 @@ frontend::Pose2 ScanMatcher::HillClimb(const OccupancyGrid& grid, const frontend
     if (accepted >= 0) undo_move = accepted ^ 1;  // moves come in opposite pairs
     current = best_pose;
   } while (current_score > best_score || refinement < refinements);
+  *final_score = current_score;
   return current;
 }
 

@@ -81,10 +81,11 @@ class ScanMatcher {
   double Score(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan,
                std::size_t stride) const;
   // GMapping's hill climbing from 'initial' with steps *linear_step / *angular_step, halved
-  // 'refinements' times (left at their final values), on every 'stride'-th beam.
+  // 'refinements' times (left at their final values), on every 'stride'-th beam; the score (on
+  // those beams) of the pose returned goes to *final_score.
   frontend::Pose2 HillClimb(const OccupancyGrid& grid, const frontend::Pose2& initial, const PreparedScan& scan,
                             std::size_t stride, int refinements, bool parallel_moves, double* linear_step,
-                            double* angular_step) const;
+                            double* angular_step, double* final_score) const;
 
   // Squared distance from each end point to the nearest occupied mean hit point, or a negative
   // value when none is within the kernel; 'visit(d2)' is called per beam.

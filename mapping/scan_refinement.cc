@@ -9,14 +9,12 @@
 
 namespace contextslam::mapping {
 
-std::size_t RefineScansBetweenUpdates(const std::vector<frontend::SensorFrame>& frames,
-                                      const std::vector<bool>& is_update, const ScanMatcher& matcher,
-                                      const ScanRefinementOptions& options, MappingResult* result) {
+std::size_t RefineScansOnFinalMap(const std::vector<frontend::SensorFrame>& frames, const ScanMatcher& matcher,
+                                  const ScanRefinementOptions& options, MappingResult* result) {
   if (!options.enabled) return 0;
   const std::size_t count = std::min(frames.size(), result->trajectory.size());
   std::vector<char> refined(count, 0);
   auto refine = [&](std::size_t i) {
-    if (is_update[i]) return;
     frontend::Pose2& pose = result->trajectory[i].pose;
     const PreparedScan prepared = PrepareScan(frames[i].scan, matcher.options());
     const ScanMatch match = matcher.Match(result->grid, pose, prepared);

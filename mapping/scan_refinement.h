@@ -18,13 +18,13 @@ struct ScanRefinementOptions {
   int threads = 1;
 };
 
-// Places the scans that the filter did not process (between its updates) better than odometry
-// can: each frame's pose in 'result' (the interpolated one) is the start of a scan match against
-// the final map 'result.grid', and the match replaces it when it succeeds within the limits.
-// 'is_update[i]' marks the frames the filter placed itself, which are left as they are.
-// Returns how many poses were refined.
-std::size_t RefineScansBetweenUpdates(const std::vector<frontend::SensorFrame>& frames,
-                                      const std::vector<bool>& is_update, const ScanMatcher& matcher,
-                                      const ScanRefinementOptions& options, MappingResult* result);
+// Places every scan on the filter's final map: each frame's pose in 'result' is the start of a
+// scan match against 'result.grid', and the match replaces it when it succeeds within the
+// limits. Frames between the filter's updates start from their interpolated poses, which
+// odometry and the between-update matches can only approximate; the update frames start from
+// the best particle's poses, which are draws from its proposal N(μ, Σ) and so off the map's
+// optimum by the proposal's spread. Returns how many poses were refined.
+std::size_t RefineScansOnFinalMap(const std::vector<frontend::SensorFrame>& frames, const ScanMatcher& matcher,
+                                  const ScanRefinementOptions& options, MappingResult* result);
 
 }  // namespace contextslam::mapping

@@ -10,5 +10,6 @@ contextslam_add_test(mapping_tests
     occupancy_grid_test.cc
     resampling_test.cc
     scan_matcher_test.cc
+    scan_refinement_test.cc
     scan_inserter_test.cc
   LIBS contextslam::mapping TBB::tbb opencv_core opencv_imgcodecs)
