@@ -170,7 +170,9 @@ int RunBenchCommand(const BenchCommandOptions& options) {
   }
 
   std::vector<double> wall_s, mapping_s, median_s, p95_s, backend_s, updates_s, tracking_s, refinement_s;
-  double peak_mb = 0.0;
+  // Runs share this process and its high-water mark, which a later run's heap, fragmented by
+  // the earlier ones, can raise: the first run's peak is the one a single map run has.
+  const double peak_mb = runs.front().peak_memory_mb;
   for (const RunFigures& f : runs) {
     wall_s.push_back(f.wall_time_s);
     mapping_s.push_back(f.mapping_time_s);
@@ -180,7 +182,6 @@ int RunBenchCommand(const BenchCommandOptions& options) {
     updates_s.push_back(f.updates_total_s);
     tracking_s.push_back(f.tracking_s);
     refinement_s.push_back(f.refinement_s);
-    peak_mb = std::max(peak_mb, f.peak_memory_mb);
   }
   const RunFigures& first = runs.front();
   const double wall = Median(wall_s);
