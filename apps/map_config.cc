@@ -42,6 +42,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("rbpf", "small_match_turn_rad", c.rbpf.small_match_turn_rad);
   visit("rbpf", "large_match_score_gain", c.rbpf.large_match_score_gain);
   visit("rbpf", "match_heading_only", c.rbpf.match_heading_only);
+  visit("rbpf", "tracking_linear_odometry_reliability", c.rbpf.tracking_linear_odometry_reliability);
   visit("motion", "srr", c.rbpf.motion.srr);
   visit("motion", "srt", c.rbpf.motion.srt);
   visit("motion", "str", c.rbpf.motion.str);
@@ -55,6 +56,8 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("matcher", "angular_step_rad", c.rbpf.matcher.angular_step_rad);
   visit("matcher", "refinements", c.rbpf.matcher.refinements);
   visit("matcher", "coarse_refinements", c.rbpf.matcher.coarse_refinements);
+  visit("matcher", "linear_odometry_reliability", c.rbpf.matcher.linear_odometry_reliability);
+  visit("matcher", "angular_odometry_reliability", c.rbpf.matcher.angular_odometry_reliability);
   visit("matcher", "min_score", c.rbpf.matcher.min_score);
   visit("matcher", "min_beam_spacing_rad", c.rbpf.matcher.min_beam_spacing_rad);
   visit("matcher", "max_range_m", c.rbpf.matcher.max_range_m);
@@ -65,6 +68,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("refinement", "enabled", c.refinement.enabled);
   visit("refinement", "max_shift_m", c.refinement.max_shift_m);
   visit("refinement", "max_turn_rad", c.refinement.max_turn_rad);
+  visit("refinement", "linear_odometry_reliability", c.refinement.linear_odometry_reliability);
   visit("context", "sigma_range_m", c.rbpf.context.noise.sigma_range_m);
   visit("context", "sigma_bearing_rad", c.rbpf.context.noise.sigma_bearing_rad);
   visit("context", "gate_mahalanobis_squared", c.rbpf.context.gate_mahalanobis_squared);
@@ -140,6 +144,8 @@ std::string ValidateMapConfig(const MapConfig& c) {
   if (!(c.rbpf.matcher.score_sigma > 0.0 && c.rbpf.matcher.likelihood_sigma > 0.0)) return "matcher.score_sigma and matcher.likelihood_sigma must be positive";
   if (!(c.rbpf.matcher.linear_step_m > 0.0 && c.rbpf.matcher.angular_step_rad > 0.0)) return "matcher steps must be positive";
   if (c.rbpf.matcher.refinements < 0 || c.rbpf.matcher.min_beam_spacing_rad < 0.0) return "matcher.refinements and matcher.min_beam_spacing_rad must not be negative";
+  if (!(c.rbpf.matcher.linear_odometry_reliability >= 0.0 && c.rbpf.matcher.angular_odometry_reliability >= 0.0 &&
+        c.rbpf.tracking_linear_odometry_reliability >= 0.0 && c.refinement.linear_odometry_reliability >= 0.0)) return "odometry reliabilities must not be negative";
   if (!(c.rbpf.proposal.linear_step_m > 0.0 && c.rbpf.proposal.angular_step_rad > 0.0 && c.rbpf.proposal.linear_range_m >= 0.0 && c.rbpf.proposal.angular_range_rad >= 0.0)) return "proposal ranges must not be negative and steps must be positive";
   if (!(c.rbpf.context.noise.sigma_range_m > 0.0 && c.rbpf.context.noise.sigma_bearing_rad > 0.0)) return "context sigmas must be positive";
   if (!(c.rbpf.context.gate_mahalanobis_squared > 0.0)) return "context.gate_mahalanobis_squared must be positive";

@@ -25,10 +25,17 @@ std::mt19937_64 StreamFor(std::uint64_t seed, std::size_t update, std::size_t pa
   return std::mt19937_64(Mix(Mix(seed) ^ Mix(update * 0x100000001B3ull + particle)));
 }
 
+ScanMatcherOptions TrackingMatcherOptions(const RbpfOptions& options) {
+  ScanMatcherOptions tracking = options.matcher;
+  tracking.linear_odometry_reliability = options.tracking_linear_odometry_reliability;
+  return tracking;
+}
+
 }  // namespace
 
 Rbpf::Rbpf(const RbpfOptions& options)
-    : options_(options), arena_(std::max(1, options.threads)), motion_model_(options.motion), matcher_(options.matcher), tracking_map_(options.grid) {}
+    : options_(options), arena_(std::max(1, options.threads)), motion_model_(options.motion), matcher_(options.matcher),
+      tracking_matcher_(TrackingMatcherOptions(options)), tracking_map_(options.grid) {}
 
 void Rbpf::ResetTracking() {
   const Particle& best = BestParticle();
@@ -46,9 +53,9 @@ void Rbpf::TrackFrame(const frontend::SensorFrame& frame) {
   ScanMatch match;
   if (options_.threads > 1) {
     // The one match of this frame: the threads share its moves.
-    arena_.execute([&] { match = matcher_.Match(tracking_map_, predicted, prepared, true); });
+    arena_.execute([&] { match = tracking_matcher_.Match(tracking_map_, predicted, prepared, true); });
   } else {
-    match = matcher_.Match(tracking_map_, predicted, prepared);
+    match = tracking_matcher_.Match(tracking_map_, predicted, prepared);
   }
   if (!match.ok) return;
   const frontend::Pose2 shift = predicted.Between(match.pose);
@@ -56,7 +63,7 @@ void Rbpf::TrackFrame(const frontend::SensorFrame& frame) {
   const double turn_rad = std::abs(shift.theta_rad);
   if (shift_m > options_.max_match_shift_m || turn_rad > options_.max_match_turn_rad) return;
   if ((shift_m > options_.small_match_shift_m || turn_rad > options_.small_match_turn_rad) &&
-      match.score < options_.large_match_score_gain * matcher_.Score(tracking_map_, predicted, prepared)) {
+      match.score < options_.large_match_score_gain * tracking_matcher_.Score(tracking_map_, predicted, prepared)) {
     return;
   }
   tracked_pose_ = options_.match_heading_only ? frontend::Pose2(predicted.x_m, predicted.y_m, match.pose.theta_rad)

@@ -58,6 +58,12 @@ struct RbpfOptions {
   double large_match_score_gain = 1.1;
   // Take only the heading from between-update matches; translation stays odometry's.
   bool match_heading_only = false;
+  // The between-update matches' linear odometry reliability (see ScanMatcherOptions; 1/m²),
+  // in place of matcher's. Odometry from one scan to the next is good to about a centimetre,
+  // and along a corridor the score cannot place a scan: with 10, a pose 0.1 m from the
+  // odometry prediction keeps 90 % of its score, enough to stop the slide without overriding a
+  // real correction. Tuned on Intel and FR079 (5, 15, 30 tried; an angular one hurt both).
+  double tracking_linear_odometry_reliability = 10.0;
   int threads = 1;
   std::uint64_t seed = 0;
   MotionModelOptions motion;
@@ -129,6 +135,7 @@ class Rbpf {
   tbb::task_arena arena_;
   MotionModel motion_model_;
   ScanMatcher matcher_;
+  ScanMatcher tracking_matcher_;  // matcher_ with the tracking odometry reliability
   std::vector<Particle> particles_;
   std::vector<frontend::Pose2> frame_odometry_;
   // Per frame: its scan-matched motion since the last update before it (at an update frame,

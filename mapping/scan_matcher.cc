@@ -147,18 +147,27 @@ ScanMatch ScanMatcher::Match(const OccupancyGrid& grid, const frontend::Pose2& i
   double angular = options_.angular_step_rad;
   frontend::Pose2 pose = initial;
   double score = 0.0;
-  if (coarse > 0) pose = HillClimb(grid, pose, scan, 2, coarse, parallel_moves, &linear, &angular, &score);
+  if (coarse > 0) pose = HillClimb(grid, initial, pose, scan, 2, coarse, parallel_moves, &linear, &angular, &score);
   // The last climb sees every beam, so its score is the pose's full score.
-  pose = HillClimb(grid, pose, scan, 1, options_.refinements - coarse, parallel_moves, &linear, &angular, &score);
+  pose = HillClimb(grid, initial, pose, scan, 1, options_.refinements - coarse, parallel_moves, &linear, &angular,
+                   &score);
   return {pose, score, score > options_.min_score};
 }
 
-frontend::Pose2 ScanMatcher::HillClimb(const OccupancyGrid& grid, const frontend::Pose2& initial,
-                                       const PreparedScan& scan, std::size_t stride, int refinements,
+double ScanMatcher::OdometryGain(const frontend::Pose2& pose, const frontend::Pose2& start) const {
+  if (options_.linear_odometry_reliability == 0.0 && options_.angular_odometry_reliability == 0.0) return 1.0;
+  const double dx = pose.x_m - start.x_m, dy = pose.y_m - start.y_m;
+  const double turn = frontend::NormalizeAngle(pose.theta_rad - start.theta_rad);
+  return std::exp(-options_.linear_odometry_reliability * (dx * dx + dy * dy) -
+                  options_.angular_odometry_reliability * turn * turn);
+}
+
+frontend::Pose2 ScanMatcher::HillClimb(const OccupancyGrid& grid, const frontend::Pose2& start,
+                                       const frontend::Pose2& initial, const PreparedScan& scan, std::size_t stride, int refinements,
                                        bool parallel_moves, double* linear_step, double* angular_step,
                                        double* final_score) const {
   frontend::Pose2 current = initial;
-  double current_score = Score(grid, current, scan, stride);
+  double current_score = Score(grid, current, scan, stride) * OdometryGain(current, start);
   double& linear = *linear_step;
   double& angular = *angular_step;
   int refinement = 0;
@@ -189,7 +198,7 @@ frontend::Pose2 ScanMatcher::HillClimb(const OccupancyGrid& grid, const frontend
     double scores[6];
     auto evaluate = [&](int first) {
       for (int m = first; m < 6; m += 2) {
-        scores[m] = m == undo_move ? -1.0 : Score(grid, moves[m], scan, stride);
+        scores[m] = m == undo_move ? -1.0 : Score(grid, moves[m], scan, stride) * OdometryGain(moves[m], start);
       }
     };
     if (parallel_moves) {

@@ -31,6 +31,12 @@ struct ScanMatcherOptions {
   // Of those, how many of the first (coarse) levels use every other beam only: 2 makes the
   // matcher about a third faster, but on FR079 two of three seeds then lose the loop.
   int coarse_refinements = 0;
+  // GMapping's odometry reliabilities: a candidate's score is multiplied by
+  // exp(−linear · d² − angular · Δθ²), d (m) and Δθ (rad) its distance from the match's start,
+  // so that where the scan cannot tell (along a corridor) the match stays near its start.
+  // 0 (GMapping's default) climbs on the score alone.
+  double linear_odometry_reliability = 0.0;
+  double angular_odometry_reliability = 0.0;
   // A match whose score is not above this is a failure (the particle then keeps its motion
   // model sample).
   double min_score = 0.0;
@@ -70,7 +76,8 @@ class ScanMatcher {
   double LogLikelihood(const OccupancyGrid& grid, const frontend::Pose2& pose,
                        const PreparedScan& scan) const;
 
-  // Hill climbing from 'initial' (world frame) to the pose of best score. With 'parallel_moves'
+  // Hill climbing from 'initial' (world frame) to the pose of best score (times the odometry
+  // gain, which is 1 at 'initial'; the score returned includes it). With 'parallel_moves'
   // the candidate moves of each step are scored concurrently (in the calling TBB arena); the
   // result is the same, bit for bit, as the choice among the scores stays sequential. Worth it
   // only where nothing else runs in parallel: one move is a few microseconds of work.
@@ -80,10 +87,14 @@ class ScanMatcher {
  private:
   double Score(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan,
                std::size_t stride) const;
+  // The odometry gain of 'pose' for a match that started at 'start' (see the options).
+  double OdometryGain(const frontend::Pose2& pose, const frontend::Pose2& start) const;
   // GMapping's hill climbing from 'initial' with steps *linear_step / *angular_step, halved
-  // 'refinements' times (left at their final values), on every 'stride'-th beam; the score (on
-  // those beams) of the pose returned goes to *final_score.
-  frontend::Pose2 HillClimb(const OccupancyGrid& grid, const frontend::Pose2& initial, const PreparedScan& scan,
+  // 'refinements' times (left at their final values), on every 'stride'-th beam, of the score
+  // times the odometry gain relative to 'start'; that product at the pose returned goes to
+  // *final_score.
+  frontend::Pose2 HillClimb(const OccupancyGrid& grid, const frontend::Pose2& start, const frontend::Pose2& initial,
+                            const PreparedScan& scan,
                             std::size_t stride, int refinements, bool parallel_moves, double* linear_step,
                             double* angular_step, double* final_score) const;
 

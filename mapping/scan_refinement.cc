@@ -14,10 +14,13 @@ std::size_t RefineScansOnFinalMap(const std::vector<frontend::SensorFrame>& fram
   if (!options.enabled) return 0;
   const std::size_t count = std::min(frames.size(), result->trajectory.size());
   std::vector<char> refined(count, 0);
+  ScanMatcherOptions matcher_options = matcher.options();
+  matcher_options.linear_odometry_reliability = options.linear_odometry_reliability;
+  const ScanMatcher refining(matcher_options);
   auto refine = [&](std::size_t i) {
     frontend::Pose2& pose = result->trajectory[i].pose;
-    const PreparedScan prepared = PrepareScan(frames[i].scan, matcher.options());
-    const ScanMatch match = matcher.Match(result->grid, pose, prepared);
+    const PreparedScan prepared = PrepareScan(frames[i].scan, matcher_options);
+    const ScanMatch match = refining.Match(result->grid, pose, prepared);
     if (!match.ok) return;
     const frontend::Pose2 shift = pose.Between(match.pose);
     if (std::hypot(shift.x_m, shift.y_m) > options.max_shift_m ||

@@ -14,13 +14,17 @@ struct ScanRefinementOptions {
   // optimum); the starting pose is kept.
   double max_shift_m = 0.3;
   double max_turn_rad = 0.15;
+  // The matches' linear odometry reliability (see ScanMatcherOptions; 1/m²), in place of the
+  // matcher's: it keeps a scan along a corridor near its start, as between updates (see
+  // RbpfOptions::tracking_linear_odometry_reliability).
+  double linear_odometry_reliability = 10.0;
   // Frames are refined independently, so in parallel; the result does not depend on this.
   int threads = 1;
 };
 
 // Places every scan on the filter's final map: each frame's pose in 'result' is the start of a
-// scan match against 'result.grid', and the match replaces it when it succeeds within the
-// limits. Frames between the filter's updates start from their interpolated poses, which
+// scan match against 'result.grid' (by 'matcher' with the options' odometry reliability), and
+// the match replaces it when it succeeds within the limits. Frames between the filter's updates start from their interpolated poses, which
 // odometry and the between-update matches can only approximate; the update frames start from
 // the best particle's poses, which are draws from its proposal N(μ, Σ) and so off the map's
 // optimum by the proposal's spread. Returns how many poses were refined.

@@ -107,6 +107,24 @@ TEST_F(ScanMatcherTest, ScoreIsMaximalNearTheTruth) {
   EXPECT_GT(log_likelihood, matcher_.LogLikelihood(grid_, Pose2(kTruth.x_m, kTruth.y_m, kTruth.theta_rad + 0.05), scan_));
 }
 
+TEST_F(ScanMatcherTest, OdometryReliabilitiesHoldTheMatchNearItsStart) {
+  const Pose2 start(kTruth.x_m + 0.1, kTruth.y_m, kTruth.theta_rad + 0.1);
+  ScanMatcherOptions options;
+  options.linear_odometry_reliability = 1000.0;  // 0.05 m costs 92 % of the score
+  const ScanMatch held = ScanMatcher(options).Match(grid_, start, scan_);
+  EXPECT_LT(std::hypot(held.pose.x_m - start.x_m, held.pose.y_m - start.y_m), 0.02);
+  // The heading is free and still found.
+  EXPECT_NEAR(frontend::NormalizeAngle(held.pose.theta_rad - kTruth.theta_rad), 0.0, 0.05);
+  // The score returned is the map's score times the gain, exp(−1000 d²).
+  const double d2 = std::pow(held.pose.x_m - start.x_m, 2) + std::pow(held.pose.y_m - start.y_m, 2);
+  EXPECT_NEAR(held.score, matcher_.Score(grid_, held.pose, scan_) * std::exp(-1000.0 * d2), 1e-9 * held.score);
+
+  options.linear_odometry_reliability = 0.0;
+  options.angular_odometry_reliability = 1000.0;  // 0.05 rad costs 92 %
+  const ScanMatch turned = ScanMatcher(options).Match(grid_, start, scan_);
+  EXPECT_LT(std::abs(frontend::NormalizeAngle(turned.pose.theta_rad - start.theta_rad)), 0.02);
+}
+
 // GMapping's score written out plainly, in metres, cell by cell through the grid's public
 // reads: the matcher's tile-and-bit fast path must give the same sum.
 double ReferenceScore(const OccupancyGrid& grid, const Pose2& pose, const PreparedScan& scan, double sigma) {

@@ -38,8 +38,16 @@ class ScanRefinementTest : public ::testing::Test {
   MappingResult result_;
 };
 
+// The score alone: these starts are a whole cell off, further than odometry between two scans
+// leaves a pose.
+ScanRefinementOptions ScoreOnly() {
+  ScanRefinementOptions options;
+  options.linear_odometry_reliability = 0.0;
+  return options;
+}
+
 TEST_F(ScanRefinementTest, EveryFrameMovesOntoTheMap) {
-  EXPECT_EQ(RefineScansOnFinalMap(frames_, matcher_, ScanRefinementOptions(), &result_), truths_.size());
+  EXPECT_EQ(RefineScansOnFinalMap(frames_, matcher_, ScoreOnly(), &result_), truths_.size());
   // The tolerances of the scan matcher's own tests (half a cell, 0.02 rad; see
   // scan_matcher_test.cc), under the errors most frames started with.
   for (std::size_t i = 0; i < truths_.size(); ++i) {
@@ -57,7 +65,7 @@ TEST_F(ScanRefinementTest, EveryFrameMovesOntoTheMap) {
 }
 
 TEST_F(ScanRefinementTest, AMatchBeyondTheLimitsIsNotTaken) {
-  ScanRefinementOptions options;
+  ScanRefinementOptions options = ScoreOnly();
   options.max_shift_m = 0.02;  // the first three must move 0.04–0.05 m, the last 0.01 m
   EXPECT_EQ(RefineScansOnFinalMap(frames_, matcher_, options, &result_), 1u);
   for (std::size_t i = 0; i < 3; ++i) {
@@ -67,6 +75,17 @@ TEST_F(ScanRefinementTest, AMatchBeyondTheLimitsIsNotTaken) {
   const Pose2& moved = result_.trajectory[3].pose;
   EXPECT_FALSE(moved.x_m == truths_[3].x_m + errors_[3].x_m && moved.y_m == truths_[3].y_m &&
                moved.theta_rad == truths_[3].theta_rad);
+}
+
+TEST_F(ScanRefinementTest, AStrongOdometryReliabilityHoldsEveryFrameAtItsStart) {
+  ScanRefinementOptions options;
+  options.linear_odometry_reliability = 1e4;  // 1 cm from the start costs 63 % of the score
+  RefineScansOnFinalMap(frames_, matcher_, options, &result_);
+  for (std::size_t i = 0; i < truths_.size(); ++i) {
+    const Pose2& pose = result_.trajectory[i].pose;
+    EXPECT_LT(std::hypot(pose.x_m - truths_[i].x_m - errors_[i].x_m, pose.y_m - truths_[i].y_m - errors_[i].y_m), 0.01)
+        << i;
+  }
 }
 
 TEST_F(ScanRefinementTest, ThreadsDoNotChangeTheResult) {
