@@ -148,7 +148,7 @@ ScanMatch ScanMatcher::Match(const OccupancyGrid& grid, const frontend::Pose2& i
   frontend::Pose2 pose = initial;
   double score = 0.0;
   if (coarse > 0) pose = HillClimb(grid, initial, pose, scan, 2, coarse, parallel_moves, &linear, &angular, &score);
-  // The last climb sees every beam, so its score is the pose's full score.
+  // The last climb sees every beam: its final score is the pose's full score (times its gain).
   pose = HillClimb(grid, initial, pose, scan, 1, options_.refinements - coarse, parallel_moves, &linear, &angular,
                    &score);
   return {pose, score, score > options_.min_score};
@@ -163,9 +163,9 @@ double ScanMatcher::OdometryGain(const frontend::Pose2& pose, const frontend::Po
 }
 
 frontend::Pose2 ScanMatcher::HillClimb(const OccupancyGrid& grid, const frontend::Pose2& start,
-                                       const frontend::Pose2& initial, const PreparedScan& scan, std::size_t stride, int refinements,
-                                       bool parallel_moves, double* linear_step, double* angular_step,
-                                       double* final_score) const {
+                                       const frontend::Pose2& initial, const PreparedScan& scan, std::size_t stride,
+                                       int refinements, bool parallel_moves, double* linear_step,
+                                       double* angular_step, double* final_score) const {
   frontend::Pose2 current = initial;
   double current_score = Score(grid, current, scan, stride) * OdometryGain(current, start);
   double& linear = *linear_step;

@@ -29,7 +29,7 @@ struct ScanMatcherOptions {
   double angular_step_rad = 0.05;
   int refinements = 5;
   // Of those, how many of the first (coarse) levels use every other beam only: 2 makes the
-  // matcher about a third faster, but on FR079 two of three seeds then lose the loop.
+  // matcher about a third faster, but two of eight Intel seeds then lose the map.
   int coarse_refinements = 0;
   // GMapping's odometry reliabilities: a candidate's score is multiplied by
   // exp(−linear · d² − angular · Δθ²), d (m) and Δθ (rad) its distance from the match's start,
@@ -94,9 +94,8 @@ class ScanMatcher {
   // times the odometry gain relative to 'start'; that product at the pose returned goes to
   // *final_score.
   frontend::Pose2 HillClimb(const OccupancyGrid& grid, const frontend::Pose2& start, const frontend::Pose2& initial,
-                            const PreparedScan& scan,
-                            std::size_t stride, int refinements, bool parallel_moves, double* linear_step,
-                            double* angular_step, double* final_score) const;
+                            const PreparedScan& scan, std::size_t stride, int refinements, bool parallel_moves,
+                            double* linear_step, double* angular_step, double* final_score) const;
 
   // Squared distance from each end point to the nearest occupied mean hit point, or a negative
   // value when none is within the kernel; 'visit(d2)' is called per beam.
