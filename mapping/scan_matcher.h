@@ -24,10 +24,14 @@ struct ScanMatcherOptions {
   double null_likelihood = -0.5;
   // A cell counts as occupied above this log-odds.
   double occupied_log_odds = 0.0;
-  // First hill-climbing steps, halved after each pass that finds nothing better.
+  // First hill-climbing steps, halved after each pass that finds nothing better, until
+  // 'refinements' halvings found nothing. GMapping halves five times; four (to 3.1 mm and
+  // 3.1 mrad) suffice where the match is the centre of the Gaussian proposal, whose samples are
+  // 1 cm and 5 mrad apart and whose mean the likelihoods place: Intel and FR079 lose nothing
+  // over 16 runs, and the updates take 7 % less time.
   double linear_step_m = 0.05;
   double angular_step_rad = 0.05;
-  int refinements = 5;
+  int refinements = 4;
   // Of those, how many of the first (coarse) levels use every other beam only: 2 makes the
   // matcher about a third faster, but two of eight Intel seeds then lose the map.
   int coarse_refinements = 0;

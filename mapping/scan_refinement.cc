@@ -16,6 +16,7 @@ std::size_t RefineScansOnFinalMap(const std::vector<frontend::SensorFrame>& fram
   std::vector<char> refined(count, 0);
   ScanMatcherOptions matcher_options = matcher.options();
   matcher_options.linear_odometry_reliability = options.linear_odometry_reliability;
+  matcher_options.refinements = options.refinements;
   const ScanMatcher refining(matcher_options);
   auto refine = [&](std::size_t i) {
     frontend::Pose2& pose = result->trajectory[i].pose;

@@ -18,6 +18,9 @@ struct ScanRefinementOptions {
   // matcher's: it keeps a scan along a corridor near its start, as between updates (see
   // RbpfOptions::tracking_linear_odometry_reliability).
   double linear_odometry_reliability = 10.0;
+  // The matches' step halvings, in place of the matcher's: one more than the filter's (to
+  // 1.6 mm and 1.6 mrad), as these poses are the output, not the centre of a proposal.
+  int refinements = 5;
   // Frames are refined independently, so in parallel; the result does not depend on this.
   int threads = 1;
 };

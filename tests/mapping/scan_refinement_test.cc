@@ -88,6 +88,36 @@ TEST_F(ScanRefinementTest, AStrongOdometryReliabilityHoldsEveryFrameAtItsStart) 
   }
 }
 
+TEST_F(ScanRefinementTest, TheRefinementHalvesTheStepsItsOwnNumberOfTimes) {
+  ScanMatcherOptions unrefined;
+  unrefined.refinements = 0;  // this matcher alone never goes below its first, 5 cm step
+  const ScanMatcher matcher(unrefined);
+  ScanRefinementOptions options = ScoreOnly();
+  options.refinements = 0;
+  MappingResult coarse = result_;
+  RefineScansOnFinalMap(frames_, matcher, options, &coarse);
+  options.refinements = 5;
+  RefineScansOnFinalMap(frames_, matcher, options, &result_);
+  auto on_lattice = [](double offset, double step) {
+    return std::abs(offset / step - std::round(offset / step)) < 1e-6;
+  };
+  bool some_frame_finer = false;
+  for (std::size_t i = 0; i < truths_.size(); ++i) {
+    const Pose2 start(truths_[i].x_m + errors_[i].x_m, truths_[i].y_m + errors_[i].y_m,
+                      truths_[i].theta_rad + errors_[i].theta_rad);
+    // Without halvings every move is a whole first step from the start.
+    const Pose2& c = coarse.trajectory[i].pose;
+    EXPECT_TRUE(on_lattice(c.x_m - start.x_m, unrefined.linear_step_m)) << i;
+    EXPECT_TRUE(on_lattice(c.y_m - start.y_m, unrefined.linear_step_m)) << i;
+    const Pose2& fine = result_.trajectory[i].pose;
+    some_frame_finer |= !on_lattice(fine.x_m - start.x_m, unrefined.linear_step_m) ||
+                        !on_lattice(fine.y_m - start.y_m, unrefined.linear_step_m);
+    EXPECT_NEAR(fine.x_m, truths_[i].x_m, 0.025) << i;
+    EXPECT_NEAR(fine.y_m, truths_[i].y_m, 0.025) << i;
+  }
+  EXPECT_TRUE(some_frame_finer);
+}
+
 TEST_F(ScanRefinementTest, ThreadsDoNotChangeTheResult) {
   MappingResult two_threads = result_;
   ScanRefinementOptions options;
