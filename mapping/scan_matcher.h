@@ -27,8 +27,8 @@ struct ScanMatcherOptions {
   // First hill-climbing steps, halved after each pass that finds nothing better, until
   // 'refinements' halvings found nothing. GMapping halves five times; four (to 3.1 mm and
   // 3.1 mrad) suffice where the match is the centre of the Gaussian proposal, whose samples are
-  // 1 cm and 5 mrad apart and whose mean the likelihoods place: Intel and FR079 lose nothing
-  // over 16 runs, and the updates take 7 % less time.
+  // 1 cm and 5 mrad apart and whose mean the likelihoods place: over 16 runs of Intel and
+  // FR079 the accuracy holds, and the updates take about a tenth less time.
   double linear_step_m = 0.05;
   double angular_step_rad = 0.05;
   int refinements = 4;
