@@ -26,9 +26,11 @@ struct ScanMatcherOptions {
   double occupied_log_odds = 0.0;
   // First hill-climbing steps, halved after each pass that finds nothing better, until
   // 'refinements' halvings found nothing. GMapping halves five times; four (to 3.1 mm and
-  // 3.1 mrad) suffice where the match is the centre of the Gaussian proposal, whose samples are
-  // 1 cm and 5 mrad apart and whose mean the likelihoods place: over 16 runs of Intel and
-  // FR079 the accuracy holds, and the updates take about a tenth less time.
+  // 3.1 mrad) suffice for the filter's matches: an update's match is only the centre of the
+  // Gaussian proposal, whose samples are 1 cm and 5 mrad apart and whose mean the likelihoods
+  // place, and a between-update pose only seeds the next update and the final refinement (which
+  // has its own count). Over 16 runs of Intel and FR079 the accuracy holds, and the updates
+  // take about a tenth less time.
   double linear_step_m = 0.05;
   double angular_step_rad = 0.05;
   int refinements = 4;

@@ -26,12 +26,12 @@ struct ScanRefinementOptions {
 };
 
 // Places every scan on the filter's final map: each frame's pose in 'result' is the start of a
-// scan match against 'result.grid' (by 'matcher' with the options' odometry reliability), and
-// the match replaces it when it succeeds within the limits. Frames between the filter's updates
-// start from their interpolated poses, which odometry and the between-update matches can only
-// approximate; the update frames start from the best particle's poses, which are draws from
-// its proposal N(μ, Σ) and so off the map's optimum by the proposal's spread. Returns how many
-// poses were refined.
+// scan match against 'result.grid' (by 'matcher' with the options' odometry reliability and
+// step halvings), and the match replaces it when it succeeds within the limits. Frames between
+// the filter's updates start from their interpolated poses, which odometry and the
+// between-update matches can only approximate; the update frames start from the best
+// particle's poses, which are draws from its proposal N(μ, Σ) and so off the map's optimum by
+// the proposal's spread. Returns how many poses were refined.
 std::size_t RefineScansOnFinalMap(const std::vector<frontend::SensorFrame>& frames, const ScanMatcher& matcher,
                                   const ScanRefinementOptions& options, MappingResult* result);
 
