@@ -36,9 +36,26 @@ struct RelativeEdgeNoise {
   double sigma_yaw_per_rad = 0.02;
 };
 
+// Noise of the wheel odometry between consecutive keyframes, an edge of its own beside the
+// filter's. Where the filter's matches lean one way (along corridors, where its map shrinks a
+// few per cent), the drift is the same in every loop and no loop closure sees it; odometry,
+// noisy but unbiased, holds the scale. 5 % per metre: simulated mixed / loops / grocery-store
+// worlds, four seeds each, fused RMSE 0.139 / 0.518 / 0.044 m against 0.161 / 0.627 / 0.051
+// without the edges; on Intel and FR079 neither better nor worse (at 3 % Intel's error rises:
+// its odometry is poor; at 10 % the loops world gains little).
+struct OdometryEdgeNoise {
+  bool enabled = true;
+  double sigma_xy_m = 0.005;
+  double sigma_xy_per_m = 0.05;
+  double sigma_yaw_rad = 0.02;
+  double sigma_yaw_per_m = 0.1;
+  double sigma_yaw_per_rad = 0.2;
+};
+
 struct FusionOptions {
   KeyframeOptions keyframes;
   RelativeEdgeNoise relative;
+  OdometryEdgeNoise odometry;
   SubmapOptions submaps;
   ScanLoopClosureOptions scan_closures;
   bool context_closures = true;

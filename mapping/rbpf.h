@@ -60,10 +60,16 @@ struct RbpfOptions {
   bool match_heading_only = false;
   // The between-update matches' linear odometry reliability (see ScanMatcherOptions; 1/m²),
   // in place of matcher's. Odometry from one scan to the next is good to about a centimetre,
-  // and along a corridor the score cannot place a scan: with 10, a pose 0.1 m from the
-  // odometry prediction keeps 90 % of its score, enough to stop the slide without overriding a
-  // real correction. Tuned on Intel and FR079 (5, 15, 30 tried; an angular one hurt both).
-  double tracking_linear_odometry_reliability = 10.0;
+  // and along a corridor the score cannot place a scan, while the map it is matched against
+  // ends where the last update saw: scored beyond that frontier, a scan gains by sliding back
+  // onto the mapped walls, and as the next update's motion is these matches' sum, the slides
+  // add up (simulated mixed world: 1.1 m lost in 5 m of corridor with 10). With 100 a pose
+  // 5 cm from the prediction keeps 78 % of its score: the slide stops, a real correction of a
+  // centimetre or two still wins. Against 10: Intel relation error 0.0365 m for seeds 0–7 (was
+  // 0.0383), FR079 0.0542 (was 0.0546); simulated mixed / loops / grocery-store worlds, six
+  // seeds each, 0.22 / 0.43 / 0.055 m RMSE (were 1.34 / 0.54 / 0.053). 50 is better on loops,
+  // worse on the others; an angular one hurt Intel and FR079.
+  double tracking_linear_odometry_reliability = 100.0;
   int threads = 1;
   std::uint64_t seed = 0;
   MotionModelOptions motion;

@@ -44,5 +44,67 @@ TEST(FuseFilterResultTest, ATrajectoryOfTheWrongLengthIsAnError) {
   EXPECT_NE(fused.error().ToString().find("one pose per frame"), std::string::npos);
 }
 
+// A straight run of 'count' frames 0.1 m apart whose odometry is exact and whose filter poses
+// are shrunk by 'filter_scale' (as a filter drifting along a corridor would give them).
+struct StraightRun {
+  std::vector<frontend::SensorFrame> frames;
+  std::vector<frontend::StampedPose> filter;
+};
+StraightRun MakeStraightRun(int count, double filter_scale) {
+  StraightRun run;
+  for (int i = 0; i < count; ++i) {
+    frontend::SensorFrame frame;
+    frame.timestamp_s = i;
+    frame.odometry = {frame.timestamp_s, frontend::Pose2(0.1 * i, 0.0, 0.0)};
+    run.frames.push_back(frame);
+    run.filter.push_back({frame.timestamp_s, frontend::Pose2(0.1 * i * filter_scale, 0.0, 0.0)});
+  }
+  return run;
+}
+
+FusionOptions WithoutClosures() {
+  FusionOptions options;
+  options.scan_closures.enabled = false;
+  options.context_closures = false;
+  return options;
+}
+
+TEST(FuseFilterResultTest, WithoutOdometryEdgesTheGraphKeepsTheFiltersMotion) {
+  const StraightRun run = MakeStraightRun(101, 0.97);
+  FusionOptions options = WithoutClosures();
+  options.odometry.enabled = false;
+  const auto fused = FuseFilterResult(run.frames, run.filter, mapping::ScanMatcher{mapping::ScanMatcherOptions{}}, {},
+                                      {}, options);
+  ASSERT_TRUE(fused.ok()) << fused.error().ToString();
+  EXPECT_NEAR(fused.value().trajectory.back().pose.x_m, 9.7, 1e-6);
+}
+
+TEST(FuseFilterResultTest, OdometryEdgesPullAShrunkRunTowardsTheOdometryByTheirInformation) {
+  const StraightRun run = MakeStraightRun(101, 0.97);
+  const FusionOptions options = WithoutClosures();
+  const auto fused = FuseFilterResult(run.frames, run.filter, mapping::ScanMatcher{mapping::ScanMatcherOptions{}}, {},
+                                      {}, options);
+  ASSERT_TRUE(fused.ok()) << fused.error().ToString();
+  const FusionResult& result = fused.value();
+  // Two edges between each pair of consecutive keyframes: the filter's and the odometry's.
+  ASSERT_GE(result.keyframe_frames.size(), 3u);
+  EXPECT_EQ(result.graph.pose_edges.size(), 2 * (result.keyframe_frames.size() - 1));
+  // Along a chain each step is the information-weighted mean of the two measured steps.
+  double expected_end = 0.0;
+  for (std::size_t k = 1; k < result.keyframe_frames.size(); ++k) {
+    const double odometry_step = 0.1 * static_cast<double>(result.keyframe_frames[k] - result.keyframe_frames[k - 1]);
+    const double filter_step = 0.97 * odometry_step;
+    const double filter_sigma = options.relative.sigma_xy_m + options.relative.sigma_xy_per_m * filter_step;
+    const double odometry_sigma = options.odometry.sigma_xy_m + options.odometry.sigma_xy_per_m * odometry_step;
+    const double wf = 1.0 / (filter_sigma * filter_sigma), wo = 1.0 / (odometry_sigma * odometry_sigma);
+    expected_end += (wf * filter_step + wo * odometry_step) / (wf + wo);
+  }
+  const double end = result.graph.poses.back().x_m;
+  EXPECT_NEAR(end, expected_end, 1e-4);
+  // Between the two, and a real part of the way to the odometry's 10 m.
+  EXPECT_GT(end, 9.7 + 0.25 * 0.3);
+  EXPECT_LT(end, 10.0);
+}
+
 }  // namespace
 }  // namespace contextslam::backend
