@@ -56,5 +56,17 @@ TEST(MapConfigTest, RejectsWrongTypesAndInvalidValues) {
   EXPECT_THAT(syntax.error().reason, HasSubstr("not valid YAML"));
 }
 
+TEST(MapConfigTest, ReadsAndChecksTheOdometryEdges) {
+  testing::TempDir dir;
+  auto off = LoadMapConfig(dir.Write("o.yaml", "graph:\n  odometry_edges: false\n  odometry_sigma_xy_per_m: 0.1\n"),
+                           MapConfig{});
+  ASSERT_TRUE(off.ok()) << off.error().ToString();
+  EXPECT_FALSE(off.value().backend.odometry.enabled);
+  EXPECT_DOUBLE_EQ(off.value().backend.odometry.sigma_xy_per_m, 0.1);
+  auto zero = LoadMapConfig(dir.Write("z.yaml", "graph:\n  odometry_sigma_yaw_rad: 0\n"), MapConfig{});
+  ASSERT_FALSE(zero.ok());
+  EXPECT_THAT(zero.error().reason, HasSubstr("graph.odometry_sigma_* must be positive"));
+}
+
 }  // namespace
 }  // namespace contextslam::apps
