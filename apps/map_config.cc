@@ -81,7 +81,8 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("graph", "relative_sigma_xy_per_m", c.backend.relative.sigma_xy_per_m);
   visit("graph", "relative_sigma_yaw_rad", c.backend.relative.sigma_yaw_rad);
   visit("graph", "relative_sigma_yaw_per_rad", c.backend.relative.sigma_yaw_per_rad);
-  visit("graph", "odometry_edges", c.backend.odometry.enabled);
+  visit("graph", "relative_sigma_yaw_per_m", c.backend.relative.sigma_yaw_per_m);
+  visit("graph", "odometry_edges", c.backend.odometry_edges);
   visit("graph", "odometry_sigma_xy_m", c.backend.odometry.sigma_xy_m);
   visit("graph", "odometry_sigma_xy_per_m", c.backend.odometry.sigma_xy_per_m);
   visit("graph", "odometry_sigma_yaw_rad", c.backend.odometry.sigma_yaw_rad);
@@ -158,8 +159,11 @@ std::string ValidateMapConfig(const MapConfig& c) {
   if (!(c.rbpf.context.gate_mahalanobis_squared > 0.0)) return "context.gate_mahalanobis_squared must be positive";
   const backend::FusionOptions& b = c.backend;
   if (!(b.keyframes.distance_m > 0.0 && b.keyframes.angle_rad > 0.0)) return "keyframes.distance_m and keyframes.angle_rad must be positive";
-  if (!(b.relative.sigma_xy_m > 0.0 && b.relative.sigma_yaw_rad > 0.0 && b.relative.sigma_xy_per_m >= 0.0 && b.relative.sigma_yaw_per_rad >= 0.0)) return "graph.relative_sigma_* must be positive (the per-metre and per-radian parts may be 0)";
-  if (!(b.odometry.sigma_xy_m > 0.0 && b.odometry.sigma_yaw_rad > 0.0 && b.odometry.sigma_xy_per_m >= 0.0 && b.odometry.sigma_yaw_per_m >= 0.0 && b.odometry.sigma_yaw_per_rad >= 0.0)) return "graph.odometry_sigma_* must be positive (the per-metre and per-radian parts may be 0)";
+  auto valid_noise = [](const backend::RelativeEdgeNoise& n) {
+    return n.sigma_xy_m > 0.0 && n.sigma_yaw_rad > 0.0 && n.sigma_xy_per_m >= 0.0 && n.sigma_yaw_per_rad >= 0.0 && n.sigma_yaw_per_m >= 0.0;
+  };
+  if (!valid_noise(b.relative)) return "graph.relative_sigma_* must be positive (the per-metre and per-radian parts may be 0)";
+  if (!valid_noise(b.odometry)) return "graph.odometry_sigma_* must be positive (the per-metre and per-radian parts may be 0)";
   if (b.resolve_every_keyframes < 0 || b.resolve_iterations < 0 || b.solver.max_iterations < 0) return "graph.resolve_every_keyframes and the iteration counts must not be negative";
   if (c.robust_loss != "none" && c.robust_loss != "huber" && c.robust_loss != "cauchy") return "graph.robust_loss must be none, huber or cauchy, not '" + c.robust_loss + "'";
   if (!(b.solver.robust_scale > 0.0 && b.outlier_chi2_pose > 0.0 && b.outlier_chi2_landmark > 0.0)) return "graph.robust_scale and the outlier thresholds must be positive";

@@ -19,13 +19,6 @@ frontend::Pose2 ToPose(const Se2Vertex& v) { return {v.x_m, v.y_m, v.yaw_rad}; }
 Eigen::Matrix2d Rotation(double theta) { return Eigen::Rotation2Dd(theta).toRotationMatrix(); }
 
 Eigen::Matrix3d RelativeInformation(const frontend::Pose2& motion, const RelativeEdgeNoise& noise) {
-  const double sigma_xy = noise.sigma_xy_m + noise.sigma_xy_per_m * std::hypot(motion.x_m, motion.y_m);
-  const double sigma_yaw = noise.sigma_yaw_rad + noise.sigma_yaw_per_rad * std::abs(motion.theta_rad);
-  return Eigen::Vector3d(1.0 / (sigma_xy * sigma_xy), 1.0 / (sigma_xy * sigma_xy), 1.0 / (sigma_yaw * sigma_yaw))
-      .asDiagonal();
-}
-
-Eigen::Matrix3d OdometryInformation(const frontend::Pose2& motion, const OdometryEdgeNoise& noise) {
   const double distance = std::hypot(motion.x_m, motion.y_m);
   const double sigma_xy = noise.sigma_xy_m + noise.sigma_xy_per_m * distance;
   const double sigma_yaw =
@@ -104,11 +97,11 @@ class GraphBuilder {
       graph_.poses.push_back({id, guess.x_m, guess.y_m, guess.theta_rad});
       graph_.pose_edges.push_back(
           {id - 1, id, motion.x_m, motion.y_m, motion.theta_rad, RelativeInformation(motion, options_.relative)});
-      if (options_.odometry.enabled) {
+      if (options_.odometry_edges) {
         const frontend::Pose2 odometry =
             frames_[keyframes_[k - 1]].odometry.pose.Between(frames_[keyframes_[k]].odometry.pose);
         graph_.pose_edges.push_back({id - 1, id, odometry.x_m, odometry.y_m, odometry.theta_rad,
-                                     OdometryInformation(odometry, options_.odometry)});
+                                     RelativeInformation(odometry, options_.odometry)});
       }
     }
     if (options_.context_closures) AddDetections(k);

@@ -25,37 +25,41 @@
 
 namespace contextslam::backend {
 
-// Noise of the relative-pose edge between consecutive keyframes, taken from the filter's motion:
-// a floor plus a part that grows with the motion (the filter's proposal covariance is of a
-// particle's absolute pose in its own map, not of this motion, and frames between filter
-// updates have none).
+// Noise of a relative-pose edge between consecutive keyframes: a floor plus parts that grow
+// with the motion.
 struct RelativeEdgeNoise {
   double sigma_xy_m = 0.01;
   double sigma_xy_per_m = 0.02;
   double sigma_yaw_rad = 0.003;
   double sigma_yaw_per_rad = 0.02;
+  double sigma_yaw_per_m = 0.0;
 };
 
-// Noise of the wheel odometry between consecutive keyframes, an edge of its own beside the
-// filter's. Where the filter's matches lean one way (along corridors, where its map shrinks a
-// few per cent), the drift is the same in every loop and no loop closure sees it; odometry,
-// noisy but unbiased, holds the scale. 5 % per metre: simulated mixed / loops / grocery-store
-// worlds, four seeds each, fused RMSE 0.139 / 0.518 / 0.044 m against 0.161 / 0.627 / 0.051
-// without the edges; on Intel and FR079 neither better nor worse (at 3 % Intel's error rises:
-// its odometry is poor; at 10 % the loops world gains little).
-struct OdometryEdgeNoise {
-  bool enabled = true;
-  double sigma_xy_m = 0.005;
-  double sigma_xy_per_m = 0.05;
-  double sigma_yaw_rad = 0.02;
-  double sigma_yaw_per_m = 0.1;
-  double sigma_yaw_per_rad = 0.2;
-};
+// The wheel odometry's edge noise (see FusionOptions::odometry_edges). 5 % per metre: with 3 %
+// Intel's error rises (its odometry is poor), with 10 % the loops world gains little.
+inline RelativeEdgeNoise WheelOdometryNoise() {
+  RelativeEdgeNoise noise;
+  noise.sigma_xy_m = 0.005;
+  noise.sigma_xy_per_m = 0.05;
+  noise.sigma_yaw_rad = 0.02;
+  noise.sigma_yaw_per_rad = 0.2;
+  noise.sigma_yaw_per_m = 0.1;
+  return noise;
+}
 
 struct FusionOptions {
   KeyframeOptions keyframes;
+  // The filter's motion between keyframes (its proposal covariance is of a particle's absolute
+  // pose in its own map, not of this motion, and frames between filter updates have none).
   RelativeEdgeNoise relative;
-  OdometryEdgeNoise odometry;
+  // A second edge between consecutive keyframes, from the wheel odometry. Where the filter's
+  // matches lean one way (along corridors, where its map shrinks a few per cent), the drift is
+  // the same in every loop and no loop closure sees it; odometry, noisy but unbiased, holds the
+  // scale. Simulated mixed / loops / grocery-store worlds, four seeds each: fused RMSE 0.139 /
+  // 0.518 / 0.044 m against 0.161 / 0.627 / 0.051 without these edges; Intel and FR079 neither
+  // better nor worse.
+  bool odometry_edges = true;
+  RelativeEdgeNoise odometry = WheelOdometryNoise();
   SubmapOptions submaps;
   ScanLoopClosureOptions scan_closures;
   bool context_closures = true;

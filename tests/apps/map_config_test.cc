@@ -61,7 +61,7 @@ TEST(MapConfigTest, ReadsAndChecksTheOdometryEdges) {
   auto off = LoadMapConfig(dir.Write("o.yaml", "graph:\n  odometry_edges: false\n  odometry_sigma_xy_per_m: 0.1\n"),
                            MapConfig{});
   ASSERT_TRUE(off.ok()) << off.error().ToString();
-  EXPECT_FALSE(off.value().backend.odometry.enabled);
+  EXPECT_FALSE(off.value().backend.odometry_edges);
   EXPECT_DOUBLE_EQ(off.value().backend.odometry.sigma_xy_per_m, 0.1);
   auto zero = LoadMapConfig(dir.Write("z.yaml", "graph:\n  odometry_sigma_yaw_rad: 0\n"), MapConfig{});
   ASSERT_FALSE(zero.ok());

@@ -72,7 +72,7 @@ FusionOptions WithoutClosures() {
 TEST(FuseFilterResultTest, WithoutOdometryEdgesTheGraphKeepsTheFiltersMotion) {
   const StraightRun run = MakeStraightRun(101, 0.97);
   FusionOptions options = WithoutClosures();
-  options.odometry.enabled = false;
+  options.odometry_edges = false;
   const auto fused = FuseFilterResult(run.frames, run.filter, mapping::ScanMatcher{mapping::ScanMatcherOptions{}}, {},
                                       {}, options);
   ASSERT_TRUE(fused.ok()) << fused.error().ToString();
