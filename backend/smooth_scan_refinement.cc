@@ -4,12 +4,12 @@
 #include <cmath>
 
 #include <ceres/ceres.h>
-#include <ceres/cubic_interpolation.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include "backend/likelihood_field.h"
+#include "backend/residuals/field_alignment_residual.h"
 
 namespace contextslam::backend {
 namespace {
@@ -41,39 +41,6 @@ DenseField MakeDenseField(const mapping::OccupancyGrid& grid, double occupied_lo
   return field;
 }
 
-using FieldGrid = ceres::Grid2D<double, 1>;
-using FieldInterpolator = ceres::BiCubicInterpolator<FieldGrid>;
-
-// Residuals 1 − F(pose · p_i) / √n over the beams' end points p_i (robot frame).
-class BeamsResidual {
- public:
-  BeamsResidual(const FieldInterpolator& field, const DenseField& dense, const std::vector<Eigen::Vector2d>& points)
-      : field_(field), dense_(dense), points_(points) {}
-
-  template <typename T>
-  bool operator()(const T* pose, T* residuals) const {
-    using std::cos;
-    using std::sin;
-    const T c = cos(pose[2]), s = sin(pose[2]);
-    const double inverse_resolution = 1.0 / dense_.resolution;
-    const double scale = 1.0 / std::sqrt(static_cast<double>(points_.size()));
-    for (std::size_t i = 0; i < points_.size(); ++i) {
-      const T x = pose[0] + c * points_[i].x() - s * points_[i].y();
-      const T y = pose[1] + s * points_[i].x() + c * points_[i].y();
-      T value;
-      field_.Evaluate(y * inverse_resolution - (dense_.min_y + 0.5), x * inverse_resolution - (dense_.min_x + 0.5),
-                      &value);
-      residuals[i] = scale * (1.0 - value);
-    }
-    return true;
-  }
-
- private:
-  const FieldInterpolator& field_;
-  const DenseField& dense_;
-  const std::vector<Eigen::Vector2d>& points_;
-};
-
 // Pulls the pose towards where it started: w_t (x − x₀), w_t (y − y₀), w_r (θ − θ₀).
 struct StartResidual {
   frontend::Pose2 start;
@@ -87,15 +54,21 @@ struct StartResidual {
   }
 };
 
+// Where world points fall in 'dense': cell (x, y) is sample (row y − min_y, column x − min_x),
+// its value at the cell centre.
+FieldPlacement PlacementOf(const DenseField& dense) {
+  return {1.0 / dense.resolution, dense.min_y + 0.5, dense.min_x + 0.5};
+}
+
 // Mean field value of the end points 'points' at 'pose'.
-double MeanField(const FieldInterpolator& field, const DenseField& dense, const std::vector<Eigen::Vector2d>& points,
-                 const frontend::Pose2& pose) {
+double MeanField(const FieldInterpolator& field, const FieldPlacement& placement,
+                 const std::vector<Eigen::Vector2d>& points, const frontend::Pose2& pose) {
   double sum = 0.0;
   for (const Eigen::Vector2d& p : points) {
     const Eigen::Vector2d w = pose.TransformPoint(p);
     double value = 0.0;
-    field.Evaluate(w.y() / dense.resolution - (dense.min_y + 0.5), w.x() / dense.resolution - (dense.min_x + 0.5),
-                   &value);
+    field.Evaluate(w.y() * placement.inverse_resolution - placement.row_origin,
+                   w.x() * placement.inverse_resolution - placement.column_origin, &value);
     sum += value;
   }
   return points.empty() ? 0.0 : sum / static_cast<double>(points.size());
@@ -112,6 +85,7 @@ std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, c
   if (dense.values.empty()) return 0;
   const FieldGrid field_grid(dense.values.data(), 0, dense.height, 0, dense.width);
   const FieldInterpolator field(field_grid);
+  const FieldPlacement placement = PlacementOf(dense);
   mapping::ScanMatcherOptions thinned = beams;
   thinned.min_beam_spacing_rad = options.min_beam_spacing_rad;
   const std::size_t count = std::min(frames.size(), trajectory->size());
@@ -125,13 +99,13 @@ std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, c
     // alignment can move it (a log's frames out of order, a match that slid) is so recovered
     // from its neighbours.
     frontend::Pose2 start = input[f].pose;
-    double best = MeanField(field, dense, scan.end_points, start);
+    double best = MeanField(field, placement, scan.end_points, start);
     const std::size_t reach = static_cast<std::size_t>(std::max(0, options.neighbour_starts));
     for (std::size_t n = f > reach ? f - reach : 0; n <= f + reach && n < count; ++n) {
       if (n == f) continue;
       const frontend::Pose2 candidate =
           input[n].pose.Compose(frames[n].odometry.pose.Between(frames[f].odometry.pose));
-      const double score = MeanField(field, dense, scan.end_points, candidate);
+      const double score = MeanField(field, placement, scan.end_points, candidate);
       if (score > best) {
         best = score;
         start = candidate;
@@ -139,10 +113,7 @@ std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, c
     }
     double pose[3] = {start.x_m, start.y_m, start.theta_rad};
     ceres::Problem problem;
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<BeamsResidual, ceres::DYNAMIC, 3>(
-                                 new BeamsResidual(field, dense, scan.end_points),
-                                 static_cast<int>(scan.end_points.size())),
-                             nullptr, pose);
+    problem.AddResidualBlock(FieldAlignmentResidual::Create(field, placement, scan.end_points), nullptr, pose);
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<StartResidual, 3, 3>(
                                  new StartResidual{start, options.translation_weight, options.rotation_weight}),
                              nullptr, pose);
@@ -150,6 +121,7 @@ std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, c
     solver_options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;  // 3 unknowns: the normal equations are tiny
     solver_options.max_num_iterations = options.max_iterations;
     solver_options.num_threads = 1;
+    solver_options.function_tolerance = options.function_tolerance;
     ceres::Solver::Summary summary;
     ceres::Solve(solver_options, &problem, &summary);
     const frontend::Pose2 result(pose[0], pose[1], pose[2]);

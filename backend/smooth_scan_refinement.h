@@ -19,6 +19,10 @@ struct SmoothRefinementOptions {
   double translation_weight = 1.0;
   double rotation_weight = 1.0;
   int max_iterations = 10;
+  // Ceres stops when an iteration lowers the cost by less than this fraction. 1e-3, not Ceres's
+  // 1e-6: Intel's 13,000 scans then take 3.8 iterations each, not 7, and 1.5 s, not 2.4, on one
+  // thread; relation errors (Intel and FR079, four seeds each) are unchanged to 0.1 mm.
+  double function_tolerance = 1e-3;
   // Beams closer in angle than this are thinned out before aligning. Every beam by default: the
   // filter thins beams so that particle weights do not sharpen with a denser laser, but here each
   // pose is a least-squares fit of its own that more beams only make less noisy (FR079's 0.5°

@@ -68,5 +68,15 @@ TEST(MapConfigTest, ReadsAndChecksTheOdometryEdges) {
   EXPECT_THAT(zero.error().reason, HasSubstr("graph.odometry_sigma_* must be positive"));
 }
 
+TEST(MapConfigTest, ReadsAndChecksTheFusedMapsSolverTolerance) {
+  testing::TempDir dir;
+  auto loose = LoadMapConfig(dir.Write("l.yaml", "fused_map:\n  function_tolerance: 0.01\n"), MapConfig{});
+  ASSERT_TRUE(loose.ok()) << loose.error().ToString();
+  EXPECT_DOUBLE_EQ(loose.value().fused_map.refinement.function_tolerance, 0.01);
+  auto zero = LoadMapConfig(dir.Write("z.yaml", "fused_map:\n  function_tolerance: 0\n"), MapConfig{});
+  ASSERT_FALSE(zero.ok());
+  EXPECT_THAT(zero.error().reason, HasSubstr("function_tolerance must be positive"));
+}
+
 }  // namespace
 }  // namespace contextslam::apps

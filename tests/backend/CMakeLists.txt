@@ -4,6 +4,7 @@ contextslam_add_test(backend_tests
     context_association_test.cc
     correlative_matcher_test.cc
     cross_check_test.cc
+    field_alignment_residual_test.cc
     fusion_test.cc
     g2o_io_test.cc
     graph_optimizer_test.cc
