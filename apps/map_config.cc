@@ -100,6 +100,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("scan_closures", "enabled", c.backend.scan_closures.enabled);
   visit("scan_closures", "submap_keyframes", c.backend.submaps.keyframes);
   visit("scan_closures", "field_sigma_m", c.backend.submaps.field_sigma_m);
+  visit("scan_closures", "submap_keyframe_scans_only", c.backend.submaps.keyframe_scans_only);
   visit("scan_closures", "min_travel_m", c.backend.scan_closures.min_travel_m);
   visit("scan_closures", "search_radius_m", c.backend.scan_closures.search_radius_m);
   visit("scan_closures", "keyframe_stride", c.backend.scan_closures.keyframe_stride);

@@ -22,8 +22,13 @@ std::vector<Submap> BuildSubmaps(const std::vector<frontend::SensorFrame>& frame
   }
   auto build = [&](Submap& submap) {
     const frontend::Pose2 anchor = trajectory[keyframes[submap.first_keyframe]].pose;
-    for (std::size_t f = keyframes[submap.first_keyframe]; f <= keyframes[submap.last_keyframe]; ++f) {
+    auto insert = [&](std::size_t f) {
       mapping::InsertScan(anchor.Between(trajectory[f].pose), frames[f].scan, insertion_options, &submap.grid);
+    };
+    if (options.keyframe_scans_only) {
+      for (std::size_t k = submap.first_keyframe; k <= submap.last_keyframe; ++k) insert(keyframes[k]);
+    } else {
+      for (std::size_t f = keyframes[submap.first_keyframe]; f <= keyframes[submap.last_keyframe]; ++f) insert(f);
     }
     submap.field = LikelihoodField(submap.grid, options.occupied_log_odds, options.field_sigma_m);
   };

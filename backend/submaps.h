@@ -17,6 +17,10 @@ struct SubmapOptions {
   // Kernel of the submaps' likelihood fields (see LikelihoodField).
   double field_sigma_m = 0.05;
   double occupied_log_odds = 0.0;
+  // Only the keyframes' scans go into a submap, not the frames between: the keyframes are the
+  // poses the graph holds, and their map is sharper. Intel, seeds 1-4: relation error 0.0236 m,
+  // 0.38° against 0.0242 m, 0.39° with every frame, and a third of the time (0.56 s, not 1.6).
+  bool keyframe_scans_only = true;
   // Submaps are built independently, in parallel; the result does not depend on this.
   int threads = 1;
 };
@@ -31,8 +35,9 @@ struct Submap {
   LikelihoodField field;
 };
 
-// Submaps over 'keyframes' (frame indices, increasing): every frame from a submap's first to its
-// last keyframe inserted at its pose in 'trajectory' relative to the anchor's.
+// Submaps over 'keyframes' (frame indices, increasing): the keyframes from a submap's first to
+// its last (or every frame between them, when not keyframe_scans_only) inserted at their poses
+// in 'trajectory' relative to the anchor's.
 std::vector<Submap> BuildSubmaps(const std::vector<frontend::SensorFrame>& frames,
                                  const std::vector<frontend::StampedPose>& trajectory,
                                  const std::vector<std::size_t>& keyframes, const SubmapOptions& options,

@@ -78,5 +78,13 @@ TEST(MapConfigTest, ReadsAndChecksTheFusedMapsSolverTolerance) {
   EXPECT_THAT(zero.error().reason, HasSubstr("function_tolerance must be positive"));
 }
 
+TEST(MapConfigTest, ReadsWhichScansMakeTheSubmaps) {
+  testing::TempDir dir;
+  auto every = LoadMapConfig(dir.Write("s.yaml", "scan_closures:\n  submap_keyframe_scans_only: false\n"), MapConfig{});
+  ASSERT_TRUE(every.ok()) << every.error().ToString();
+  EXPECT_FALSE(every.value().backend.submaps.keyframe_scans_only);
+  EXPECT_TRUE(MapConfig{}.backend.submaps.keyframe_scans_only);
+}
+
 }  // namespace
 }  // namespace contextslam::apps

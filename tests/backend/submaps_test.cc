@@ -34,5 +34,27 @@ TEST(SubmapsTest, RunsOfKeyframesSharingTheirBoundaryInTheAnchorsFrame) {
   EXPECT_FLOAT_EQ(submaps[1].field.At(corner + Eigen::Vector2d(0.01, 0.01)), 1.0f);
 }
 
+TEST(SubmapsTest, HoldOnlyTheKeyframesScansUnlessToldOtherwise) {
+  // Frames 0 and 2 are keyframes; frame 1 between them is placed 0.525 m off in y, so its walls
+  // land where the keyframes saw open floor (the bottom wall y = 0 at the centre of a cell row).
+  std::vector<frontend::SensorFrame> frames(3);
+  std::vector<frontend::StampedPose> trajectory;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const frontend::Pose2 pose(1.5 + 0.5 * static_cast<double>(i), 1.5, 0.0);
+    frames[i].scan = testing::SyntheticScan(pose, 0.0, i);
+    trajectory.push_back({0.1 * static_cast<double>(i), i == 1 ? frontend::Pose2(2.0, 2.025, 0.0) : pose});
+  }
+  const std::vector<std::size_t> keyframes = {0, 2};
+  // The wall y = 0 as frame 1's wrong pose puts it, in the anchor's frame (frame 0's pose).
+  const Eigen::Vector2d shifted_wall = trajectory[0].pose.Inverse().TransformPoint({2.025, 0.525});
+  SubmapOptions options;
+  const std::vector<Submap> keyframes_only = BuildSubmaps(frames, trajectory, keyframes, options, {}, {});
+  ASSERT_EQ(keyframes_only.size(), 1u);
+  EXPECT_LE(keyframes_only[0].grid.LogOdds(keyframes_only[0].grid.WorldToCell(shifted_wall)), 0.0f);
+  options.keyframe_scans_only = false;
+  const std::vector<Submap> every_frame = BuildSubmaps(frames, trajectory, keyframes, options, {}, {});
+  EXPECT_GT(every_frame[0].grid.LogOdds(every_frame[0].grid.WorldToCell(shifted_wall)), 0.0f);
+}
+
 }  // namespace
 }  // namespace contextslam::backend
