@@ -2,10 +2,47 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include <Eigen/Geometry>
 
 namespace contextslam::backend {
+
+namespace {
+
+// Adds 'n' cells of a field row, 'step' apart from 'row' on, to 'sum' and counts the known ones
+// in 'count'. An unknown cell is negative, its sign bit set: masking its bits with that bit makes
+// it add +0.0, and without a branch the compiler vectorises the loop (the default lattice step
+// of one cell written out, restrict: the pointers never overlap).
+inline std::uint32_t Bits(float value) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  return bits;
+}
+inline std::uint32_t UnknownBit(float value) { return Bits(value) >> 31; }
+inline float KnownOrZero(float value) {
+  const std::uint32_t bits = Bits(value) & (UnknownBit(value) - 1u);
+  float known;
+  std::memcpy(&known, &bits, sizeof known);
+  return known;
+}
+
+void AddRow(const float* __restrict row, int step, int n, double* __restrict sum, int* __restrict count) {
+  if (step == 1) {
+    for (int i = 0; i < n; ++i) {
+      sum[i] += KnownOrZero(row[i]);
+      count[i] += static_cast<int>(1u - UnknownBit(row[i]));
+    }
+    return;
+  }
+  for (int i = 0; i < n; ++i) {
+    sum[i] += KnownOrZero(row[i * step]);
+    count[i] += static_cast<int>(1u - UnknownBit(row[i * step]));
+  }
+}
+
+}  // namespace
 
 CorrelativeMatch SearchCorrelative(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points,
                                    const frontend::Pose2& initial, const CorrelativeSearchOptions& options) {
@@ -20,24 +57,44 @@ CorrelativeMatch SearchCorrelative(const LikelihoodField& field, const std::vect
   const std::size_t min_known = std::max<std::size_t>(
       1, static_cast<std::size_t>(std::ceil(options.min_known_fraction * static_cast<double>(points.size()))));
   const Eigen::Vector2d t0(initial.x_m, initial.y_m);
+  const int side = 2 * linear_steps + 1;
+  const int reach = linear_steps * step_cells;  // cells from a point's cell to the lattice edge
   std::vector<Eigen::Vector2i> cells(points.size());
+  // Per translation (row-major, iy then ix): the sum of the known cells' values and their count.
+  std::vector<double> sums(static_cast<std::size_t>(side) * side);
+  std::vector<int> known(sums.size());
   for (int a = -angular_steps; a <= angular_steps; ++a) {
     const double theta = initial.theta_rad + a * options.angular_step_rad;
     const Eigen::Rotation2Dd rotation(theta);
     for (std::size_t i = 0; i < points.size(); ++i) cells[i] = field.CellOf(rotation * points[i] + t0);
+    std::fill(sums.begin(), sums.end(), 0.0);
+    std::fill(known.begin(), known.end(), 0);
+    // Point by point, each over all translations: the cells a point visits are a block of the
+    // field read row by row, where candidate by candidate they would be scattered. Every
+    // candidate still sums its points in their order, so the scores are the same to the bit.
+    for (const Eigen::Vector2i& c : cells) {
+      const bool inside = c.x() - reach >= 0 && c.y() - reach >= 0 && c.x() + reach < field.width() &&
+                          c.y() + reach < field.height();
+      for (int iy = 0; iy < side; ++iy) {
+        const int y = c.y() - reach + iy * step_cells;
+        double* sum = sums.data() + static_cast<std::size_t>(iy) * side;
+        int* count = known.data() + static_cast<std::size_t>(iy) * side;
+        if (inside) {
+          AddRow(field.Row(y) + (c.x() - reach), step_cells, side, sum, count);
+        } else {
+          for (int ix = 0; ix < side; ++ix) {
+            const float value = field.ValueOfCell(c.x() - reach + ix * step_cells, y);
+            sum[ix] += std::max(value, 0.0f);
+            count[ix] += value >= 0.0f;
+          }
+        }
+      }
+    }
     for (int iy = -linear_steps; iy <= linear_steps; ++iy) {
       for (int ix = -linear_steps; ix <= linear_steps; ++ix) {
-        const int dx = ix * step_cells, dy = iy * step_cells;
-        double sum = 0.0;
-        std::size_t known = 0;
-        for (const Eigen::Vector2i& c : cells) {
-          const float value = field.ValueOfCell(c.x() + dx, c.y() + dy);
-          if (value < 0.0f) continue;
-          sum += value;
-          ++known;
-        }
-        if (known < min_known) continue;
-        const double score = sum / static_cast<double>(known);
+        const std::size_t j = static_cast<std::size_t>(iy + linear_steps) * side + (ix + linear_steps);
+        if (static_cast<std::size_t>(known[j]) < min_known) continue;
+        const double score = sums[j] / static_cast<double>(known[j]);
         if (!best.ok || score > best.score) {
           best = {frontend::Pose2(t0.x() + ix * step_m, t0.y() + iy * step_m, theta), score, true};
         }

@@ -45,6 +45,11 @@ class LikelihoodField {
     if (x < 0 || y < 0 || x >= width_ || y >= height_) return -1.0f;
     return values_[static_cast<std::size_t>(y) * width_ + x];
   }
+  // The cells of field row 'y' (0 ≤ y < height()), width() of them: for searches that read a
+  // block known to lie inside the field without a bounds check per cell.
+  const float* Row(int y) const { return values_.data() + static_cast<std::size_t>(y) * width_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
 
  private:
   double inverse_resolution_ = 20.0;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "backend/likelihood_field.h"
@@ -71,6 +72,56 @@ TEST(CorrelativeMatcherTest, PointsInUnknownSpaceGiveNoMatch) {
   EXPECT_FALSE(SearchCorrelative(field, far_away, {}, {}).ok);
   EXPECT_LT(field.At({100.0, 100.0}), 0.0f);
   EXPECT_FLOAT_EQ(field.At({1.0, 0.01}), 1.0f);  // on the wall
+}
+
+// The search written plainly: every candidate pose, every point looked up on its own.
+CorrelativeMatch PlainSearch(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points,
+                             const frontend::Pose2& initial, const CorrelativeSearchOptions& options) {
+  CorrelativeMatch best;
+  const double step = field.resolution();  // the options' 0.05 m is one cell
+  for (int a = -10; a <= 10; ++a) {
+    for (int iy = -6; iy <= 6; ++iy) {
+      for (int ix = -6; ix <= 6; ++ix) {
+        const frontend::Pose2 pose(initial.x_m + ix * step, initial.y_m + iy * step,
+                                   initial.theta_rad + a * options.angular_step_rad);
+        double sum = 0.0;
+        std::size_t known = 0;
+        for (const Eigen::Vector2d& p : points) {
+          // The cell of the point rotated about the start, then shifted by whole cells.
+          const Eigen::Vector2i cell =
+              field.CellOf(Eigen::Rotation2Dd(pose.theta_rad) * p + Eigen::Vector2d(initial.x_m, initial.y_m));
+          const float value = field.ValueOfCell(cell.x() + ix, cell.y() + iy);
+          if (value < 0.0f) continue;
+          sum += value;
+          ++known;
+        }
+        if (known < (points.size() + 1) / 2) continue;
+        const double score = sum / static_cast<double>(known);
+        if (!best.ok || score > best.score) best = {pose, score, true};
+      }
+    }
+  }
+  return best;
+}
+
+TEST(CorrelativeMatcherTest, ScoresEveryCandidateAsAPlainSearchDoesToTheBit) {
+  const Scene scene = MakeScene();
+  const LikelihoodField field(scene.grid, 0.0, 0.05);
+  const frontend::Pose2 truth(1.2, 1.0, 0.3);
+  const std::vector<Eigen::Vector2d> points = PointsFrom(scene, truth);
+  // Starts near the middle, and near the field's edge, where some points' candidates fall
+  // outside it or in unknown cells.
+  for (const frontend::Pose2& start : {frontend::Pose2(1.4, 0.85, 0.37), frontend::Pose2(1.0, 1.2, 0.25),
+                                       frontend::Pose2(0.95, 0.8, 0.3)}) {
+    const CorrelativeMatch fast = SearchCorrelative(field, points, start, {});
+    const CorrelativeMatch plain = PlainSearch(field, points, start, {});
+    ASSERT_TRUE(plain.ok);
+    EXPECT_EQ(fast.ok, plain.ok);
+    EXPECT_EQ(fast.score, plain.score);
+    EXPECT_EQ(fast.pose.x_m, plain.pose.x_m);
+    EXPECT_EQ(fast.pose.y_m, plain.pose.y_m);
+    EXPECT_EQ(fast.pose.theta_rad, plain.pose.theta_rad);
+  }
 }
 
 }  // namespace
