@@ -76,70 +76,98 @@ double MeanField(const FieldInterpolator& field, const FieldPlacement& placement
 
 }  // namespace
 
+// The likelihood field of the grid ready for interpolation; built in place, as the interpolator
+// points into the samples.
+struct ScanAligner::Field {
+  Field(const mapping::OccupancyGrid& grid, const SmoothRefinementOptions& options)
+      : dense(MakeDenseField(grid, options.occupied_log_odds, options.field_sigma_m)),
+        samples(dense.values.data(), 0, dense.height, 0, dense.width),
+        interpolator(samples),
+        placement(PlacementOf(dense)) {}
+  DenseField dense;
+  FieldGrid samples;
+  FieldInterpolator interpolator;
+  FieldPlacement placement;
+};
+
+ScanAligner::ScanAligner(const mapping::OccupancyGrid& grid, const mapping::ScanMatcherOptions& beams,
+                         const SmoothRefinementOptions& options)
+    : thinned_(beams), options_(options) {
+  thinned_.min_beam_spacing_rad = options.min_beam_spacing_rad;
+  if (options.enabled) field_ = std::make_unique<const Field>(grid, options);
+}
+
+ScanAligner::~ScanAligner() = default;
+
+bool ScanAligner::usable() const { return field_ != nullptr && !field_->dense.values.empty(); }
+
+std::optional<frontend::Pose2> ScanAligner::Align(const std::vector<frontend::SensorFrame>& frames,
+                                                  const std::vector<frontend::StampedPose>& poses,
+                                                  std::size_t f) const {
+  if (!usable()) return std::nullopt;
+  const FieldInterpolator& field = field_->interpolator;
+  const FieldPlacement& placement = field_->placement;
+  const mapping::PreparedScan scan = mapping::PrepareScan(frames[f].scan, thinned_);
+  if (scan.end_points.size() < 10) return std::nullopt;  // too few beams to fix a pose
+  // Where to start: the frame's own pose, or where its neighbours' poses and the odometry
+  // between them put it, whichever fits the map best. A scan placed wrongly by more than the
+  // alignment can move it (a log's frames out of order, a match that slid) is so recovered
+  // from its neighbours.
+  const std::size_t count = std::min(frames.size(), poses.size());
+  frontend::Pose2 start = poses[f].pose;
+  double best = MeanField(field, placement, scan.end_points, start);
+  const std::size_t reach = static_cast<std::size_t>(std::max(0, options_.neighbour_starts));
+  for (std::size_t n = f > reach ? f - reach : 0; n <= f + reach && n < count; ++n) {
+    if (n == f) continue;
+    const frontend::Pose2 candidate = poses[n].pose.Compose(frames[n].odometry.pose.Between(frames[f].odometry.pose));
+    const double score = MeanField(field, placement, scan.end_points, candidate);
+    if (score > best) {
+      best = score;
+      start = candidate;
+    }
+  }
+  double pose[3] = {start.x_m, start.y_m, start.theta_rad};
+  ceres::Problem problem;
+  problem.AddResidualBlock(FieldAlignmentResidual::Create(field, placement, scan.end_points), nullptr, pose);
+  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<StartResidual, 3, 3>(
+                               new StartResidual{start, options_.translation_weight, options_.rotation_weight}),
+                           nullptr, pose);
+  ceres::Solver::Options solver_options;
+  solver_options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;  // 3 unknowns: the normal equations are tiny
+  solver_options.max_num_iterations = options_.max_iterations;
+  solver_options.num_threads = 1;
+  solver_options.function_tolerance = options_.function_tolerance;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver_options, &problem, &summary);
+  const frontend::Pose2 result(pose[0], pose[1], pose[2]);
+  const frontend::Pose2 shift = start.Between(result);
+  if (!summary.IsSolutionUsable() || std::hypot(shift.x_m, shift.y_m) > options_.max_shift_m ||
+      std::abs(shift.theta_rad) > options_.max_turn_rad) {
+    return std::nullopt;
+  }
+  return result;
+}
+
 std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, const mapping::OccupancyGrid& grid,
                              const mapping::ScanMatcherOptions& beams, const SmoothRefinementOptions& options,
                              std::vector<frontend::StampedPose>* trajectory,
                              const std::vector<std::size_t>* which) {
-  if (!options.enabled) return 0;
-  const DenseField dense = MakeDenseField(grid, options.occupied_log_odds, options.field_sigma_m);
-  if (dense.values.empty()) return 0;
-  const FieldGrid field_grid(dense.values.data(), 0, dense.height, 0, dense.width);
-  const FieldInterpolator field(field_grid);
-  const FieldPlacement placement = PlacementOf(dense);
-  mapping::ScanMatcherOptions thinned = beams;
-  thinned.min_beam_spacing_rad = options.min_beam_spacing_rad;
+  const ScanAligner aligner(grid, beams, options);
+  if (!aligner.usable()) return 0;
   const std::size_t count = std::min(frames.size(), trajectory->size());
   std::vector<char> refined(count, 0);
   const std::vector<frontend::StampedPose> input(trajectory->begin(), trajectory->begin() + count);
-  auto refine = [&](std::size_t f) {
-    const mapping::PreparedScan scan = mapping::PrepareScan(frames[f].scan, thinned);
-    if (scan.end_points.size() < 10) return;  // too few beams to fix a pose
-    // Where to start: the frame's own pose, or where its neighbours' poses and the odometry
-    // between them put it, whichever fits the map best. A scan placed wrongly by more than the
-    // alignment can move it (a log's frames out of order, a match that slid) is so recovered
-    // from its neighbours.
-    frontend::Pose2 start = input[f].pose;
-    double best = MeanField(field, placement, scan.end_points, start);
-    const std::size_t reach = static_cast<std::size_t>(std::max(0, options.neighbour_starts));
-    for (std::size_t n = f > reach ? f - reach : 0; n <= f + reach && n < count; ++n) {
-      if (n == f) continue;
-      const frontend::Pose2 candidate =
-          input[n].pose.Compose(frames[n].odometry.pose.Between(frames[f].odometry.pose));
-      const double score = MeanField(field, placement, scan.end_points, candidate);
-      if (score > best) {
-        best = score;
-        start = candidate;
-      }
-    }
-    double pose[3] = {start.x_m, start.y_m, start.theta_rad};
-    ceres::Problem problem;
-    problem.AddResidualBlock(FieldAlignmentResidual::Create(field, placement, scan.end_points), nullptr, pose);
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<StartResidual, 3, 3>(
-                                 new StartResidual{start, options.translation_weight, options.rotation_weight}),
-                             nullptr, pose);
-    ceres::Solver::Options solver_options;
-    solver_options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;  // 3 unknowns: the normal equations are tiny
-    solver_options.max_num_iterations = options.max_iterations;
-    solver_options.num_threads = 1;
-    solver_options.function_tolerance = options.function_tolerance;
-    ceres::Solver::Summary summary;
-    ceres::Solve(solver_options, &problem, &summary);
-    const frontend::Pose2 result(pose[0], pose[1], pose[2]);
-    const frontend::Pose2 shift = start.Between(result);
-    if (!summary.IsSolutionUsable() || std::hypot(shift.x_m, shift.y_m) > options.max_shift_m ||
-        std::abs(shift.theta_rad) > options.max_turn_rad) {
-      return;
-    }
-    (*trajectory)[f].pose = result;
-    refined[f] = 1;
-  };
   tbb::task_arena arena(std::max(1, options.threads));
   arena.execute([&] {
     const std::size_t jobs = which != nullptr ? which->size() : count;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, jobs), [&](const tbb::blocked_range<std::size_t>& range) {
       for (std::size_t j = range.begin(); j != range.end(); ++j) {
         const std::size_t f = which != nullptr ? (*which)[j] : j;
-        if (f < count) refine(f);
+        if (f >= count) continue;
+        if (const std::optional<frontend::Pose2> aligned = aligner.Align(frames, input, f)) {
+          (*trajectory)[f].pose = *aligned;
+          refined[f] = 1;
+        }
       }
     });
   });

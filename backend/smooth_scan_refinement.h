@@ -1,5 +1,7 @@
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <vector>
 
 #include "frontend/sensor_frame.h"
@@ -36,6 +38,30 @@ struct SmoothRefinementOptions {
   int neighbour_starts = 1;
   // Frames are refined independently, in parallel; the result does not depend on this.
   int threads = 1;
+};
+
+// Aligns single scans to one grid, as RefineScansOnMap does (which see). Align may be called
+// from many threads at once.
+class ScanAligner {
+ public:
+  ScanAligner(const mapping::OccupancyGrid& grid, const mapping::ScanMatcherOptions& beams,
+              const SmoothRefinementOptions& options);
+  ~ScanAligner();
+  ScanAligner(const ScanAligner&) = delete;
+  ScanAligner& operator=(const ScanAligner&) = delete;
+
+  // False when alignment is disabled or the grid holds nothing to align to.
+  bool usable() const;
+  // Frame f's aligned pose, started from its pose in 'poses' or from where a neighbour's pose
+  // and the odometry put it; nothing when it has too few beams or would move beyond the limits.
+  std::optional<frontend::Pose2> Align(const std::vector<frontend::SensorFrame>& frames,
+                                       const std::vector<frontend::StampedPose>& poses, std::size_t f) const;
+
+ private:
+  struct Field;
+  std::unique_ptr<const Field> field_;
+  mapping::ScanMatcherOptions thinned_;
+  SmoothRefinementOptions options_;
 };
 
 // Aligns every scan to 'grid' by minimising Σ (1 − F(pose · end point))² with Ceres, F the
