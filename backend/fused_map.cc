@@ -1,6 +1,11 @@
 #include "backend/fused_map.h"
 
 #include <algorithm>
+#include <atomic>
+#include <optional>
+
+#include <tbb/parallel_pipeline.h>
+#include <tbb/task_arena.h>
 
 #include "backend/fusion.h"
 
@@ -23,6 +28,55 @@ mapping::OccupancyGrid InsertFrames(const std::vector<frontend::SensorFrame>& fr
   return grid;
 }
 
+// Aligns every frame to 'target' with 'aligner' and inserts its scan, in frame order, at the
+// aligned pose (or the old one where the alignment failed): the insertion, which must keep the
+// frames' order, runs beside the alignments of the frames after it. Returns the grid; the
+// aligned poses replace those of 'trajectory', and 'aligned' counts them.
+mapping::OccupancyGrid AlignAndInsertAll(const std::vector<frontend::SensorFrame>& frames, const ScanAligner& aligner,
+                                         const mapping::OccupancyGridOptions& grid_options,
+                                         const mapping::ScanInsertionOptions& insertion_options, int threads,
+                                         std::vector<frontend::StampedPose>* trajectory, std::size_t* aligned) {
+  mapping::OccupancyGrid grid(grid_options);
+  const std::size_t count = std::min(frames.size(), trajectory->size());
+  const std::vector<frontend::StampedPose> input(trajectory->begin(), trajectory->begin() + count);
+  constexpr std::size_t kChunk = 32;  // frames per pipeline token
+  std::size_t next = 0;
+  std::atomic<std::size_t> moved{0};
+  tbb::task_arena arena(std::max(1, threads));
+  arena.execute([&] {
+    tbb::parallel_pipeline(
+        static_cast<std::size_t>(4 * std::max(1, threads)),
+        tbb::make_filter<void, std::size_t>(tbb::filter_mode::serial_in_order,
+                                            [&](tbb::flow_control& control) -> std::size_t {
+                                              if (next >= count) {
+                                                control.stop();
+                                                return 0;
+                                              }
+                                              const std::size_t first = next;
+                                              next += kChunk;
+                                              return first;
+                                            }) &
+            tbb::make_filter<std::size_t, std::size_t>(
+                tbb::filter_mode::parallel,
+                [&](std::size_t first) {
+                  for (std::size_t f = first; f < std::min(first + kChunk, count); ++f) {
+                    if (const std::optional<frontend::Pose2> pose = aligner.Align(frames, input, f)) {
+                      (*trajectory)[f].pose = *pose;
+                      ++moved;
+                    }
+                  }
+                  return first;
+                }) &
+            tbb::make_filter<std::size_t, void>(tbb::filter_mode::serial_in_order, [&](std::size_t first) {
+              for (std::size_t f = first; f < std::min(first + kChunk, count); ++f) {
+                mapping::InsertScan((*trajectory)[f].pose, frames[f].scan, insertion_options, &grid);
+              }
+            }));
+  });
+  *aligned = moved;
+  return grid;
+}
+
 }  // namespace
 
 mapping::MappingResult BuildFusedMap(const std::vector<frontend::SensorFrame>& frames,
@@ -37,8 +91,14 @@ mapping::MappingResult BuildFusedMap(const std::vector<frontend::SensorFrame>& f
     const mapping::OccupancyGrid target =
         InsertFrames(frames, trajectory, &keyframe_frames, grid_options, insertion_options);
     if (round + 1 == options.rounds) {
-      refined = RefineScansOnMap(frames, target, beams, options.refinement, &trajectory);
-      break;
+      const ScanAligner aligner(target, beams, options.refinement);
+      if (!aligner.usable()) break;
+      mapping::MappingResult result{AlignAndInsertAll(frames, aligner, grid_options, insertion_options,
+                                                      options.refinement.threads, &trajectory, &refined),
+                                    {}};
+      result.trajectory = std::move(trajectory);
+      if (refined_scans != nullptr) *refined_scans = refined;
+      return result;
     }
     // Only the keyframes make the next target; the frames between follow them.
     const std::vector<frontend::StampedPose> before = trajectory;

@@ -5,6 +5,7 @@ contextslam_add_test(backend_tests
     correlative_matcher_test.cc
     cross_check_test.cc
     field_alignment_residual_test.cc
+    fused_map_test.cc
     fusion_test.cc
     g2o_io_test.cc
     graph_optimizer_test.cc
