@@ -17,10 +17,12 @@ struct SubmapOptions {
   // Kernel of the submaps' likelihood fields (see LikelihoodField).
   double field_sigma_m = 0.05;
   double occupied_log_odds = 0.0;
-  // Only the keyframes' scans go into a submap, not the frames between: the keyframes are the
-  // poses the graph holds, and their map is sharper. Intel, seeds 1-4: relation error 0.0236 m,
-  // 0.38° against 0.0242 m, 0.39° with every frame, and a third of the time (0.56 s, not 1.6).
-  bool keyframe_scans_only = true;
+  // Only the keyframes' scans go into a submap, not every frame between. Off: a submap of every
+  // frame is the steadier one. With the keyframes alone, Intel's fused relation error falls
+  // (seeds 1-4: 0.0236 m, 0.38° against 0.0242 m, 0.39°), as do the simulated mixed and
+  // grocery-store worlds', and the submaps take a third of the time (0.56 s, not 1.6); but on the
+  // store sample it rises from 0.057 to 0.065 m (six seeds, three of them 40-60 % worse).
+  bool keyframe_scans_only = false;
   // Submaps are built independently, in parallel; the result does not depend on this.
   int threads = 1;
 };

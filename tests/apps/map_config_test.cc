@@ -80,10 +80,10 @@ TEST(MapConfigTest, ReadsAndChecksTheFusedMapsSolverTolerance) {
 
 TEST(MapConfigTest, ReadsWhichScansMakeTheSubmaps) {
   testing::TempDir dir;
-  auto every = LoadMapConfig(dir.Write("s.yaml", "scan_closures:\n  submap_keyframe_scans_only: false\n"), MapConfig{});
-  ASSERT_TRUE(every.ok()) << every.error().ToString();
-  EXPECT_FALSE(every.value().backend.submaps.keyframe_scans_only);
-  EXPECT_TRUE(MapConfig{}.backend.submaps.keyframe_scans_only);
+  auto keyframes = LoadMapConfig(dir.Write("s.yaml", "scan_closures:\n  submap_keyframe_scans_only: true\n"), MapConfig{});
+  ASSERT_TRUE(keyframes.ok()) << keyframes.error().ToString();
+  EXPECT_TRUE(keyframes.value().backend.submaps.keyframe_scans_only);
+  EXPECT_FALSE(MapConfig{}.backend.submaps.keyframe_scans_only);
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ TEST(SubmapsTest, RunsOfKeyframesSharingTheirBoundaryInTheAnchorsFrame) {
   EXPECT_FLOAT_EQ(submaps[1].field.At(corner + Eigen::Vector2d(0.01, 0.01)), 1.0f);
 }
 
-TEST(SubmapsTest, HoldOnlyTheKeyframesScansUnlessToldOtherwise) {
+TEST(SubmapsTest, HoldOnlyTheKeyframesScansWhenTold) {
   // Frames 0 and 2 are keyframes; frame 1 between them is placed 0.525 m off in y, so its walls
   // land where the keyframes saw open floor (the bottom wall y = 0 at the centre of a cell row).
   std::vector<frontend::SensorFrame> frames(3);
@@ -48,6 +48,7 @@ TEST(SubmapsTest, HoldOnlyTheKeyframesScansUnlessToldOtherwise) {
   // The wall y = 0 as frame 1's wrong pose puts it, in the anchor's frame (frame 0's pose).
   const Eigen::Vector2d shifted_wall = trajectory[0].pose.Inverse().TransformPoint({2.025, 0.525});
   SubmapOptions options;
+  options.keyframe_scans_only = true;
   const std::vector<Submap> keyframes_only = BuildSubmaps(frames, trajectory, keyframes, options, {}, {});
   ASSERT_EQ(keyframes_only.size(), 1u);
   EXPECT_LE(keyframes_only[0].grid.LogOdds(keyframes_only[0].grid.WorldToCell(shifted_wall)), 0.0f);
