@@ -126,6 +126,10 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("fused_map", "rotation_weight", c.fused_map.refinement.rotation_weight);
   visit("fused_map", "max_iterations", c.fused_map.refinement.max_iterations);
   visit("fused_map", "function_tolerance", c.fused_map.refinement.function_tolerance);
+  visit("fused_map", "recovery_below", c.fused_map.refinement.recovery_below);
+  visit("fused_map", "recovery_margin", c.fused_map.refinement.recovery_margin);
+  visit("fused_map", "recovery_window_m", c.fused_map.refinement.recovery_search.window_m);
+  visit("fused_map", "recovery_window_rad", c.fused_map.refinement.recovery_search.window_rad);
   visit("fused_map", "min_beam_spacing_rad", c.fused_map.refinement.min_beam_spacing_rad);
   visit("fused_map", "neighbour_starts", c.fused_map.refinement.neighbour_starts);
   visit("fused_map", "max_shift_m", c.fused_map.refinement.max_shift_m);
@@ -177,6 +181,8 @@ std::string ValidateMapConfig(const MapConfig& c) {
   if (!(b.context.gate_mahalanobis_squared > 0.0 && b.context.drift_per_m >= 0.0 && b.context.loop_min_distance_m >= 0.0 && b.detection_floor_m >= 0.0)) return "context_closures gate must be positive, drift, loop distance and detection floor not negative";
   const backend::FusedMapOptions& m = c.fused_map;
   if (m.rounds < 0 || m.refinement.max_iterations < 0 || m.refinement.neighbour_starts < 0) return "fused_map.rounds, max_iterations and neighbour_starts must not be negative";
+  const backend::SmoothRefinementOptions& r = m.refinement;
+  if (!(r.recovery_below >= 0.0 && r.recovery_below <= 1.0 && r.recovery_margin >= 0.0 && r.recovery_search.window_m >= 0.0 && r.recovery_search.window_rad >= 0.0)) return "fused_map.recovery_below must lie in [0, 1], recovery_margin and the recovery windows must not be negative";
   if (!(m.refinement.field_sigma_m > 0.0 && m.refinement.function_tolerance > 0.0 && m.refinement.translation_weight >= 0.0 && m.refinement.rotation_weight >= 0.0 && m.refinement.max_shift_m >= 0.0 && m.refinement.max_turn_rad >= 0.0)) return "fused_map.field_sigma_m and function_tolerance must be positive, its weights and limits not negative";
   return "";
 }

@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "backend/correlative_matcher.h"
 #include "backend/likelihood_field.h"
 #include "backend/residuals/field_alignment_residual.h"
 
@@ -83,11 +84,14 @@ struct ScanAligner::Field {
       : dense(MakeDenseField(grid, options.occupied_log_odds, options.field_sigma_m)),
         samples(dense.values.data(), 0, dense.height, 0, dense.width),
         interpolator(samples),
-        placement(PlacementOf(dense)) {}
+        placement(PlacementOf(dense)) {
+    if (options.recovery_below > 0.0) lookup = LikelihoodField(grid, options.occupied_log_odds, options.field_sigma_m);
+  }
   DenseField dense;
   FieldGrid samples;
   FieldInterpolator interpolator;
   FieldPlacement placement;
+  LikelihoodField lookup;  // for the recovery's search
 };
 
 ScanAligner::ScanAligner(const mapping::OccupancyGrid& grid, const mapping::ScanMatcherOptions& beams,
@@ -126,24 +130,38 @@ std::optional<frontend::Pose2> ScanAligner::Align(const std::vector<frontend::Se
       start = candidate;
     }
   }
-  double pose[3] = {start.x_m, start.y_m, start.theta_rad};
-  ceres::Problem problem;
-  problem.AddResidualBlock(FieldAlignmentResidual::Create(field, placement, scan.end_points), nullptr, pose);
-  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<StartResidual, 3, 3>(
-                               new StartResidual{start, options_.translation_weight, options_.rotation_weight}),
-                           nullptr, pose);
-  ceres::Solver::Options solver_options;
-  solver_options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;  // 3 unknowns: the normal equations are tiny
-  solver_options.max_num_iterations = options_.max_iterations;
-  solver_options.num_threads = 1;
-  solver_options.function_tolerance = options_.function_tolerance;
-  ceres::Solver::Summary summary;
-  ceres::Solve(solver_options, &problem, &summary);
-  const frontend::Pose2 result(pose[0], pose[1], pose[2]);
-  const frontend::Pose2 shift = start.Between(result);
-  if (!summary.IsSolutionUsable() || std::hypot(shift.x_m, shift.y_m) > options_.max_shift_m ||
-      std::abs(shift.theta_rad) > options_.max_turn_rad) {
-    return std::nullopt;
+  auto solve = [&](const frontend::Pose2& from) -> std::optional<frontend::Pose2> {
+    double pose[3] = {from.x_m, from.y_m, from.theta_rad};
+    ceres::Problem problem;
+    problem.AddResidualBlock(FieldAlignmentResidual::Create(field, placement, scan.end_points), nullptr, pose);
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<StartResidual, 3, 3>(
+                                 new StartResidual{from, options_.translation_weight, options_.rotation_weight}),
+                             nullptr, pose);
+    ceres::Solver::Options solver_options;
+    solver_options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;  // 3 unknowns: the normal equations are tiny
+    solver_options.max_num_iterations = options_.max_iterations;
+    solver_options.num_threads = 1;
+    solver_options.function_tolerance = options_.function_tolerance;
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver_options, &problem, &summary);
+    const frontend::Pose2 result(pose[0], pose[1], pose[2]);
+    const frontend::Pose2 shift = from.Between(result);
+    if (!summary.IsSolutionUsable() || std::hypot(shift.x_m, shift.y_m) > options_.max_shift_m ||
+        std::abs(shift.theta_rad) > options_.max_turn_rad) {
+      return std::nullopt;
+    }
+    return result;
+  };
+  std::optional<frontend::Pose2> result = solve(start);
+  if (best < options_.recovery_below) {
+    // A poor fit from every start: also align from the best pose of an exhaustive search
+    // around the start, and keep whichever alignment fits the map better.
+    const CorrelativeMatch match = SearchCorrelative(field_->lookup, scan.end_points, start, options_.recovery_search);
+    const std::optional<frontend::Pose2> recovered = match.ok ? solve(match.pose) : std::nullopt;
+    if (recovered && MeanField(field, placement, scan.end_points, *recovered) >
+                         MeanField(field, placement, scan.end_points, result ? *result : start) + options_.recovery_margin) {
+      result = recovered;
+    }
   }
   return result;
 }

@@ -68,7 +68,7 @@ TEST(MapConfigTest, ReadsAndChecksTheOdometryEdges) {
   EXPECT_THAT(zero.error().reason, HasSubstr("graph.odometry_sigma_* must be positive"));
 }
 
-TEST(MapConfigTest, ReadsAndChecksTheFusedMapsSolverTolerance) {
+TEST(MapConfigTest, ReadsAndChecksTheFusedMapsSolverToleranceAndRecovery) {
   testing::TempDir dir;
   auto loose = LoadMapConfig(dir.Write("l.yaml", "fused_map:\n  function_tolerance: 0.01\n"), MapConfig{});
   ASSERT_TRUE(loose.ok()) << loose.error().ToString();
@@ -76,6 +76,13 @@ TEST(MapConfigTest, ReadsAndChecksTheFusedMapsSolverTolerance) {
   auto zero = LoadMapConfig(dir.Write("z.yaml", "fused_map:\n  function_tolerance: 0\n"), MapConfig{});
   ASSERT_FALSE(zero.ok());
   EXPECT_THAT(zero.error().reason, HasSubstr("function_tolerance must be positive"));
+  auto recovery = LoadMapConfig(dir.Write("r.yaml", "fused_map:\n  recovery_below: 0\n  recovery_window_m: 0.3\n"), MapConfig{});
+  ASSERT_TRUE(recovery.ok()) << recovery.error().ToString();
+  EXPECT_DOUBLE_EQ(recovery.value().fused_map.refinement.recovery_below, 0.0);
+  EXPECT_DOUBLE_EQ(recovery.value().fused_map.refinement.recovery_search.window_m, 0.3);
+  auto above_one = LoadMapConfig(dir.Write("a.yaml", "fused_map:\n  recovery_below: 1.5\n"), MapConfig{});
+  ASSERT_FALSE(above_one.ok());
+  EXPECT_THAT(above_one.error().reason, HasSubstr("recovery_below must lie in [0, 1]"));
 }
 
 TEST(MapConfigTest, ReadsWhichScansMakeTheSubmaps) {

@@ -59,5 +59,21 @@ TEST(SmoothScanRefinementTest, AScanPlacedFarOffIsRecoveredFromItsNeighbourAndTh
   EXPECT_NEAR(trajectory[0].pose.x_m, first.x_m, 0.01);  // and the neighbour stays
 }
 
+TEST(SmoothScanRefinementTest, AScanTooFarOffForTheAlignmentIsRecoveredBySearchingAroundIt) {
+  // 0.15 m and 0.03 rad off: beyond what the alignment may move a scan (0.1 m), within the
+  // recovery's search window (0.2 m, 0.05 rad). No neighbours to start from.
+  const Pose2 start(kTruth.x_m + 0.15, kTruth.y_m - 0.05, kTruth.theta_rad + 0.03);
+  const Pose2 recovered = RefineFrom(start, {}).front().pose;
+  EXPECT_NEAR(recovered.x_m, kTruth.x_m, 0.01);
+  EXPECT_NEAR(recovered.y_m, kTruth.y_m, 0.01);
+  EXPECT_NEAR(frontend::NormalizeAngle(recovered.theta_rad - kTruth.theta_rad), 0.0, 0.005);
+  // Without the recovery the scan stays where it was.
+  SmoothRefinementOptions off;
+  off.recovery_below = 0.0;
+  const Pose2 kept = RefineFrom(start, off).front().pose;
+  EXPECT_EQ(kept.x_m, start.x_m);
+  EXPECT_EQ(kept.y_m, start.y_m);
+}
+
 }  // namespace
 }  // namespace contextslam::backend
