@@ -31,7 +31,8 @@ struct SmoothRefinementOptions {
   // pose is a least-squares fit of its own that more beams only make less noisy (FR079's 0.5°
   // laser: rotation error 0.548° with 1° thinning, 0.512° with every beam).
   double min_beam_spacing_rad = 0.0;
-  // A refined pose further than this from its start is not trusted and the start is kept.
+  // A refined pose further than this from the pose it started from (its own, a neighbour's, or
+  // the recovery's candidate) is not trusted, and that start is not used.
   double max_shift_m = 0.1;
   double max_turn_rad = 0.05;
   // Besides its own pose, a scan may start from where each of this many frames before and after
@@ -66,7 +67,8 @@ class ScanAligner {
   // False when alignment is disabled or the grid holds nothing to align to.
   bool usable() const;
   // Frame f's aligned pose, started from its pose in 'poses' or from where a neighbour's pose
-  // and the odometry put it; nothing when it has too few beams or would move beyond the limits.
+  // and the odometry put it (and, for a poor fit, from the recovery's candidate too); nothing
+  // when it has too few beams or every alignment would move beyond the limits.
   std::optional<frontend::Pose2> Align(const std::vector<frontend::SensorFrame>& frames,
                                        const std::vector<frontend::StampedPose>& poses, std::size_t f) const;
 
