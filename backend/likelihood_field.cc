@@ -26,11 +26,17 @@ LikelihoodField::LikelihoodField(const mapping::OccupancyGrid& grid, double occu
     : inverse_resolution_(1.0 / grid.resolution()) {
   const mapping::CellBox box = grid.KnownBounds();
   if (box.empty) return;
+  *this = LikelihoodField(grid, box, CellDistancesToObstacles(grid, box, occupied_log_odds), sigma_m);
+}
+
+LikelihoodField::LikelihoodField(const mapping::OccupancyGrid& grid, const mapping::CellBox& box,
+                                 const std::vector<float>& distance_cells, double sigma_m)
+    : inverse_resolution_(1.0 / grid.resolution()) {
+  if (box.empty) return;
   min_x_ = box.min.x;
   min_y_ = box.min.y;
   width_ = box.Width();
   height_ = box.Height();
-  const std::vector<float> distance = CellDistancesToObstacles(grid, box, occupied_log_odds);
   const double cells_to_m = grid.resolution();
   const double inverse_two_sigma2 = 1.0 / (2.0 * sigma_m * sigma_m);
   values_.resize(static_cast<std::size_t>(width_) * height_);
@@ -41,7 +47,7 @@ LikelihoodField::LikelihoodField(const mapping::OccupancyGrid& grid, double occu
         value = -1.0f;
         continue;
       }
-      const double d = distance[static_cast<std::size_t>(y) * width_ + x] * cells_to_m;
+      const double d = distance_cells[static_cast<std::size_t>(y) * width_ + x] * cells_to_m;
       value = static_cast<float>(std::exp(-d * d * inverse_two_sigma2));
     }
   }

@@ -22,6 +22,9 @@ class LikelihoodField {
   LikelihoodField() = default;  // empty: every lookup is unknown
   // From 'grid': cells above 'occupied_log_odds' are obstacles; 'sigma_m' sets the kernel.
   LikelihoodField(const mapping::OccupancyGrid& grid, double occupied_log_odds, double sigma_m);
+  // The same from the distances CellDistancesToObstacles gave over the grid's known bounds 'box'.
+  LikelihoodField(const mapping::OccupancyGrid& grid, const mapping::CellBox& box,
+                  const std::vector<float>& distance_cells, double sigma_m);
 
   // Score at world point 'p', or a negative value where the grid knows nothing (never observed,
   // or outside): such beams neither support nor contradict a pose.

@@ -23,16 +23,16 @@ struct DenseField {
   std::vector<double> values;
 };
 
-DenseField MakeDenseField(const mapping::OccupancyGrid& grid, double occupied_log_odds, double sigma_m) {
+// From the distances CellDistancesToObstacles gives over the grid's known bounds 'box'.
+DenseField MakeDenseField(const mapping::OccupancyGrid& grid, const mapping::CellBox& box,
+                          const std::vector<float>& distance, double sigma_m) {
   DenseField field;
-  const mapping::CellBox box = grid.KnownBounds();
   if (box.empty) return field;
   field.min_x = box.min.x;
   field.min_y = box.min.y;
   field.width = box.Width();
   field.height = box.Height();
   field.resolution = grid.resolution();
-  const std::vector<float> distance = CellDistancesToObstacles(grid, box, occupied_log_odds);
   field.values.resize(distance.size());
   const double k = 1.0 / (2.0 * sigma_m * sigma_m);
   for (std::size_t i = 0; i < distance.size(); ++i) {
@@ -79,19 +79,29 @@ double MeanField(const FieldInterpolator& field, const FieldPlacement& placement
 
 // The likelihood field of the grid ready for interpolation; built in place, as the interpolator
 // points into the samples.
+// The likelihood field of the grid ready for interpolation, and for the recovery's search the
+// same field as a LikelihoodField, both from one distance transform. Built in place, as the
+// interpolator points into the samples.
 struct ScanAligner::Field {
   Field(const mapping::OccupancyGrid& grid, const SmoothRefinementOptions& options)
-      : dense(MakeDenseField(grid, options.occupied_log_odds, options.field_sigma_m)),
+      : box(grid.KnownBounds()),
+        distance(box.empty ? std::vector<float>{} : CellDistancesToObstacles(grid, box, options.occupied_log_odds)),
+        dense(MakeDenseField(grid, box, distance, options.field_sigma_m)),
         samples(dense.values.data(), 0, dense.height, 0, dense.width),
         interpolator(samples),
         placement(PlacementOf(dense)) {
-    if (options.recovery_below > 0.0) lookup = LikelihoodField(grid, options.occupied_log_odds, options.field_sigma_m);
+    if (options.recovery_below > 0.0 && !box.empty) {
+      lookup = LikelihoodField(grid, box, distance, options.field_sigma_m);
+    }
+    distance = {};  // no longer needed
   }
+  mapping::CellBox box;
+  std::vector<float> distance;  // in cells, over 'box'
   DenseField dense;
   FieldGrid samples;
   FieldInterpolator interpolator;
   FieldPlacement placement;
-  LikelihoodField lookup;  // for the recovery's search
+  LikelihoodField lookup;
 };
 
 ScanAligner::ScanAligner(const mapping::OccupancyGrid& grid, const mapping::ScanMatcherOptions& beams,
