@@ -42,12 +42,12 @@ void AddRow(const float* __restrict row, int step, int n, double* __restrict sum
   }
 }
 
-}  // namespace
-
-CorrelativeMatch SearchCorrelative(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points,
-                                   const frontend::Pose2& initial, const CorrelativeSearchOptions& options) {
-  CorrelativeMatch best;
-  if (points.empty() || field.empty()) return best;
+// Scores every candidate of the window and hands each with enough known beams to 'visit'
+// (pose, score), in a fixed order: rotation by rotation, then translation row by row.
+template <typename Visit>
+void ScoreWindow(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points,
+                 const frontend::Pose2& initial, const CorrelativeSearchOptions& options, Visit&& visit) {
+  if (points.empty() || field.empty()) return;
   // The translation lattice in whole cells of the field: a shift by k cells moves every point's
   // cell by k, so each rotation's cells are computed once and each translation only adds.
   const int step_cells = std::max(1, static_cast<int>(std::lround(options.linear_step_m / field.resolution())));
@@ -94,12 +94,56 @@ CorrelativeMatch SearchCorrelative(const LikelihoodField& field, const std::vect
       for (int ix = -linear_steps; ix <= linear_steps; ++ix) {
         const std::size_t j = static_cast<std::size_t>(iy + linear_steps) * side + (ix + linear_steps);
         if (static_cast<std::size_t>(known[j]) < min_known) continue;
-        const double score = sums[j] / static_cast<double>(known[j]);
-        if (!best.ok || score > best.score) {
-          best = {frontend::Pose2(t0.x() + ix * step_m, t0.y() + iy * step_m, theta), score, true};
-        }
+        visit(frontend::Pose2(t0.x() + ix * step_m, t0.y() + iy * step_m, theta),
+              sums[j] / static_cast<double>(known[j]));
       }
     }
+  }
+}
+
+}  // namespace
+
+CorrelativeMatch SearchCorrelative(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points,
+                                   const frontend::Pose2& initial, const CorrelativeSearchOptions& options) {
+  CorrelativeMatch best;
+  ScoreWindow(field, points, initial, options, [&](const frontend::Pose2& pose, double score) {
+    if (!best.ok || score > best.score) best = {pose, score, true};
+  });
+  return best;
+}
+
+std::vector<CorrelativeMatch> SearchCorrelativeBest(const LikelihoodField& field,
+                                                    const std::vector<Eigen::Vector2d>& points,
+                                                    const frontend::Pose2& initial,
+                                                    const CorrelativeSearchOptions& options, std::size_t count) {
+  std::vector<CorrelativeMatch> best;
+  ScoreWindow(field, points, initial, options,
+              [&](const frontend::Pose2& pose, double score) { best.push_back({pose, score, true}); });
+  // Best first; among equal scores, the earlier candidate.
+  std::stable_sort(best.begin(), best.end(),
+                   [](const CorrelativeMatch& a, const CorrelativeMatch& b) { return a.score > b.score; });
+  if (best.size() > count) best.resize(count);
+  return best;
+}
+
+CorrelativeMatch SearchWide(const LikelihoodField& field, const LikelihoodField& pooled, int pooled_cells,
+                            const std::vector<Eigen::Vector2d>& points, const frontend::Pose2& initial,
+                            const CorrelativeSearchOptions& options, std::size_t candidates) {
+  CorrelativeSearchOptions coarse = options;
+  const int cells = std::max(1, pooled_cells);
+  coarse.linear_step_m = cells * field.resolution();
+  CorrelativeSearchOptions fine = options;
+  fine.window_m = 0.5 * coarse.linear_step_m;
+  fine.window_rad = 0.0;
+  CorrelativeMatch best;
+  for (const CorrelativeMatch& bound : SearchCorrelativeBest(pooled, points, initial, coarse, candidates)) {
+    // A coarse candidate's score bounds those of the fine lattice in its block (from it up by
+    // less than one coarse step): a block bounded below the best fine score holds nothing better.
+    if (best.ok && bound.score <= best.score) break;
+    const double half = fine.window_m;
+    const frontend::Pose2 centre(bound.pose.x_m + half, bound.pose.y_m + half, bound.pose.theta_rad);
+    const CorrelativeMatch match = SearchCorrelative(field, points, centre, fine);
+    if (match.ok && (!best.ok || match.score > best.score)) best = match;
   }
   return best;
 }

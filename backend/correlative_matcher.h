@@ -32,4 +32,21 @@ struct CorrelativeMatch {
 CorrelativeMatch SearchCorrelative(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points,
                                    const frontend::Pose2& initial, const CorrelativeSearchOptions& options);
 
+// The same search, keeping the best 'count' candidates, best first (equal scores in the
+// lattice's order).
+std::vector<CorrelativeMatch> SearchCorrelativeBest(const LikelihoodField& field,
+                                                    const std::vector<Eigen::Vector2d>& points,
+                                                    const frontend::Pose2& initial,
+                                                    const CorrelativeSearchOptions& options, std::size_t count);
+
+// A window too wide to search exhaustively at the field's resolution, in two levels: a lattice
+// 'pooled_cells' apart scored on 'pooled' (field.MaxPooled(pooled_cells): upper bounds for the
+// cells of each block), then the fine lattice within the best 'candidates' blocks, in order of
+// their bound until the bound falls to the best fine score. Bounded by the candidates kept, so
+// not exact: the true best may lie in a block ranked lower. Rotations at options.angular_step_rad
+// on both levels.
+CorrelativeMatch SearchWide(const LikelihoodField& field, const LikelihoodField& pooled, int pooled_cells,
+                            const std::vector<Eigen::Vector2d>& points, const frontend::Pose2& initial,
+                            const CorrelativeSearchOptions& options, std::size_t candidates);
+
 }  // namespace contextslam::backend

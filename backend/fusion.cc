@@ -158,12 +158,14 @@ class GraphBuilder {
     std::vector<std::pair<double, std::size_t>> candidates;  // (distance, submap)
     for (std::size_t s = 0; s < submaps_.size(); ++s) {
       const Submap& submap = submaps_[s];
-      if (submap.last_keyframe >= k || travel_[k] - travel_[submap.last_keyframe] < o.min_travel_m) continue;
+      const double travel = travel_[k] - travel_[submap.last_keyframe];
+      if (submap.last_keyframe >= k || travel < o.min_travel_m) continue;
+      const double radius = o.search_radius_m + WindowAfterTravel(o, travel).window_m - o.search.window_m;
       double nearest = std::numeric_limits<double>::infinity();
       for (std::size_t j = submap.first_keyframe; j <= submap.last_keyframe; ++j) {
         nearest = std::min(nearest, std::hypot(graph_.poses[j].x_m - query.x_m, graph_.poses[j].y_m - query.y_m));
       }
-      if (nearest <= o.search_radius_m) candidates.emplace_back(nearest, s);
+      if (nearest <= radius) candidates.emplace_back(nearest, s);
     }
     std::sort(candidates.begin(), candidates.end());
     if (candidates.size() > static_cast<std::size_t>(std::max(0, o.max_submaps_per_query))) {
@@ -175,9 +177,11 @@ class GraphBuilder {
     std::vector<std::optional<ScanClosure>> matches(candidates.size());
     arena_.execute([&] {
       tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t i) {
-        const Submap& submap = submaps_[candidates[i].second];
+        // Each candidate is a different submap: building its pooled field here is safe.
+        Submap& submap = submaps_[candidates[i].second];
         const frontend::Pose2 anchor = ToPose(graph_.poses[submap.first_keyframe]);
-        matches[i] = MatchScanToSubmap(submap, scan, anchor.Between(query), matcher_, o);
+        matches[i] = MatchScanToSubmap(submap, scan, anchor.Between(query), travel_[k] - travel_[submap.last_keyframe],
+                                       matcher_, o);
       });
     });
     result_->scan_closure_attempts += candidates.size();

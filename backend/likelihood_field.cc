@@ -1,5 +1,6 @@
 #include "backend/likelihood_field.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <opencv2/imgproc.hpp>
@@ -51,6 +52,41 @@ LikelihoodField::LikelihoodField(const mapping::OccupancyGrid& grid, const mappi
       value = static_cast<float>(std::exp(-d * d * inverse_two_sigma2));
     }
   }
+}
+
+LikelihoodField LikelihoodField::MaxPooled(int cells) const {
+  LikelihoodField pooled = *this;
+  if (cells <= 1 || values_.empty()) return pooled;
+  // The pooled field reaches cells - 1 further down in x and y: a block starting there still
+  // holds cells of this field.
+  const int grow = cells - 1;
+  pooled.min_x_ = min_x_ - grow;
+  pooled.min_y_ = min_y_ - grow;
+  pooled.width_ = width_ + grow;
+  pooled.height_ = height_ + grow;
+  // Separable: the block's maximum is the column-wise maximum of the row-wise maxima. Unknown
+  // cells (and those beyond the field) are -1 and known ones not negative, so a plain maximum
+  // keeps a block with any known cell known.
+  std::vector<float> rows(static_cast<std::size_t>(pooled.width_) * height_);
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < pooled.width_; ++x) {
+      float m = -1.0f;
+      for (int i = 0; i < cells; ++i) m = std::max(m, ValueOfCell(x - grow + i, y));
+      rows[static_cast<std::size_t>(y) * pooled.width_ + x] = m;
+    }
+  }
+  pooled.values_.assign(static_cast<std::size_t>(pooled.width_) * pooled.height_, -1.0f);
+  for (int y = 0; y < pooled.height_; ++y) {
+    for (int x = 0; x < pooled.width_; ++x) {
+      float m = -1.0f;
+      for (int i = 0; i < cells; ++i) {
+        const int row = y - grow + i;
+        if (row >= 0 && row < height_) m = std::max(m, rows[static_cast<std::size_t>(row) * pooled.width_ + x]);
+      }
+      pooled.values_[static_cast<std::size_t>(y) * pooled.width_ + x] = m;
+    }
+  }
+  return pooled;
 }
 
 }  // namespace contextslam::backend

@@ -26,6 +26,13 @@ class LikelihoodField {
   LikelihoodField(const mapping::OccupancyGrid& grid, const mapping::CellBox& box,
                   const std::vector<float>& distance_cells, double sigma_m);
 
+  // The same cells (and cells - 1 more below in x and y), each holding the largest value of the
+  // 'cells' × 'cells' block from it up (x to x + cells - 1, y to y + cells - 1), unknown only
+  // where the whole block is: a point's value here bounds its value under every shift by 0 to
+  // cells - 1 cells, the bound a search on a coarse lattice of that step needs (Olson 2009's
+  // multi-resolution search).
+  LikelihoodField MaxPooled(int cells) const;
+
   // Score at world point 'p', or a negative value where the grid knows nothing (never observed,
   // or outside): such beams neither support nor contradict a pose.
   float At(const Eigen::Vector2d& p) const {

@@ -1,14 +1,33 @@
 #include "backend/scan_loop_closure.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace contextslam::backend {
 
-std::optional<ScanClosure> MatchScanToSubmap(const Submap& submap, const mapping::PreparedScan& scan,
-                                             const frontend::Pose2& initial_in_anchor,
+CorrelativeSearchOptions WindowAfterTravel(const ScanLoopClosureOptions& options, double travel_m) {
+  CorrelativeSearchOptions window = options.search;
+  const double travel = std::max(0.0, travel_m);
+  window.window_m = std::max(window.window_m, std::min(options.max_window_m, options.drift_m_per_m * travel));
+  window.window_rad = std::max(window.window_rad, std::min(options.max_window_rad, options.drift_rad_per_m * travel));
+  return window;
+}
+
+std::optional<ScanClosure> MatchScanToSubmap(Submap& submap, const mapping::PreparedScan& scan,
+                                             const frontend::Pose2& initial_in_anchor, double travel_m,
                                              const mapping::ScanMatcher& matcher,
                                              const ScanLoopClosureOptions& options) {
-  const CorrelativeMatch coarse = SearchCorrelative(submap.field, scan.end_points, initial_in_anchor, options.search);
+  frontend::Pose2 start = initial_in_anchor;
+  const CorrelativeSearchOptions wide = WindowAfterTravel(options, travel_m);
+  if (wide.window_m > options.search.window_m || wide.window_rad > options.search.window_rad) {
+    if (submap.pooled_field.empty()) submap.pooled_field = submap.field.MaxPooled(options.wide_cells);
+    const CorrelativeMatch found =
+        SearchWide(submap.field, submap.pooled_field, options.wide_cells, scan.end_points, initial_in_anchor, wide,
+                   static_cast<std::size_t>(std::max(1, options.wide_candidates)));
+    if (!found.ok || found.score < std::max(options.min_score, options.wide_min_score)) return std::nullopt;
+    start = found.pose;
+  }
+  const CorrelativeMatch coarse = SearchCorrelative(submap.field, scan.end_points, start, options.search);
   if (!coarse.ok || coarse.score < options.min_score) return std::nullopt;
   const mapping::ScanMatch fine = matcher.Match(submap.grid, coarse.pose, scan);
   if (!fine.ok) return ScanClosure{coarse.pose, coarse.score};

@@ -21,6 +21,19 @@ struct ScanLoopClosureOptions {
   int keyframe_stride = 2;
   int max_submaps_per_query = 3;
   CorrelativeSearchOptions search;
+  // The pose of a scan far along the path from a submap may be off by more than the search
+  // window. The window then grows by these per metre travelled since the submap's last keyframe,
+  // up to the maxima, and is searched in two levels first (SearchWide: blocks of 'wide_cells'
+  // cells, the best 'wide_candidates' of them searched finely); the submaps searched lie within
+  // search_radius_m plus that growth. 0 per metre: the window never grows.
+  double drift_m_per_m = 0.02;
+  double drift_rad_per_m = 0.001;
+  double max_window_m = 3.0;
+  double max_window_rad = 0.2;
+  int wide_cells = 4;
+  int wide_candidates = 256;
+  // A widened window holds more poses that fit by chance: its best must score this much.
+  double wide_min_score = 0.75;
   // A match must score this much (mean likelihood field over known beams) to become an edge.
   double min_score = 0.6;
   // Noise of an accepted closure (its information is the inverse square).
@@ -34,10 +47,15 @@ struct ScanClosure {
   double score = 0.0;
 };
 
-// Correlative search of 'scan' around 'initial_in_anchor' on the submap's likelihood field, then
-// hill climbing on its grid; nothing when the best candidate scores below options.min_score.
-std::optional<ScanClosure> MatchScanToSubmap(const Submap& submap, const mapping::PreparedScan& scan,
-                                             const frontend::Pose2& initial_in_anchor,
+// The search window for a scan 'travel_m' along the path from the submap (see drift_m_per_m).
+CorrelativeSearchOptions WindowAfterTravel(const ScanLoopClosureOptions& options, double travel_m);
+
+// Correlative search of 'scan' around 'initial_in_anchor' on the submap's likelihood field (when
+// 'travel_m' widens the window, around the best of a wide search first), then hill climbing on
+// its grid; nothing when the best candidate scores below options.min_score. A wide search builds
+// the submap's pooled field if it has none yet.
+std::optional<ScanClosure> MatchScanToSubmap(Submap& submap, const mapping::PreparedScan& scan,
+                                             const frontend::Pose2& initial_in_anchor, double travel_m,
                                              const mapping::ScanMatcher& matcher,
                                              const ScanLoopClosureOptions& options);
 

@@ -35,6 +35,8 @@ struct Submap {
   std::size_t last_keyframe = 0;
   mapping::OccupancyGrid grid;
   LikelihoodField field;
+  // field.MaxPooled, for wide searches: built when the first one needs it.
+  LikelihoodField pooled_field;
 };
 
 // Submaps over 'keyframes' (frame indices, increasing): the keyframes from a submap's first to

@@ -93,5 +93,23 @@ TEST(MapConfigTest, ReadsWhichScansMakeTheSubmaps) {
   EXPECT_FALSE(MapConfig{}.backend.submaps.keyframe_scans_only);
 }
 
+TEST(MapConfigTest, ReadsAndChecksTheScanClosuresWidenedWindow) {
+  testing::TempDir dir;
+  auto wide = LoadMapConfig(dir.Write("w.yaml", "scan_closures:\n  drift_m_per_m: 0.05\n  max_window_rad: 0.3\n"
+                                                "  wide_cells: 8\n  wide_min_score: 0.9\n"),
+                            MapConfig{});
+  ASSERT_TRUE(wide.ok()) << wide.error().ToString();
+  EXPECT_DOUBLE_EQ(wide.value().backend.scan_closures.drift_m_per_m, 0.05);
+  EXPECT_DOUBLE_EQ(wide.value().backend.scan_closures.max_window_rad, 0.3);
+  EXPECT_EQ(wide.value().backend.scan_closures.wide_cells, 8);
+  EXPECT_DOUBLE_EQ(wide.value().backend.scan_closures.wide_min_score, 0.9);
+  auto negative = LoadMapConfig(dir.Write("n.yaml", "scan_closures:\n  drift_rad_per_m: -0.1\n"), MapConfig{});
+  ASSERT_FALSE(negative.ok());
+  EXPECT_THAT(negative.error().reason, HasSubstr("drifts and maximum windows must not be negative"));
+  auto no_cells = LoadMapConfig(dir.Write("c.yaml", "scan_closures:\n  wide_candidates: 0\n"), MapConfig{});
+  ASSERT_FALSE(no_cells.ok());
+  EXPECT_THAT(no_cells.error().reason, HasSubstr("wide_cells and wide_candidates must be at least 1"));
+}
+
 }  // namespace
 }  // namespace contextslam::apps

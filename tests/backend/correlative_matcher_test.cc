@@ -1,46 +1,20 @@
 #include "backend/correlative_matcher.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "backend/likelihood_field.h"
+#include "tests/backend/wall_scene.h"
 
 namespace contextslam::backend {
 namespace {
 
-// An L-shaped set of walls (a 4 × 3 m corner plus a 0.5 m box) drawn straight into a grid as
-// occupied cells, the cells between them free: the scan's end points are points on those walls.
-struct Scene {
-  mapping::OccupancyGrid grid;
-  std::vector<Eigen::Vector2d> wall_points;  // world frame, every 0.02 m
-};
-
-Scene MakeScene() {
-  Scene s;
-  auto wall = [&](Eigen::Vector2d a, Eigen::Vector2d b) {
-    const int n = static_cast<int>((b - a).norm() / 0.02);
-    for (int i = 0; i <= n; ++i) s.wall_points.push_back(a + (b - a) * (static_cast<double>(i) / n));
-  };
-  wall({0.0, 0.0}, {4.0, 0.0});
-  wall({0.0, 0.0}, {0.0, 3.0});
-  wall({2.0, 1.5}, {2.5, 1.5});
-  wall({2.5, 1.5}, {2.5, 2.0});
-  for (double x = 0.05; x < 4.0; x += 0.05) {
-    for (double y = 0.05; y < 3.0; y += 0.05) s.grid.AddLogOdds(s.grid.WorldToCell({x, y}), -1.0f);
-  }
-  for (const auto& p : s.wall_points) s.grid.AddLogOdds(s.grid.WorldToCell(p), 3.0f);
-  return s;
-}
-
-// The wall points seen from 'pose', in its frame.
-std::vector<Eigen::Vector2d> PointsFrom(const Scene& s, const frontend::Pose2& pose) {
-  std::vector<Eigen::Vector2d> points;
-  const frontend::Pose2 inverse = pose.Inverse();
-  for (std::size_t i = 0; i < s.wall_points.size(); i += 3) points.push_back(inverse.TransformPoint(s.wall_points[i]));
-  return points;
-}
+using test::MakeScene;
+using test::PointsFrom;
+using test::Scene;
 
 TEST(CorrelativeMatcherTest, FindsTheTruePoseFromAnOffsetStart) {
   const Scene scene = MakeScene();
@@ -122,6 +96,71 @@ TEST(CorrelativeMatcherTest, ScoresEveryCandidateAsAPlainSearchDoesToTheBit) {
     EXPECT_EQ(fast.pose.y_m, plain.pose.y_m);
     EXPECT_EQ(fast.pose.theta_rad, plain.pose.theta_rad);
   }
+}
+
+TEST(LikelihoodFieldTest, APooledCellHoldsTheLargestValueOfItsBlock) {
+  const Scene scene = MakeScene();
+  const LikelihoodField field(scene.grid, 0.0, 0.05);
+  const LikelihoodField pooled = field.MaxPooled(4);
+  // Three more cells below in x and y: pooled cell (x, y) is field cell (x - 3, y - 3).
+  ASSERT_EQ(pooled.width(), field.width() + 3);
+  ASSERT_EQ(pooled.height(), field.height() + 3);
+  int unknown_blocks = 0;
+  for (int y = 0; y < pooled.height(); ++y) {
+    for (int x = 0; x < pooled.width(); ++x) {
+      float largest = -1.0f;  // ValueOfCell is -1 for unknown cells and beyond the field
+      for (int dy = 0; dy < 4; ++dy) {
+        for (int dx = 0; dx < 4; ++dx) largest = std::max(largest, field.ValueOfCell(x - 3 + dx, y - 3 + dy));
+      }
+      ASSERT_EQ(pooled.ValueOfCell(x, y), largest) << "cell " << x << ", " << y;
+      unknown_blocks += largest < 0.0f;
+    }
+  }
+  EXPECT_GT(unknown_blocks, 0);  // the scene's outside is unknown: the case is exercised
+  // The same world point: the lowest corner of the field is known in both.
+  const Eigen::Vector2d corner(0.01, 0.01);
+  EXPECT_GE(pooled.At(corner), field.At(corner));
+  EXPECT_GE(pooled.At(corner - Eigen::Vector2d(0.1, 0.1)), 0.0f);  // below the field, its block reaches in
+  EXPECT_EQ(field.MaxPooled(1).ValueOfCell(10, 10), field.ValueOfCell(10, 10));
+}
+
+TEST(CorrelativeMatcherTest, TheBestCandidatesComeBestFirstAndStartWithTheSearchsOwn) {
+  const Scene scene = MakeScene();
+  const LikelihoodField field(scene.grid, 0.0, 0.05);
+  const std::vector<Eigen::Vector2d> points = PointsFrom(scene, {1.2, 1.0, 0.3});
+  const frontend::Pose2 start(1.4, 0.85, 0.37);
+  const CorrelativeMatch best = SearchCorrelative(field, points, start, {});
+  const std::vector<CorrelativeMatch> top = SearchCorrelativeBest(field, points, start, {}, 5);
+  ASSERT_EQ(top.size(), 5u);
+  EXPECT_EQ(top[0].score, best.score);
+  EXPECT_EQ(top[0].pose.x_m, best.pose.x_m);
+  EXPECT_EQ(top[0].pose.y_m, best.pose.y_m);
+  EXPECT_EQ(top[0].pose.theta_rad, best.pose.theta_rad);
+  for (std::size_t i = 1; i < top.size(); ++i) EXPECT_LE(top[i].score, top[i - 1].score);
+  EXPECT_TRUE(SearchCorrelativeBest(field, points, start, {}, 0).empty());
+}
+
+TEST(CorrelativeMatcherTest, AWideSearchFindsAPoseFarOutsideTheWindowAsAnExhaustiveOneDoes) {
+  const Scene scene = MakeScene();
+  const LikelihoodField field(scene.grid, 0.0, 0.05);
+  const frontend::Pose2 truth(1.2, 1.0, 0.3);
+  const std::vector<Eigen::Vector2d> points = PointsFrom(scene, truth);
+  const frontend::Pose2 start(1.2 + 0.6, 1.0 - 0.45, 0.3 + 0.12);  // outside ±0.3 m, ±0.1 rad
+  EXPECT_LT(SearchCorrelative(field, points, start, {}).score, 0.6);
+  CorrelativeSearchOptions wide;
+  wide.window_m = 1.0;
+  wide.window_rad = 0.15;
+  const CorrelativeMatch exhaustive = SearchCorrelative(field, points, start, wide);
+  const CorrelativeMatch found = SearchWide(field, field.MaxPooled(4), 4, points, start, wide, 256);
+  ASSERT_TRUE(found.ok);
+  EXPECT_NEAR(found.pose.x_m, truth.x_m, 0.026);
+  EXPECT_NEAR(found.pose.y_m, truth.y_m, 0.026);
+  EXPECT_NEAR(found.pose.theta_rad, truth.theta_rad, 0.0051);
+  // The two lattices share their points (blocks of 4 cells from the start, fine steps of one),
+  // so the wide search's best is the exhaustive search's, score and all.
+  EXPECT_EQ(found.score, exhaustive.score);
+  EXPECT_NEAR(found.pose.x_m, exhaustive.pose.x_m, 1e-9);
+  EXPECT_NEAR(found.pose.y_m, exhaustive.pose.y_m, 1e-9);
 }
 
 }  // namespace

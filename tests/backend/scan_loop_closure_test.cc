@@ -1,0 +1,51 @@
+#include "backend/scan_loop_closure.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/backend/wall_scene.h"
+
+namespace contextslam::backend {
+namespace {
+
+TEST(ScanLoopClosureTest, TheWindowGrowsWithTheTravelUpToItsMaximum) {
+  ScanLoopClosureOptions options;  // ±0.3 m, ±0.1 rad; 0.02 m and 0.001 rad per metre; 3 m, 0.2 rad
+  EXPECT_DOUBLE_EQ(WindowAfterTravel(options, 5.0).window_m, 0.3);
+  EXPECT_DOUBLE_EQ(WindowAfterTravel(options, 5.0).window_rad, 0.1);
+  EXPECT_DOUBLE_EQ(WindowAfterTravel(options, 50.0).window_m, 1.0);
+  EXPECT_DOUBLE_EQ(WindowAfterTravel(options, 150.0).window_rad, 0.15);
+  EXPECT_DOUBLE_EQ(WindowAfterTravel(options, 1000.0).window_m, 3.0);
+  EXPECT_DOUBLE_EQ(WindowAfterTravel(options, 1000.0).window_rad, 0.2);
+  options.drift_m_per_m = 0.0;
+  options.drift_rad_per_m = 0.0;
+  EXPECT_DOUBLE_EQ(WindowAfterTravel(options, 1000.0).window_m, 0.3);
+  EXPECT_DOUBLE_EQ(WindowAfterTravel(options, 1000.0).window_rad, 0.1);
+}
+
+// A scan of the wall scene placed 0.8 m and 0.12 rad off: out of the plain window's reach, in
+// the reach of the one a long travel widens.
+TEST(ScanLoopClosureTest, AScanFarOffIsMatchedOnlyAfterATravelThatWidensTheWindow) {
+  const test::Scene scene = test::MakeScene();
+  Submap submap;
+  submap.grid = scene.grid;
+  submap.field = LikelihoodField(scene.grid, 0.0, 0.05);
+  const frontend::Pose2 truth(1.2, 1.0, 0.3);
+  mapping::PreparedScan scan;
+  scan.end_points = test::PointsFrom(scene, truth);
+  const mapping::ScanMatcher matcher(mapping::ScanMatcherOptions{});
+  const ScanLoopClosureOptions options;
+  const frontend::Pose2 start(1.2 - 0.5, 1.0 + 0.6, 0.3 - 0.12);
+
+  EXPECT_FALSE(MatchScanToSubmap(submap, scan, start, 5.0, matcher, options).has_value());
+  EXPECT_TRUE(submap.pooled_field.empty());  // a plain search builds no pooled field
+
+  const std::optional<ScanClosure> closure = MatchScanToSubmap(submap, scan, start, 150.0, matcher, options);
+  ASSERT_TRUE(closure.has_value());
+  EXPECT_FALSE(submap.pooled_field.empty());
+  EXPECT_NEAR(closure->pose_in_anchor.x_m, truth.x_m, 0.03);
+  EXPECT_NEAR(closure->pose_in_anchor.y_m, truth.y_m, 0.03);
+  EXPECT_NEAR(closure->pose_in_anchor.theta_rad, truth.theta_rad, 0.01);
+  EXPECT_GT(closure->score, options.min_score);
+}
+
+}  // namespace
+}  // namespace contextslam::backend
