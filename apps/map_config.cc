@@ -118,6 +118,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("scan_closures", "wide_cells", c.backend.scan_closures.wide_cells);
   visit("scan_closures", "wide_candidates", c.backend.scan_closures.wide_candidates);
   visit("scan_closures", "wide_min_score", c.backend.scan_closures.wide_min_score);
+  visit("scan_closures", "wide_keyframe_stride", c.backend.scan_closures.wide_keyframe_stride);
   visit("scan_closures", "sigma_xy_m", c.backend.scan_closures.sigma_xy_m);
   visit("scan_closures", "sigma_yaw_rad", c.backend.scan_closures.sigma_yaw_rad);
   visit("context_closures", "enabled", c.backend.context_closures);
@@ -186,7 +187,7 @@ std::string ValidateMapConfig(const MapConfig& c) {
   if (!(s.search.window_m >= 0.0 && s.search.window_rad >= 0.0 && s.min_travel_m >= 0.0 && s.search_radius_m >= 0.0)) return "scan_closures windows, travel and radius must not be negative";
   if (!(s.search.min_known_fraction > 0.0 && s.search.min_known_fraction <= 1.0)) return "scan_closures.min_known_fraction must be in (0, 1]";
   if (!(s.drift_m_per_m >= 0.0 && s.drift_rad_per_m >= 0.0 && s.max_window_m >= 0.0 && s.max_window_rad >= 0.0)) return "scan_closures drifts and maximum windows must not be negative";
-  if (s.wide_cells < 1 || s.wide_candidates < 1) return "scan_closures.wide_cells and wide_candidates must be at least 1";
+  if (s.wide_cells < 1 || s.wide_candidates < 1 || s.wide_keyframe_stride < 1) return "scan_closures.wide_cells, wide_candidates and wide_keyframe_stride must be at least 1";
   if (!(b.context.gate_mahalanobis_squared > 0.0 && b.context.drift_per_m >= 0.0 && b.context.loop_min_distance_m >= 0.0 && b.detection_floor_m >= 0.0)) return "context_closures gate must be positive, drift, loop distance and detection floor not negative";
   const backend::FusedMapOptions& m = c.fused_map;
   if (m.rounds < 0 || m.refinement.max_iterations < 0 || m.refinement.neighbour_starts < 0) return "fused_map.rounds, max_iterations and neighbour_starts must not be negative";

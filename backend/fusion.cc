@@ -160,7 +160,8 @@ class GraphBuilder {
       const Submap& submap = submaps_[s];
       const double travel = travel_[k] - travel_[submap.last_keyframe];
       if (submap.last_keyframe >= k || travel < o.min_travel_m) continue;
-      const double radius = o.search_radius_m + WindowAfterTravel(o, travel).window_m - o.search.window_m;
+      const bool may_widen = k % static_cast<std::size_t>(std::max(1, o.wide_keyframe_stride)) == 0;
+      const double radius = o.search_radius_m + (may_widen ? WindowAfterTravel(o, travel).window_m - o.search.window_m : 0.0);
       double nearest = std::numeric_limits<double>::infinity();
       for (std::size_t j = submap.first_keyframe; j <= submap.last_keyframe; ++j) {
         nearest = std::min(nearest, std::hypot(graph_.poses[j].x_m - query.x_m, graph_.poses[j].y_m - query.y_m));
@@ -180,8 +181,10 @@ class GraphBuilder {
         // Each candidate is a different submap: building its pooled field here is safe.
         Submap& submap = submaps_[candidates[i].second];
         const frontend::Pose2 anchor = ToPose(graph_.poses[submap.first_keyframe]);
-        matches[i] = MatchScanToSubmap(submap, scan, anchor.Between(query), travel_[k] - travel_[submap.last_keyframe],
-                                       matcher_, o);
+        // Widened searches cost more: only every wide_keyframe_stride keyframes.
+        const bool may_widen = k % static_cast<std::size_t>(std::max(1, o.wide_keyframe_stride)) == 0;
+        const double travel = may_widen ? travel_[k] - travel_[submap.last_keyframe] : 0.0;
+        matches[i] = MatchScanToSubmap(submap, scan, anchor.Between(query), travel, matcher_, o);
       });
     });
     result_->scan_closure_attempts += candidates.size();
@@ -197,6 +200,7 @@ class GraphBuilder {
       graph_.pose_edges.push_back(edge);
       result_->closures.push_back({"scan", edge.from_id, edge.to_id, "", matches[i]->score});
       closure_edges_.push_back(graph_.pose_edges.size() - 1);
+
     }
   }
 

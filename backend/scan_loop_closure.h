@@ -26,14 +26,20 @@ struct ScanLoopClosureOptions {
   // up to the maxima, and is searched in two levels first (SearchWide: blocks of 'wide_cells'
   // cells, the best 'wide_candidates' of them searched finely); the submaps searched lie within
   // search_radius_m plus that growth. 0 per metre: the window never grows.
-  double drift_m_per_m = 0.02;
-  double drift_rad_per_m = 0.001;
+  // Off by default, for its cost: with 0.02 m and 0.001 rad per metre, the simulated loops
+  // world's fused error falls from 0.52 to 0.34 m (four seeds) and Intel's from 0.0221 to
+  // 0.0218 m (six seeds), but Intel's backend takes 30 s instead of 6.
+  double drift_m_per_m = 0.0;
+  double drift_rad_per_m = 0.0;
   double max_window_m = 3.0;
   double max_window_rad = 0.2;
   int wide_cells = 4;
   int wide_candidates = 256;
   // A widened window holds more poses that fit by chance: its best must score this much.
   double wide_min_score = 0.75;
+  // Widened searches are costly: only at every this many keyframes (on the loops world, every
+  // fourth loses most of the gain).
+  int wide_keyframe_stride = 1;
   // A match must score this much (mean likelihood field over known beams) to become an edge.
   double min_score = 0.6;
   // Noise of an accepted closure (its information is the inverse square).

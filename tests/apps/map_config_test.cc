@@ -108,7 +108,7 @@ TEST(MapConfigTest, ReadsAndChecksTheScanClosuresWidenedWindow) {
   EXPECT_THAT(negative.error().reason, HasSubstr("drifts and maximum windows must not be negative"));
   auto no_cells = LoadMapConfig(dir.Write("c.yaml", "scan_closures:\n  wide_candidates: 0\n"), MapConfig{});
   ASSERT_FALSE(no_cells.ok());
-  EXPECT_THAT(no_cells.error().reason, HasSubstr("wide_cells and wide_candidates must be at least 1"));
+  EXPECT_THAT(no_cells.error().reason, HasSubstr("wide_cells, wide_candidates and wide_keyframe_stride must be at least 1"));
 }
 
 }  // namespace

@@ -8,7 +8,10 @@ namespace contextslam::backend {
 namespace {
 
 TEST(ScanLoopClosureTest, TheWindowGrowsWithTheTravelUpToItsMaximum) {
-  ScanLoopClosureOptions options;  // ±0.3 m, ±0.1 rad; 0.02 m and 0.001 rad per metre; 3 m, 0.2 rad
+  ScanLoopClosureOptions options;  // ±0.3 m, ±0.1 rad; at most 3 m, 0.2 rad
+  EXPECT_DOUBLE_EQ(WindowAfterTravel(options, 1000.0).window_m, 0.3);  // off by default
+  options.drift_m_per_m = 0.02;
+  options.drift_rad_per_m = 0.001;
   EXPECT_DOUBLE_EQ(WindowAfterTravel(options, 5.0).window_m, 0.3);
   EXPECT_DOUBLE_EQ(WindowAfterTravel(options, 5.0).window_rad, 0.1);
   EXPECT_DOUBLE_EQ(WindowAfterTravel(options, 50.0).window_m, 1.0);
@@ -32,7 +35,9 @@ TEST(ScanLoopClosureTest, AScanFarOffIsMatchedOnlyAfterATravelThatWidensTheWindo
   mapping::PreparedScan scan;
   scan.end_points = test::PointsFrom(scene, truth);
   const mapping::ScanMatcher matcher(mapping::ScanMatcherOptions{});
-  const ScanLoopClosureOptions options;
+  ScanLoopClosureOptions options;
+  options.drift_m_per_m = 0.02;
+  options.drift_rad_per_m = 0.001;
   const frontend::Pose2 start(1.2 - 0.5, 1.0 + 0.6, 0.3 - 0.12);
 
   EXPECT_FALSE(MatchScanToSubmap(submap, scan, start, 5.0, matcher, options).has_value());
