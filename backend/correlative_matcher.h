@@ -42,9 +42,9 @@ std::vector<CorrelativeMatch> SearchCorrelativeBest(const LikelihoodField& field
 // A window too wide to search exhaustively at the field's resolution, in two levels: a lattice
 // 'pooled_cells' apart scored on 'pooled' (field.MaxPooled(pooled_cells): upper bounds for the
 // cells of each block), then the fine lattice within the best 'candidates' blocks, in order of
-// their bound until the bound falls to the best fine score. Bounded by the candidates kept, so
-// not exact: the true best may lie in a block ranked lower. Rotations at options.angular_step_rad
-// on both levels.
+// their bound until the bound falls to the best fine score. Not exact: the candidates kept limit
+// it, and a score is a mean over the beams in known cells, which a pooled block can lower by
+// counting a beam the fine field leaves out. Rotations at options.angular_step_rad on both levels.
 CorrelativeMatch SearchWide(const LikelihoodField& field, const LikelihoodField& pooled, int pooled_cells,
                             const std::vector<Eigen::Vector2d>& points, const frontend::Pose2& initial,
                             const CorrelativeSearchOptions& options, std::size_t candidates);

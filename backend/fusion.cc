@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <utility>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -122,6 +123,10 @@ class GraphBuilder {
 
   const std::vector<LandmarkTrack>& tracks() const { return associator_.tracks(); }
 
+  // Whether a closure from a widened search came since the last call. The graph should then be
+  // solved at once, so that the next keyframes' searches start from the estimate it corrected.
+  bool TakeResolveWanted() { return std::exchange(resolve_wanted_, false); }
+
  private:
   void AddDetections(std::size_t k) {
     const std::size_t frame = keyframes_[k];
@@ -155,13 +160,16 @@ class GraphBuilder {
   void AddScanClosures(std::size_t k) {
     const ScanLoopClosureOptions& o = options_.scan_closures;
     const frontend::Pose2 query = ToPose(graph_.poses[k]);
+    // Widened searches cost more: only every wide_keyframe_stride keyframes.
+    const bool may_widen = k % static_cast<std::size_t>(std::max(1, o.wide_keyframe_stride)) == 0;
+    std::vector<double> drift_travel(submaps_.size(), 0.0);  // per submap: the path its window grows with
     std::vector<std::pair<double, std::size_t>> candidates;  // (distance, submap)
     for (std::size_t s = 0; s < submaps_.size(); ++s) {
       const Submap& submap = submaps_[s];
       const double travel = travel_[k] - travel_[submap.last_keyframe];
       if (submap.last_keyframe >= k || travel < o.min_travel_m) continue;
-      const bool may_widen = k % static_cast<std::size_t>(std::max(1, o.wide_keyframe_stride)) == 0;
-      const double radius = o.search_radius_m + (may_widen ? WindowAfterTravel(o, travel).window_m - o.search.window_m : 0.0);
+      if (may_widen) drift_travel[s] = travel;
+      const double radius = o.search_radius_m + WindowAfterTravel(o, drift_travel[s]).window_m - o.search.window_m;
       double nearest = std::numeric_limits<double>::infinity();
       for (std::size_t j = submap.first_keyframe; j <= submap.last_keyframe; ++j) {
         nearest = std::min(nearest, std::hypot(graph_.poses[j].x_m - query.x_m, graph_.poses[j].y_m - query.y_m));
@@ -181,10 +189,8 @@ class GraphBuilder {
         // Each candidate is a different submap: building its pooled field here is safe.
         Submap& submap = submaps_[candidates[i].second];
         const frontend::Pose2 anchor = ToPose(graph_.poses[submap.first_keyframe]);
-        // Widened searches cost more: only every wide_keyframe_stride keyframes.
-        const bool may_widen = k % static_cast<std::size_t>(std::max(1, o.wide_keyframe_stride)) == 0;
-        const double travel = may_widen ? travel_[k] - travel_[submap.last_keyframe] : 0.0;
-        matches[i] = MatchScanToSubmap(submap, scan, anchor.Between(query), travel, matcher_, o);
+        matches[i] = MatchScanToSubmap(submap, scan, anchor.Between(query), drift_travel[candidates[i].second],
+                                       matcher_, o);
       });
     });
     result_->scan_closure_attempts += candidates.size();
@@ -200,7 +206,7 @@ class GraphBuilder {
       graph_.pose_edges.push_back(edge);
       result_->closures.push_back({"scan", edge.from_id, edge.to_id, "", matches[i]->score});
       closure_edges_.push_back(graph_.pose_edges.size() - 1);
-
+      resolve_wanted_ = resolve_wanted_ || matches[i]->widened;
     }
   }
 
@@ -216,6 +222,7 @@ class GraphBuilder {
   ContextAssociator associator_;
   int next_landmark_id_;
   std::vector<std::size_t> closure_edges_;  // per result_->closures: its index in its edge list
+  bool resolve_wanted_ = false;
   tbb::task_arena arena_;
 };
 
@@ -275,8 +282,9 @@ frontend::Result<FusionResult> FuseFilterResult(const std::vector<frontend::Sens
   resolve.landmark_covariances = false;
   for (std::size_t k = 0; k < result.keyframe_frames.size(); ++k) {
     builder.AddKeyframe(k);
+    const bool wanted = builder.TakeResolveWanted();
     if (options.resolve_every_keyframes > 0 && k > 0 &&
-        k % static_cast<std::size_t>(options.resolve_every_keyframes) == 0) {
+        (wanted || k % static_cast<std::size_t>(options.resolve_every_keyframes) == 0)) {
       auto solved = OptimizeGraph(resolve, "backend", &result.graph);
       if (!solved) return solved.error();
       ++result.resolves;

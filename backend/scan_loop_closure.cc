@@ -18,6 +18,7 @@ std::optional<ScanClosure> MatchScanToSubmap(Submap& submap, const mapping::Prep
                                              const mapping::ScanMatcher& matcher,
                                              const ScanLoopClosureOptions& options) {
   frontend::Pose2 start = initial_in_anchor;
+  bool widened = false;
   const CorrelativeSearchOptions wide = WindowAfterTravel(options, travel_m);
   if (wide.window_m > options.search.window_m || wide.window_rad > options.search.window_rad) {
     if (submap.pooled_field.empty()) submap.pooled_field = submap.field.MaxPooled(options.wide_cells);
@@ -26,19 +27,20 @@ std::optional<ScanClosure> MatchScanToSubmap(Submap& submap, const mapping::Prep
                    static_cast<std::size_t>(std::max(1, options.wide_candidates)));
     if (!found.ok || found.score < std::max(options.min_score, options.wide_min_score)) return std::nullopt;
     start = found.pose;
+    widened = true;
   }
   const CorrelativeMatch coarse = SearchCorrelative(submap.field, scan.end_points, start, options.search);
   if (!coarse.ok || coarse.score < options.min_score) return std::nullopt;
   const mapping::ScanMatch fine = matcher.Match(submap.grid, coarse.pose, scan);
-  if (!fine.ok) return ScanClosure{coarse.pose, coarse.score};
+  if (!fine.ok) return ScanClosure{coarse.pose, coarse.score, widened};
   // The fine match must not leave the coarse cell it started in: a longer slide is the hill
   // climbing escaping to another optimum that the exhaustive search already ranked lower.
   const frontend::Pose2 slide = coarse.pose.Between(fine.pose);
   if (std::hypot(slide.x_m, slide.y_m) > options.search.linear_step_m ||
       std::abs(slide.theta_rad) > options.search.angular_step_rad) {
-    return ScanClosure{coarse.pose, coarse.score};
+    return ScanClosure{coarse.pose, coarse.score, widened};
   }
-  return ScanClosure{fine.pose, coarse.score};
+  return ScanClosure{fine.pose, coarse.score, widened};
 }
 
 }  // namespace contextslam::backend

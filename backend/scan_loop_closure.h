@@ -25,10 +25,10 @@ struct ScanLoopClosureOptions {
   // window. The window then grows by these per metre travelled since the submap's last keyframe,
   // up to the maxima, and is searched in two levels first (SearchWide: blocks of 'wide_cells'
   // cells, the best 'wide_candidates' of them searched finely); the submaps searched lie within
-  // search_radius_m plus that growth. 0 per metre: the window never grows.
-  // Off by default, for its cost: with 0.02 m and 0.001 rad per metre, the simulated loops
-  // world's fused error falls from 0.52 to 0.34 m (four seeds) and Intel's from 0.0221 to
-  // 0.0218 m (six seeds), but Intel's backend takes 30 s instead of 6.
+  // search_radius_m plus that growth, and a closure it finds has the graph solved at once. 0 per
+  // metre: the window never grows. Off by default, for its cost: with 0.02 m and 0.001 rad per
+  // metre, the simulated loops world's fused error falls from 0.52 to 0.31 m (four seeds), but on
+  // Intel, whose error it leaves about as it was, the backend takes several times as long.
   double drift_m_per_m = 0.0;
   double drift_rad_per_m = 0.0;
   double max_window_m = 3.0;
@@ -51,6 +51,7 @@ struct ScanLoopClosureOptions {
 struct ScanClosure {
   frontend::Pose2 pose_in_anchor;
   double score = 0.0;
+  bool widened = false;  // found around the best of a widened search
 };
 
 // The search window for a scan 'travel_m' along the path from the submap (see drift_m_per_m).

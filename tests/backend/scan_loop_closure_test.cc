@@ -50,6 +50,7 @@ TEST(ScanLoopClosureTest, AScanFarOffIsMatchedOnlyAfterATravelThatWidensTheWindo
   EXPECT_NEAR(closure->pose_in_anchor.y_m, truth.y_m, 0.03);
   EXPECT_NEAR(closure->pose_in_anchor.theta_rad, truth.theta_rad, 0.01);
   EXPECT_GT(closure->score, options.min_score);
+  EXPECT_TRUE(closure->widened);
 }
 
 }  // namespace
