@@ -83,6 +83,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("graph", "relative_sigma_yaw_per_rad", c.backend.relative.sigma_yaw_per_rad);
   visit("graph", "relative_sigma_yaw_per_m", c.backend.relative.sigma_yaw_per_m);
   visit("graph", "odometry_edges", c.backend.odometry_edges);
+  visit("graph", "degenerate_match_floor", c.backend.degenerate_match_floor);
   visit("graph", "odometry_sigma_xy_m", c.backend.odometry.sigma_xy_m);
   visit("graph", "odometry_sigma_xy_per_m", c.backend.odometry.sigma_xy_per_m);
   visit("graph", "odometry_sigma_yaw_rad", c.backend.odometry.sigma_yaw_rad);
@@ -176,6 +177,7 @@ std::string ValidateMapConfig(const MapConfig& c) {
   auto valid_noise = [](const backend::RelativeEdgeNoise& n) {
     return n.sigma_xy_m > 0.0 && n.sigma_yaw_rad > 0.0 && n.sigma_xy_per_m >= 0.0 && n.sigma_yaw_per_rad >= 0.0 && n.sigma_yaw_per_m >= 0.0;
   };
+  if (!(b.degenerate_match_floor > 0.0 && b.degenerate_match_floor <= 1.0)) return "graph.degenerate_match_floor must lie in (0, 1]";
   if (!valid_noise(b.relative)) return "graph.relative_sigma_* must be positive (the per-metre and per-radian parts may be 0)";
   if (!valid_noise(b.odometry)) return "graph.odometry_sigma_* must be positive (the per-metre and per-radian parts may be 0)";
   if (b.resolve_every_keyframes < 0 || b.resolve_iterations < 0 || b.solver.max_iterations < 0) return "graph.resolve_every_keyframes and the iteration counts must not be negative";

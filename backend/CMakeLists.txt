@@ -12,6 +12,7 @@ target_sources(contextslam_backend PRIVATE
   keyframes.cc
   likelihood_field.cc
   pose_graph.cc
+  scan_degeneracy.cc
   scan_loop_closure.cc
   smooth_scan_refinement.cc
   submaps.cc

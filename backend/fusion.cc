@@ -12,6 +12,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "backend/scan_degeneracy.h"
+
 namespace contextslam::backend {
 namespace {
 
@@ -87,6 +89,10 @@ class GraphBuilder {
 
   void AddKeyframe(std::size_t k) {
     const frontend::Pose2 filter_pose = filter_[keyframes_[k]].pose;
+    const Eigen::Matrix2d spread =
+        options_.degenerate_match_floor < 1.0
+            ? SurfaceNormalSpread(mapping::PrepareScan(frames_[keyframes_[k]].scan, matcher_.options()).end_points)
+            : Eigen::Matrix2d(0.5 * Eigen::Matrix2d::Identity());
     if (k == 0) {
       graph_.poses.push_back({0, filter_pose.x_m, filter_pose.y_m, filter_pose.theta_rad});
       graph_.fixed_ids.insert(0);  // the gauge: the graph starts where the filter does
@@ -96,8 +102,17 @@ class GraphBuilder {
       const frontend::Pose2 guess = ToPose(graph_.poses[k - 1]).Compose(motion);
       const int id = static_cast<int>(k);
       graph_.poses.push_back({id, guess.x_m, guess.y_m, guess.theta_rad});
-      graph_.pose_edges.push_back(
-          {id - 1, id, motion.x_m, motion.y_m, motion.theta_rad, RelativeInformation(motion, options_.relative)});
+      Eigen::Matrix3d information = RelativeInformation(motion, options_.relative);
+      if (options_.degenerate_match_floor < 1.0) {
+        // The filter's motion is only as good along a direction as its scan matches were: in a
+        // corridor, not at all along it. The two keyframes' surfaces, in k - 1's frame (the
+        // edge's), set how much of the information is left each way.
+        const Eigen::Matrix2d r = Rotation(motion.theta_rad);
+        const Eigen::Matrix2d both = 0.5 * (previous_spread_ + r * spread * r.transpose());
+        information.topLeftCorner<2, 2>() =
+            information(0, 0) * MatchInformationShare(both, options_.degenerate_match_floor);
+      }
+      graph_.pose_edges.push_back({id - 1, id, motion.x_m, motion.y_m, motion.theta_rad, information});
       if (options_.odometry_edges) {
         const frontend::Pose2 odometry =
             frames_[keyframes_[k - 1]].odometry.pose.Between(frames_[keyframes_[k]].odometry.pose);
@@ -105,6 +120,7 @@ class GraphBuilder {
                                      RelativeInformation(odometry, options_.odometry)});
       }
     }
+    previous_spread_ = spread;
     if (options_.context_closures) AddDetections(k);
     const int stride = std::max(1, options_.scan_closures.keyframe_stride);
     if (options_.scan_closures.enabled && k % static_cast<std::size_t>(stride) == 0) AddScanClosures(k);
@@ -223,6 +239,7 @@ class GraphBuilder {
   int next_landmark_id_;
   std::vector<std::size_t> closure_edges_;  // per result_->closures: its index in its edge list
   bool resolve_wanted_ = false;
+  Eigen::Matrix2d previous_spread_ = 0.5 * Eigen::Matrix2d::Identity();  // the last keyframe's SurfaceNormalSpread
   tbb::task_arena arena_;
 };
 

@@ -52,6 +52,14 @@ struct FusionOptions {
   // The filter's motion between keyframes (its proposal covariance is of a particle's absolute
   // pose in its own map, not of this motion, and frames between filter updates have none).
   RelativeEdgeNoise relative;
+  // Below 1, the filter's edges keep only this share of their translational information along
+  // directions its keyframes' scans do not fix (MatchInformationShare of the two keyframes'
+  // SurfaceNormalSpread): along a corridor, the odometry edge then holds more of the motion.
+  // 1: off. With 0.3, four seeds each: simulated grocery-store / loops / mixed worlds' fused RMSE
+  // 0.039 / 0.492 / 0.138 m against 0.044 / 0.519 / 0.140; Intel, FR079 and the store sample
+  // within a few tenths of a millimetre of it either way. 0.1 and 0.2 gain less on the grocery
+  // store, more on the mixed world.
+  double degenerate_match_floor = 0.3;
   // A second edge between consecutive keyframes, from the wheel odometry. Where the filter's
   // matches lean one way (along corridors, where its map shrinks a few per cent), the drift is
   // the same in every loop and no loop closure sees it; odometry, noisy but unbiased, holds the

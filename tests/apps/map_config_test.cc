@@ -66,6 +66,12 @@ TEST(MapConfigTest, ReadsAndChecksTheOdometryEdges) {
   auto zero = LoadMapConfig(dir.Write("z.yaml", "graph:\n  odometry_sigma_yaw_rad: 0\n"), MapConfig{});
   ASSERT_FALSE(zero.ok());
   EXPECT_THAT(zero.error().reason, HasSubstr("graph.odometry_sigma_* must be positive"));
+  auto floor = LoadMapConfig(dir.Write("f.yaml", "graph:\n  degenerate_match_floor: 0.5\n"), MapConfig{});
+  ASSERT_TRUE(floor.ok()) << floor.error().ToString();
+  EXPECT_DOUBLE_EQ(floor.value().backend.degenerate_match_floor, 0.5);
+  auto above = LoadMapConfig(dir.Write("a.yaml", "graph:\n  degenerate_match_floor: 1.5\n"), MapConfig{});
+  ASSERT_FALSE(above.ok());
+  EXPECT_THAT(above.error().reason, HasSubstr("degenerate_match_floor must lie in (0, 1]"));
 }
 
 TEST(MapConfigTest, ReadsAndChecksTheFusedMapsSolverToleranceAndRecovery) {

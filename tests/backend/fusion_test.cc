@@ -1,5 +1,8 @@
 #include "backend/fusion.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace contextslam::backend {
@@ -104,6 +107,37 @@ TEST(FuseFilterResultTest, OdometryEdgesPullAShrunkRunTowardsTheOdometryByTheirI
   // Between the two, and a real part of the way to the odometry's 10 m.
   EXPECT_GT(end, 9.7 + 0.25 * 0.3);
   EXPECT_LT(end, 10.0);
+}
+
+// A laser 1° per beam between the walls y = ±1 of a corridor along x (no return beyond 10 m).
+frontend::LaserScan CorridorScan() {
+  frontend::LaserScan scan;
+  scan.angle_min_rad = -3.0;
+  scan.angle_increment_rad = 3.14159265358979323846 / 180.0;
+  scan.range_max_m = 10.0;
+  for (int i = 0; i < 344; ++i) {
+    const double s = std::abs(std::sin(scan.BeamAngle(i)));
+    scan.ranges_m.push_back(static_cast<float>(s > 0.1 ? std::min(1.0 / s, 10.0) : 10.0));
+  }
+  return scan;
+}
+
+TEST(FuseFilterResultTest, AlongACorridorTheOdometryHoldsMoreOfTheMotion) {
+  StraightRun run = MakeStraightRun(101, 0.97);
+  for (frontend::SensorFrame& frame : run.frames) frame.scan = CorridorScan();
+  auto end_with_floor = [&](double floor) {
+    FusionOptions options = WithoutClosures();
+    options.degenerate_match_floor = floor;
+    const auto fused = FuseFilterResult(run.frames, run.filter, mapping::ScanMatcher{mapping::ScanMatcherOptions{}},
+                                        {}, {}, options);
+    EXPECT_TRUE(fused.ok()) << fused.error().ToString();
+    return fused.ok() ? fused.value().graph.poses.back().x_m : 0.0;
+  };
+  const double whole = end_with_floor(1.0), reduced = end_with_floor(0.3);
+  // The filter's steps weigh 0.3 of what they did along x, so the chain moves toward the
+  // odometry's 10 m; across the corridor nothing changes.
+  EXPECT_GT(reduced, whole + 0.02);
+  EXPECT_LT(reduced, 10.0);
 }
 
 }  // namespace
