@@ -28,17 +28,20 @@ mapping::OccupancyGrid InsertFrames(const std::vector<frontend::SensorFrame>& fr
   return grid;
 }
 
-// Aligns every frame to 'target' with 'aligner' and inserts its scan, in frame order, at the
-// aligned pose (or the old one where the alignment failed): the insertion, which must keep the
-// frames' order, runs beside the alignments of the frames after it. Returns the grid; the
-// aligned poses replace those of 'trajectory', and 'aligned' counts them.
-mapping::OccupancyGrid AlignAndInsertAll(const std::vector<frontend::SensorFrame>& frames, const ScanAligner& aligner,
-                                         const mapping::OccupancyGridOptions& grid_options,
-                                         const mapping::ScanInsertionOptions& insertion_options, int threads,
-                                         std::vector<frontend::StampedPose>* trajectory, std::size_t* aligned) {
+// Aligns the frames 'which' (every frame when null) with 'aligner' and inserts their scans, in
+// that order, at the aligned poses (or the old ones where the alignment failed): the insertion,
+// which must keep the order, runs beside the alignments of the frames after it. Returns the
+// grid; the aligned poses replace those of 'trajectory', and 'aligned' counts them.
+mapping::OccupancyGrid AlignAndInsert(const std::vector<frontend::SensorFrame>& frames,
+                                      const std::vector<std::size_t>* which, const ScanAligner& aligner,
+                                      const mapping::OccupancyGridOptions& grid_options,
+                                      const mapping::ScanInsertionOptions& insertion_options, int threads,
+                                      std::vector<frontend::StampedPose>* trajectory, std::size_t* aligned) {
   mapping::OccupancyGrid grid(grid_options);
-  const std::size_t count = std::min(frames.size(), trajectory->size());
-  const std::vector<frontend::StampedPose> input(trajectory->begin(), trajectory->begin() + count);
+  const std::size_t frame_count = std::min(frames.size(), trajectory->size());
+  const std::size_t count = which != nullptr ? which->size() : frame_count;  // jobs
+  auto frame_of = [&](std::size_t j) { return which != nullptr ? (*which)[j] : j; };
+  const std::vector<frontend::StampedPose> input(trajectory->begin(), trajectory->begin() + frame_count);
   constexpr std::size_t kChunk = 32;  // frames per pipeline token
   std::size_t next = 0;
   std::atomic<std::size_t> moved{0};
@@ -59,7 +62,9 @@ mapping::OccupancyGrid AlignAndInsertAll(const std::vector<frontend::SensorFrame
             tbb::make_filter<std::size_t, std::size_t>(
                 tbb::filter_mode::parallel,
                 [&](std::size_t first) {
-                  for (std::size_t f = first; f < std::min(first + kChunk, count); ++f) {
+                  for (std::size_t j = first; j < std::min(first + kChunk, count); ++j) {
+                    const std::size_t f = frame_of(j);
+                    if (f >= frame_count) continue;
                     if (const std::optional<frontend::Pose2> pose = aligner.Align(frames, input, f)) {
                       (*trajectory)[f].pose = *pose;
                       ++moved;
@@ -68,8 +73,9 @@ mapping::OccupancyGrid AlignAndInsertAll(const std::vector<frontend::SensorFrame
                   return first;
                 }) &
             tbb::make_filter<std::size_t, void>(tbb::filter_mode::serial_in_order, [&](std::size_t first) {
-              for (std::size_t f = first; f < std::min(first + kChunk, count); ++f) {
-                mapping::InsertScan((*trajectory)[f].pose, frames[f].scan, insertion_options, &grid);
+              for (std::size_t j = first; j < std::min(first + kChunk, count); ++j) {
+                const std::size_t f = frame_of(j);
+                if (f < frame_count) mapping::InsertScan((*trajectory)[f].pose, frames[f].scan, insertion_options, &grid);
               }
             }));
   });
@@ -87,22 +93,27 @@ mapping::MappingResult BuildFusedMap(const std::vector<frontend::SensorFrame>& f
                                      const mapping::ScanMatcherOptions& beams, const FusedMapOptions& options,
                                      std::size_t* refined_scans) {
   std::size_t refined = 0;
-  for (int round = 0; options.refinement.enabled && round < options.rounds; ++round) {
-    const mapping::OccupancyGrid target =
-        InsertFrames(frames, trajectory, &keyframe_frames, grid_options, insertion_options);
+  const bool refine = options.refinement.enabled && options.rounds > 0;
+  mapping::OccupancyGrid target =
+      refine ? InsertFrames(frames, trajectory, &keyframe_frames, grid_options, insertion_options)
+             : mapping::OccupancyGrid(grid_options);
+  for (int round = 0; refine && round < options.rounds; ++round) {
+    const ScanAligner aligner(target, beams, options.refinement);
+    if (!aligner.usable()) break;
     if (round + 1 == options.rounds) {
-      const ScanAligner aligner(target, beams, options.refinement);
-      if (!aligner.usable()) break;
-      mapping::MappingResult result{AlignAndInsertAll(frames, aligner, grid_options, insertion_options,
-                                                      options.refinement.threads, &trajectory, &refined),
+      mapping::MappingResult result{AlignAndInsert(frames, nullptr, aligner, grid_options, insertion_options,
+                                                   options.refinement.threads, &trajectory, &refined),
                                     {}};
       result.trajectory = std::move(trajectory);
       if (refined_scans != nullptr) *refined_scans = refined;
       return result;
     }
-    // Only the keyframes make the next target; the frames between follow them.
+    // Only the keyframes make the next target, each inserted as soon as it is aligned; the
+    // frames between follow them.
     const std::vector<frontend::StampedPose> before = trajectory;
-    RefineScansOnMap(frames, target, beams, options.refinement, &trajectory, &keyframe_frames);
+    std::size_t keyframes_aligned = 0;
+    target = AlignAndInsert(frames, &keyframe_frames, aligner, grid_options, insertion_options,
+                            options.refinement.threads, &trajectory, &keyframes_aligned);
     std::vector<Se2Vertex> aligned;
     for (std::size_t k = 0; k < keyframe_frames.size(); ++k) {
       const frontend::Pose2& p = trajectory[keyframe_frames[k]].pose;
