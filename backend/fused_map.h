@@ -17,10 +17,11 @@ struct FusedMapOptions {
   int rounds = 3;
 };
 
-// The fused occupancy grid. Scans are aligned by RefineScansOnMap to the map of the keyframes'
+// The fused occupancy grid. Scans are aligned by a ScanAligner to the map of the keyframes'
 // scans ('keyframe_frames') at their poses of 'trajectory' (the optimized one): the keyframes
 // alone in every round but the last, which moves the frames between them along and rebuilds the
-// keyframe map; in the last round every scan. Then all scans are inserted at the aligned poses.
+// keyframe map; in the last round every scan. Each scan is inserted at its aligned pose as soon as
+// it and those before it are aligned (into the next round's keyframe map, or the final grid).
 // The keyframes are the poses the graph solved for; a map of them alone is sharper than one of
 // every scan (Intel: 0.027 m relation error against 0.031 m), and a scan between keyframes is
 // not aligned to its own hits. The result holds the final grid and the aligned poses.
