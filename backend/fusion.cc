@@ -89,10 +89,15 @@ class GraphBuilder {
 
   void AddKeyframe(std::size_t k) {
     const frontend::Pose2 filter_pose = filter_[keyframes_[k]].pose;
-    const Eigen::Matrix2d spread =
-        options_.degenerate_match_floor < 1.0
-            ? SurfaceNormalSpread(mapping::PrepareScan(frames_[keyframes_[k]].scan, matcher_.options()).end_points)
-            : Eigen::Matrix2d(0.5 * Eigen::Matrix2d::Identity());
+    const bool weigh_by_surfaces = options_.degenerate_match_floor < 1.0;
+    const int stride = std::max(1, options_.scan_closures.keyframe_stride);
+    const bool query_closures = options_.scan_closures.enabled && k % static_cast<std::size_t>(stride) == 0;
+    // The keyframe's scan, prepared once for both uses.
+    const mapping::PreparedScan scan = weigh_by_surfaces || query_closures
+                                           ? mapping::PrepareScan(frames_[keyframes_[k]].scan, matcher_.options())
+                                           : mapping::PreparedScan{};
+    const Eigen::Matrix2d spread = weigh_by_surfaces ? SurfaceNormalSpread(scan.end_points)
+                                                     : Eigen::Matrix2d(0.5 * Eigen::Matrix2d::Identity());
     if (k == 0) {
       graph_.poses.push_back({0, filter_pose.x_m, filter_pose.y_m, filter_pose.theta_rad});
       graph_.fixed_ids.insert(0);  // the gauge: the graph starts where the filter does
@@ -103,7 +108,7 @@ class GraphBuilder {
       const int id = static_cast<int>(k);
       graph_.poses.push_back({id, guess.x_m, guess.y_m, guess.theta_rad});
       Eigen::Matrix3d information = RelativeInformation(motion, options_.relative);
-      if (options_.degenerate_match_floor < 1.0) {
+      if (weigh_by_surfaces) {
         // The filter's motion is only as good along a direction as its scan matches were: in a
         // corridor, not at all along it. The two keyframes' surfaces, in k - 1's frame (the
         // edge's), set how much of the information is left each way.
@@ -122,8 +127,7 @@ class GraphBuilder {
     }
     previous_spread_ = spread;
     if (options_.context_closures) AddDetections(k);
-    const int stride = std::max(1, options_.scan_closures.keyframe_stride);
-    if (options_.scan_closures.enabled && k % static_cast<std::size_t>(stride) == 0) AddScanClosures(k);
+    if (query_closures) AddScanClosures(k, scan);
   }
 
   // Marks the loop edges whose final χ² the robust loss let go.
@@ -173,7 +177,7 @@ class GraphBuilder {
     }
   }
 
-  void AddScanClosures(std::size_t k) {
+  void AddScanClosures(std::size_t k, const mapping::PreparedScan& scan) {
     const ScanLoopClosureOptions& o = options_.scan_closures;
     const frontend::Pose2 query = ToPose(graph_.poses[k]);
     // Widened searches cost more: only every wide_keyframe_stride keyframes.
@@ -197,7 +201,6 @@ class GraphBuilder {
       candidates.resize(static_cast<std::size_t>(std::max(0, o.max_submaps_per_query)));
     }
     if (candidates.empty()) return;
-    const mapping::PreparedScan scan = mapping::PrepareScan(frames_[keyframes_[k]].scan, matcher_.options());
     // The candidates are matched independently (in parallel), then added in their order.
     std::vector<std::optional<ScanClosure>> matches(candidates.size());
     arena_.execute([&] {
