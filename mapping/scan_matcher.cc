@@ -67,36 +67,42 @@ void ScanMatcher::ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& 
     const int fx = FastFloor(hx - free_step * dx_unit) - hit_cell.x;
     const int fy = FastFloor(hy - free_step * dy_unit) - hit_cell.y;
     double best = std::numeric_limits<double>::infinity();
-    auto consider = [&](int cx, int cy, const GridCell& content, float free_log_odds) {
-      if (content.log_odds <= occupied || free_log_odds > occupied) return;
+    // A candidate's squared distance, in cells, from the end point to its mean hit point.
+    auto consider = [&](int cx, int cy, const GridCell& content) {
       const double ex = hx - (cx + 0.5 + content.hit_dx * offset_unit);
       const double ey = hy - (cy + 0.5 + content.hit_dy * offset_unit);
       const double d2 = ex * ex + ey * ey;
       if (d2 < best) best = d2;
     };
+    // Occupied, as GMapping reads it: hit, and above the threshold (a cell no beam ended in is
+    // never occupied, whatever its log-odds).
+    auto is_occupied = [&](const GridCell& content) { return content.hits != 0 && content.log_odds > occupied; };
     const int ox = OccupancyGrid::OffsetInTile(hit_cell.x), oy = OccupancyGrid::OffsetInTile(hit_cell.y);
     if (ox >= reach && oy >= reach && ox < kTile - reach && oy < kTile - reach) {
       // Fast path: kernel and free cells all inside one tile, read straight from its array.
       const OccupancyGrid::Tile* tile =
           grid.FindTile(OccupancyGrid::TileOf(hit_cell.x), OccupancyGrid::TileOf(hit_cell.y));
       if (tile != nullptr && use_hit_bits) {
-        // Only the cells whose hit bit is set can match: visit those, in the order of the loop
-        // below (rows up, then bits right), so ties resolve the same way.
+        // The hit bits are the occupied cells: the candidates are the row's bits whose free
+        // cell's bit is clear. Visit them in the order of the loop below (rows up, then bits
+        // right), so ties resolve the same way.
         for (int dy = -k; dy <= k; ++dy) {
-          std::uint64_t bits = (tile->hit_and_positive_rows[oy + dy] >> (ox - k)) & kernel_bits;
+          const std::uint64_t occupied_bits = tile->hit_and_positive_rows[oy + dy] >> (ox - k);
+          const std::uint64_t blocked_bits = tile->hit_and_positive_rows[oy + dy + fy] >> (ox - k + fx);
+          std::uint64_t bits = occupied_bits & ~blocked_bits & kernel_bits;
           const GridCell* row = tile->cells.data() + (oy + dy) * kTile + ox;
           while (bits != 0) {
             const int dx = __builtin_ctzll(bits) - k;
             bits &= bits - 1;
-            consider(hit_cell.x + dx, hit_cell.y + dy, row[dx], row[fy * kTile + dx + fx].log_odds);
+            consider(hit_cell.x + dx, hit_cell.y + dy, row[dx]);
           }
         }
       } else if (tile != nullptr) {
         for (int dy = -k; dy <= k; ++dy) {
           const GridCell* row = tile->cells.data() + (oy + dy) * kTile + ox;
           for (int dx = -k; dx <= k; ++dx) {
-            if (row[dx].hits == 0) continue;
-            consider(hit_cell.x + dx, hit_cell.y + dy, row[dx], row[fy * kTile + dx + fx].log_odds);
+            if (!is_occupied(row[dx]) || is_occupied(row[fy * kTile + dx + fx])) continue;
+            consider(hit_cell.x + dx, hit_cell.y + dy, row[dx]);
           }
         }
       }
@@ -105,8 +111,8 @@ void ScanMatcher::ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& 
         for (int dx = -k; dx <= k; ++dx) {
           const CellIndex cell{hit_cell.x + dx, hit_cell.y + dy};
           const GridCell& content = grid.Cell(cell);
-          if (content.hits == 0) continue;
-          consider(cell.x, cell.y, content, grid.LogOdds({cell.x + fx, cell.y + fy}));
+          if (!is_occupied(content) || is_occupied(grid.Cell({cell.x + fx, cell.y + fy}))) continue;
+          consider(cell.x, cell.y, content);
         }
       }
     }

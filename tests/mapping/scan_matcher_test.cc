@@ -142,8 +142,9 @@ double ReferenceScore(const OccupancyGrid& grid, const Pose2& pose, const Prepar
       for (int dx = -1; dx <= 1; ++dx) {
         const CellIndex cell{hit_cell.x + dx, hit_cell.y + dy};
         const GridCell& content = grid.Cell(cell);
-        if (content.hits == 0 || content.log_odds <= 0.0f) continue;
-        if (grid.LogOdds({cell.x + free_cell.x - hit_cell.x, cell.y + free_cell.y - hit_cell.y}) > 0.0f) continue;
+        auto occupied = [](const GridCell& c) { return c.hits != 0 && c.log_odds > 0.0f; };
+        if (!occupied(content)) continue;
+        if (occupied(grid.Cell({cell.x + free_cell.x - hit_cell.x, cell.y + free_cell.y - hit_cell.y}))) continue;
         best = std::min(best, (hit - grid.MeanHitPoint(cell, content)).squaredNorm());
       }
     }
@@ -153,7 +154,8 @@ double ReferenceScore(const OccupancyGrid& grid, const Pose2& pose, const Prepar
 }
 
 TEST_F(ScanMatcherTest, ScoreIsGMappingsKernelSearch) {
-  // Cells with positive log-odds but no hit are no candidates: mark some along the walls' inside.
+  // Cells with positive log-odds but no hit are not occupied, neither as candidates nor as free
+  // cells: mark some along the walls' inside.
   OccupancyGrid grid = grid_;
   for (int x = 0; x < 100; x += 3) grid.AddLogOdds({x, 3}, 2.0f);
   std::mt19937_64 rng(11);
