@@ -107,6 +107,17 @@ class OccupancyGrid {
     const long slot = TileSlot(tx, ty);
     return slot < 0 ? nullptr : tiles_[slot].get();
   }
+  // The hit bits (see Tile) of the 64 cells (x0, y) … (x0 + 63, y), bit i for cell x0 + i, read
+  // from the one or two tiles they lie in; 0 for cells of tiles never written.
+  std::uint64_t HitBitsFrom(int x0, int y) const {
+    const int tx = TileOf(x0), ty = TileOf(y), ox = OffsetInTile(x0), oy = OffsetInTile(y);
+    std::uint64_t bits = 0;
+    if (const Tile* tile = FindTile(tx, ty)) bits = tile->hit_and_positive_rows[oy] >> ox;
+    if (ox != 0) {
+      if (const Tile* next = FindTile(tx + 1, ty)) bits |= next->hit_and_positive_rows[oy] << (kTileSize - ox);
+    }
+    return bits;
+  }
   // Tile coordinate of a cell index (floor division, right for negative indices too) and the
   // index's offset inside its tile.
   static int TileOf(int cell) { return cell >> kTileSizeLog2; }

@@ -77,16 +77,16 @@ void ScanMatcher::ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& 
     // Occupied, as GMapping reads it: hit, and above the threshold (a cell no beam ended in is
     // never occupied, whatever its log-odds).
     auto is_occupied = [&](const GridCell& content) { return content.hits != 0 && content.log_odds > occupied; };
-    const int ox = OccupancyGrid::OffsetInTile(hit_cell.x), oy = OccupancyGrid::OffsetInTile(hit_cell.y);
-    if (ox >= reach && oy >= reach && ox < kTile - reach && oy < kTile - reach) {
-      // Fast path: kernel and free cells all inside one tile, read straight from its array.
-      const OccupancyGrid::Tile* tile =
-          grid.FindTile(OccupancyGrid::TileOf(hit_cell.x), OccupancyGrid::TileOf(hit_cell.y));
-      if (tile != nullptr && use_hit_bits) {
-        // The hit bits are the occupied cells: the candidates are the row's bits whose free
-        // cell's bit is clear. Visit them in the order of the loop below (rows up, then bits
-        // right), so ties resolve the same way.
-        for (int dy = -k; dy <= k; ++dy) {
+    if (use_hit_bits) {
+      // The hit bits are the occupied cells: the candidates of a kernel row are its bits whose
+      // free cell's bit is clear. They are visited rows up, then bits right, as in the
+      // cell-by-cell loop below, so ties resolve the same way.
+      const int ox = OccupancyGrid::OffsetInTile(hit_cell.x), oy = OccupancyGrid::OffsetInTile(hit_cell.y);
+      if (ox >= reach && oy >= reach && ox < kTile - reach && oy < kTile - reach) {
+        // Kernel and free cells all inside one tile: read straight from its arrays.
+        const OccupancyGrid::Tile* tile =
+            grid.FindTile(OccupancyGrid::TileOf(hit_cell.x), OccupancyGrid::TileOf(hit_cell.y));
+        for (int dy = -k; tile != nullptr && dy <= k; ++dy) {
           const std::uint64_t occupied_bits = tile->hit_and_positive_rows[oy + dy] >> (ox - k);
           const std::uint64_t blocked_bits = tile->hit_and_positive_rows[oy + dy + fy] >> (ox - k + fx);
           std::uint64_t bits = occupied_bits & ~blocked_bits & kernel_bits;
@@ -97,12 +97,17 @@ void ScanMatcher::ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& 
             consider(hit_cell.x + dx, hit_cell.y + dy, row[dx]);
           }
         }
-      } else if (tile != nullptr) {
+      } else {
+        // Near a tile's edge (a fifth of the beams): the same masks, from up to two tiles a row.
         for (int dy = -k; dy <= k; ++dy) {
-          const GridCell* row = tile->cells.data() + (oy + dy) * kTile + ox;
-          for (int dx = -k; dx <= k; ++dx) {
-            if (!is_occupied(row[dx]) || is_occupied(row[fy * kTile + dx + fx])) continue;
-            consider(hit_cell.x + dx, hit_cell.y + dy, row[dx]);
+          const int y = hit_cell.y + dy;
+          const std::uint64_t occupied_bits = grid.HitBitsFrom(hit_cell.x - k, y);
+          const std::uint64_t blocked_bits = grid.HitBitsFrom(hit_cell.x - k + fx, y + fy);
+          std::uint64_t bits = occupied_bits & ~blocked_bits & kernel_bits;
+          while (bits != 0) {
+            const int x = hit_cell.x + __builtin_ctzll(bits) - k;
+            bits &= bits - 1;
+            consider(x, y, grid.Cell({x, y}));
           }
         }
       }

@@ -162,5 +162,24 @@ TEST(OccupancyGridTest, HitBitsFollowHitsAndLogOddsThroughCopies) {
   EXPECT_GT(set, 100);
 }
 
+TEST(OccupancyGridTest, HitBitsFromAnyColumnJoinTheTilesOfTheRow) {
+  OccupancyGrid grid;
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> coordinate(-6.0, 6.0);  // 0.05 m cells: tiles -2 … 1
+  for (int i = 0; i < 3000; ++i) grid.AddHit({coordinate(rng), coordinate(rng)});
+  int set = 0;
+  for (int y = -130; y < 130; y += 7) {
+    for (int x0 = -200; x0 < 140; ++x0) {  // every offset in a tile, and past the grid's edges
+      std::uint64_t expected = 0;
+      for (int i = 0; i < 64; ++i) {
+        if (OccupancyGrid::IsHitAndPositive(grid.Cell({x0 + i, y}))) expected |= std::uint64_t{1} << i;
+      }
+      ASSERT_EQ(grid.HitBitsFrom(x0, y), expected) << x0 << " " << y;
+      set += expected != 0;
+    }
+  }
+  EXPECT_GT(set, 1000);
+}
+
 }  // namespace
 }  // namespace contextslam::mapping
