@@ -7,6 +7,8 @@
 
 #include <tbb/parallel_invoke.h>
 
+#include "mapping/non_positive_exp.h"
+
 namespace contextslam::mapping {
 
 PreparedScan PrepareScan(const frontend::LaserScan& scan, const ScanMatcherOptions& options) {
@@ -132,10 +134,11 @@ double ScanMatcher::Score(const OccupancyGrid& grid, const frontend::Pose2& pose
 
 double ScanMatcher::Score(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan,
                           std::size_t stride) const {
+  static const NonPositiveExp exp_of;
   double score = 0.0;
   const double inverse_sigma = 1.0 / options_.score_sigma;
   ForEachBeam(grid, pose, scan, stride, [&](double d2) {
-    if (d2 >= 0.0) score += std::exp(-d2 * inverse_sigma);
+    if (d2 >= 0.0) score += exp_of(-d2 * inverse_sigma);
   });
   return score;
 }

@@ -7,6 +7,7 @@ contextslam_add_test(mapping_tests
     grid_image_test.cc
     map_picture_test.cc
     motion_model_test.cc
+    non_positive_exp_test.cc
     occupancy_grid_test.cc
     resampling_test.cc
     scan_matcher_test.cc
