@@ -69,6 +69,8 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("refinement", "max_shift_m", c.refinement.max_shift_m);
   visit("refinement", "max_turn_rad", c.refinement.max_turn_rad);
   visit("refinement", "linear_odometry_reliability", c.refinement.linear_odometry_reliability);
+  visit("refinement", "linear_step_m", c.refinement.linear_step_m);
+  visit("refinement", "angular_step_rad", c.refinement.angular_step_rad);
   visit("refinement", "refinements", c.refinement.refinements);
   visit("context", "sigma_range_m", c.rbpf.context.noise.sigma_range_m);
   visit("context", "sigma_bearing_rad", c.rbpf.context.noise.sigma_bearing_rad);
@@ -166,6 +168,7 @@ std::string ValidateMapConfig(const MapConfig& c) {
   if (c.rbpf.matcher.kernel_size < 0 || c.rbpf.matcher.kernel_size > 5) return "matcher.kernel_size must be in 0..5";
   if (!(c.rbpf.matcher.score_sigma > 0.0 && c.rbpf.matcher.likelihood_sigma > 0.0)) return "matcher.score_sigma and matcher.likelihood_sigma must be positive";
   if (!(c.rbpf.matcher.linear_step_m > 0.0 && c.rbpf.matcher.angular_step_rad > 0.0)) return "matcher steps must be positive";
+  if (!(c.refinement.linear_step_m > 0.0 && c.refinement.angular_step_rad > 0.0)) return "refinement steps must be positive";
   if (c.rbpf.matcher.refinements < 0 || c.refinement.refinements < 0 || c.rbpf.matcher.min_beam_spacing_rad < 0.0) return "matcher.refinements, refinement.refinements and matcher.min_beam_spacing_rad must not be negative";
   if (!(c.rbpf.matcher.linear_odometry_reliability >= 0.0 && c.rbpf.matcher.angular_odometry_reliability >= 0.0 &&
         c.rbpf.tracking_linear_odometry_reliability >= 0.0 && c.refinement.linear_odometry_reliability >= 0.0)) return "odometry reliabilities must not be negative";

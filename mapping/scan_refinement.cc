@@ -16,6 +16,8 @@ std::size_t RefineScansOnFinalMap(const std::vector<frontend::SensorFrame>& fram
   std::vector<char> refined(count, 0);
   ScanMatcherOptions matcher_options = matcher.options();
   matcher_options.linear_odometry_reliability = options.linear_odometry_reliability;
+  matcher_options.linear_step_m = options.linear_step_m;
+  matcher_options.angular_step_rad = options.angular_step_rad;
   matcher_options.refinements = options.refinements;
   const ScanMatcher refining(matcher_options);
   auto refine = [&](std::size_t i) {

@@ -18,8 +18,14 @@ struct ScanRefinementOptions {
   // matcher's: it keeps a scan along a corridor near its start, as between updates (see
   // RbpfOptions::tracking_linear_odometry_reliability).
   double linear_odometry_reliability = 10.0;
-  // The matches' step halvings, in place of the matcher's: one more than the filter's (to
-  // 1.6 mm and 1.6 mrad), as these poses are the output, not the centre of a proposal.
+  // The matches' first steps and step halvings, in place of the matcher's. They end one halving
+  // finer than the filter's (at 1.6 mm and 1.6 mrad), as these poses are the output, not the
+  // centre of a proposal. They start at the filter's first steps: starting at a quarter of them
+  // (0.0125, 3 halvings) saves a fifth of the refinement's time but raised Intel's relation
+  // error by 5 % on each of eight seeds, as poses between updates can be centimetres off;
+  // starting at twice them (0.1, 6 halvings) gained 1 %.
+  double linear_step_m = 0.05;
+  double angular_step_rad = 0.05;
   int refinements = 5;
   // Frames are refined independently, so in parallel; the result does not depend on this.
   int threads = 1;

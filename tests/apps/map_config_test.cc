@@ -51,6 +51,9 @@ TEST(MapConfigTest, RejectsWrongTypesAndInvalidValues) {
   auto value = LoadMapConfig(dir.Write("v.yaml", "grid:\n  resolution_m: -0.05\n"), MapConfig{});
   ASSERT_FALSE(value.ok());
   EXPECT_THAT(value.error().reason, HasSubstr("resolution_m must be positive"));
+  auto step = LoadMapConfig(dir.Write("s.yaml", "refinement:\n  angular_step_rad: 0\n"), MapConfig{});
+  ASSERT_FALSE(step.ok());
+  EXPECT_THAT(step.error().reason, HasSubstr("refinement steps must be positive"));
   auto syntax = LoadMapConfig(dir.Write("y.yaml", "grid: [unclosed\n"), MapConfig{});
   ASSERT_FALSE(syntax.ok());
   EXPECT_THAT(syntax.error().reason, HasSubstr("not valid YAML"));
