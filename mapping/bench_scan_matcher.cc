@@ -1,6 +1,6 @@
 // The particle filter's inner loop on real data: the scan matcher's score, its hill climbing and
 // the observation likelihood of the Gaussian proposal, against a map of the first 300 scans of
-// the bundled Intel excerpt laid at their odometry poses.
+// the bundled Intel excerpt laid at their odometry poses; and the insertion of a scan into it.
 //   cmake --build BUILD --target bench_scan_matcher && BUILD/bin/bench_scan_matcher
 #include <cstdio>
 #include <cstdlib>
@@ -29,6 +29,7 @@ constexpr std::size_t kMatchedScans = 50;
 struct Scene {
   OccupancyGrid grid;
   std::vector<PreparedScan> scans;  // the kMatchedScans scans after the mapped ones
+  std::vector<contextslam::frontend::LaserScan> raw_scans;  // the same, as read
   std::vector<Pose2> poses;         // their odometry poses
 };
 
@@ -48,6 +49,7 @@ const Scene& IntelScene() {
     }
     for (std::size_t i = kMappedScans; i < kMappedScans + kMatchedScans; ++i) {
       s.scans.push_back(contextslam::mapping::PrepareScan(frames[i].scan, ScanMatcherOptions()));
+      s.raw_scans.push_back(frames[i].scan);
       s.poses.push_back(frames[i].odometry.pose);
     }
     return s;
@@ -89,6 +91,20 @@ void BM_Match(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_Match)->Unit(benchmark::kMicrosecond);
+
+// Ray casting one scan into the map (a copy whose tiles the first pass makes its own, so that
+// the loop measures the insertion, not the copy on write).
+void BM_InsertScan(benchmark::State& state) {
+  const Scene& scene = IntelScene();
+  OccupancyGrid grid = scene.grid;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    contextslam::mapping::InsertScan(scene.poses[i], scene.raw_scans[i], {}, &grid);
+    benchmark::ClobberMemory();
+    i = (i + 1) % kMatchedScans;
+  }
+}
+BENCHMARK(BM_InsertScan)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

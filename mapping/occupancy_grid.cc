@@ -9,7 +9,10 @@ namespace contextslam::mapping {
 const GridCell OccupancyGrid::kUnknownCell{};
 
 OccupancyGrid::OccupancyGrid(const OccupancyGridOptions& options)
-    : options_(options), inverse_resolution_(1.0 / options.resolution_m) {
+    : options_(options),
+      inverse_resolution_(1.0 / options.resolution_m),
+      log_odds_min_(static_cast<float>(options.log_odds_min)),
+      log_odds_max_(static_cast<float>(options.log_odds_max)) {
   assert(options_.resolution_m > 0.0);
 }
 

@@ -143,9 +143,16 @@ class OccupancyGrid {
     }
     const int ox = OffsetInTile(cell.x), oy = OffsetInTile(cell.y);
     GridCell& content = cursor->tile->cells[oy * kTileSize + ox];
-    content.log_odds = std::clamp(content.log_odds + delta, static_cast<float>(options_.log_odds_min),
-                                  static_cast<float>(options_.log_odds_max));
-    SetHitBit(cursor->tile, ox, oy);
+    content.log_odds = std::clamp(content.log_odds + delta, log_odds_min_, log_odds_max_);
+    if (delta < 0.0f) {
+      // A miss (most writes: every cell a beam passes) can only clear the hit bit, and only of a
+      // cell it leaves at or below zero; testing first spares the store.
+      std::uint64_t& row = cursor->tile->hit_and_positive_rows[oy];
+      const std::uint64_t bit = std::uint64_t{1} << ox;
+      if ((row & bit) != 0 && !(content.log_odds > 0.0f)) row &= ~bit;
+    } else {
+      SetHitBit(cursor->tile, ox, oy);
+    }
   }
 
   // Records a beam ending at world point 'hit' (metres): the hit log-odds are added to its cell
@@ -191,6 +198,8 @@ class OccupancyGrid {
 
   OccupancyGridOptions options_;
   double inverse_resolution_ = 20.0;
+  float log_odds_min_ = -5.0f;  // the options' clamps, as the cells store them
+  float log_odds_max_ = 5.0f;
   // Dense window of tile pointers covering tile coordinates [tile_min_x_, tile_min_x_ +
   // tiles_wide_) × [tile_min_y_, tile_min_y_ + tiles_high_); null = never written.
   std::vector<std::shared_ptr<Tile>> tiles_;

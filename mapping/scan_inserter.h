@@ -35,15 +35,13 @@ void TraceLine(const CellIndex& from, const CellIndex& to, Visitor&& visit) {
   for (;;) {
     visit(cell);
     if (cell == to) return;
+    // Without branches: which way a line steps is irregular, and a branch on it is mispredicted
+    // about every other cell.
     const int doubled = 2 * error;
-    if (doubled >= dy) {
-      error += dy;
-      cell.x += sx;
-    }
-    if (doubled <= dx) {
-      error += dx;
-      cell.y += sy;
-    }
+    const int step_x = doubled >= dy, step_y = doubled <= dx;
+    error += step_x * dy + step_y * dx;
+    cell.x += step_x * sx;
+    cell.y += step_y * sy;
   }
 }
 
