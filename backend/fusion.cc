@@ -1,6 +1,7 @@
 #include "backend/fusion.h"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -92,12 +93,14 @@ class GraphBuilder {
     const bool weigh_by_surfaces = options_.degenerate_match_floor < 1.0;
     const int stride = std::max(1, options_.scan_closures.keyframe_stride);
     const bool query_closures = options_.scan_closures.enabled && k % static_cast<std::size_t>(stride) == 0;
-    // The keyframe's scan, prepared once for both uses.
-    const mapping::PreparedScan scan = weigh_by_surfaces || query_closures
-                                           ? mapping::PrepareScan(frames_[keyframes_[k]].scan, matcher_.options())
-                                           : mapping::PreparedScan{};
-    const Eigen::Matrix2d spread = weigh_by_surfaces ? SurfaceNormalSpread(scan.end_points)
-                                                     : Eigen::Matrix2d(0.5 * Eigen::Matrix2d::Identity());
+    // A query keyframe's scan was prepared with its query.
+    const Query* prepared = PreparedQuery(k);
+    Eigen::Matrix2d spread = 0.5 * Eigen::Matrix2d::Identity();
+    if (weigh_by_surfaces) {
+      spread = SurfaceNormalSpread(prepared != nullptr
+                                       ? prepared->scan.end_points
+                                       : mapping::PrepareScan(frames_[keyframes_[k]].scan, matcher_.options()).end_points);
+    }
     if (k == 0) {
       graph_.poses.push_back({0, filter_pose.x_m, filter_pose.y_m, filter_pose.theta_rad});
       graph_.fixed_ids.insert(0);  // the gauge: the graph starts where the filter does
@@ -127,8 +130,65 @@ class GraphBuilder {
     }
     previous_spread_ = spread;
     if (options_.context_closures) AddDetections(k);
-    if (query_closures) AddScanClosures(k, scan);
+    if (query_closures) AddScanClosures(k);
   }
+
+  // Matches the scan-closure queries of keyframes [first, last] ahead of time, all in parallel.
+  // Until the graph is next solved, a keyframe's pose is its predecessor's composed with the
+  // filter's motion, so those queries are known now, and AddKeyframe takes their results as it
+  // would have computed them, keyframe by keyframe (on two threads, a query's one to three
+  // submaps left a thread idle). Drop them when a solve moves the poses.
+  void PrepareQueries(std::size_t first, std::size_t last) {
+    DropPreparedQueries();
+    const ScanLoopClosureOptions& o = options_.scan_closures;
+    if (!o.enabled || first > last) return;
+    prepared_first_ = first;
+    prepared_.resize(last - first + 1);
+    std::vector<frontend::Pose2> predicted;  // keyframes first … last
+    auto pose_of = [&](std::size_t j) { return j < graph_.poses.size() ? ToPose(graph_.poses[j]) : predicted[j - first]; };
+    for (std::size_t k = first; k <= last; ++k) {
+      const frontend::Pose2 filter_pose = filter_[keyframes_[k]].pose;
+      predicted.push_back(k == 0 ? filter_pose
+                                 : pose_of(k - 1).Compose(filter_[keyframes_[k - 1]].pose.Between(filter_pose)));
+      if (k % static_cast<std::size_t>(std::max(1, o.keyframe_stride)) != 0) continue;
+      Query& query = prepared_[k - first];
+      query.ready = true;
+      query.scan = mapping::PrepareScan(frames_[keyframes_[k]].scan, matcher_.options());
+      query.pose = predicted.back();
+      query.candidates = ClosureCandidates(k, query.pose, pose_of);
+    }
+    // The pooled fields the wide searches read are built first, each once.
+    std::vector<std::size_t> to_pool;
+    for (const Query& query : prepared_) {
+      for (const Candidate& c : query.candidates) {
+        const CorrelativeSearchOptions window = WindowAfterTravel(o, c.drift_travel);
+        const bool wide = window.window_m > o.search.window_m || window.window_rad > o.search.window_rad;
+        if (wide && submaps_[c.submap].pooled_field.empty()) to_pool.push_back(c.submap);
+      }
+    }
+    std::sort(to_pool.begin(), to_pool.end());
+    to_pool.erase(std::unique(to_pool.begin(), to_pool.end()), to_pool.end());
+    std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (query, candidate)
+    for (std::size_t q = 0; q < prepared_.size(); ++q) {
+      prepared_[q].matches.resize(prepared_[q].candidates.size());
+      for (std::size_t i = 0; i < prepared_[q].candidates.size(); ++i) jobs.emplace_back(q, i);
+    }
+    arena_.execute([&] {
+      tbb::parallel_for(std::size_t{0}, to_pool.size(), [&](std::size_t i) {
+        submaps_[to_pool[i]].pooled_field = submaps_[to_pool[i]].field.MaxPooled(o.wide_cells);
+      });
+      tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
+        Query& query = prepared_[jobs[j].first];
+        const Candidate& c = query.candidates[jobs[j].second];
+        Submap& submap = submaps_[c.submap];
+        const frontend::Pose2 anchor = pose_of(submap.first_keyframe);
+        query.matches[jobs[j].second] =
+            MatchScanToSubmap(submap, query.scan, anchor.Between(query.pose), c.drift_travel, matcher_, o);
+      });
+    });
+  }
+
+  void DropPreparedQueries() { prepared_.clear(); }
 
   // Marks the loop edges whose final χ² the robust loss let go.
   void RecordClosureErrors() {
@@ -177,45 +237,70 @@ class GraphBuilder {
     }
   }
 
-  void AddScanClosures(std::size_t k, const mapping::PreparedScan& scan) {
+  // A scan-closure candidate: a submap, and the path its search window grows with.
+  struct Candidate {
+    std::size_t submap = 0;
+    double drift_travel = 0.0;
+  };
+  // A keyframe's query, matched ahead of time by PrepareQueries.
+  struct Query {
+    bool ready = false;
+    mapping::PreparedScan scan;
+    frontend::Pose2 pose;
+    std::vector<Candidate> candidates;
+    std::vector<std::optional<ScanClosure>> matches;  // per candidate
+  };
+
+  const Query* PreparedQuery(std::size_t k) const {
+    if (k < prepared_first_ || k - prepared_first_ >= prepared_.size()) return nullptr;
+    const Query& query = prepared_[k - prepared_first_];
+    return query.ready ? &query : nullptr;
+  }
+
+  // The submaps that keyframe k at pose 'query' is matched against, nearest first; 'pose_of(j)'
+  // is keyframe j's pose in the graph.
+  template <typename PoseOf>
+  std::vector<Candidate> ClosureCandidates(std::size_t k, const frontend::Pose2& query, PoseOf&& pose_of) const {
     const ScanLoopClosureOptions& o = options_.scan_closures;
-    const frontend::Pose2 query = ToPose(graph_.poses[k]);
     // Widened searches cost more: only every wide_keyframe_stride keyframes.
     const bool may_widen = k % static_cast<std::size_t>(std::max(1, o.wide_keyframe_stride)) == 0;
-    std::vector<double> drift_travel(submaps_.size(), 0.0);  // per submap: the path its window grows with
-    std::vector<std::pair<double, std::size_t>> candidates;  // (distance, submap)
+    std::vector<std::pair<double, Candidate>> near;  // (distance, candidate)
     for (std::size_t s = 0; s < submaps_.size(); ++s) {
       const Submap& submap = submaps_[s];
       const double travel = travel_[k] - travel_[submap.last_keyframe];
       if (submap.last_keyframe >= k || travel < o.min_travel_m) continue;
-      if (may_widen) drift_travel[s] = travel;
-      const double radius = o.search_radius_m + WindowAfterTravel(o, drift_travel[s]).window_m - o.search.window_m;
+      const double drift_travel = may_widen ? travel : 0.0;
+      const double radius = o.search_radius_m + WindowAfterTravel(o, drift_travel).window_m - o.search.window_m;
       double nearest = std::numeric_limits<double>::infinity();
       for (std::size_t j = submap.first_keyframe; j <= submap.last_keyframe; ++j) {
-        nearest = std::min(nearest, std::hypot(graph_.poses[j].x_m - query.x_m, graph_.poses[j].y_m - query.y_m));
+        const frontend::Pose2 p = pose_of(j);
+        nearest = std::min(nearest, std::hypot(p.x_m - query.x_m, p.y_m - query.y_m));
       }
-      if (nearest <= radius) candidates.emplace_back(nearest, s);
+      if (nearest <= radius) near.push_back({nearest, {s, drift_travel}});
     }
-    std::sort(candidates.begin(), candidates.end());
-    if (candidates.size() > static_cast<std::size_t>(std::max(0, o.max_submaps_per_query))) {
-      candidates.resize(static_cast<std::size_t>(std::max(0, o.max_submaps_per_query)));
+    std::stable_sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (near.size() > static_cast<std::size_t>(std::max(0, o.max_submaps_per_query))) {
+      near.resize(static_cast<std::size_t>(std::max(0, o.max_submaps_per_query)));
     }
+    std::vector<Candidate> candidates;
+    for (const auto& [distance, c] : near) candidates.push_back(c);
+    return candidates;
+  }
+
+  // Adds the closures PrepareQueries found for keyframe k.
+  void AddScanClosures(std::size_t k) {
+    const ScanLoopClosureOptions& o = options_.scan_closures;
+    const Query* prepared = PreparedQuery(k);
+    assert(prepared != nullptr && "PrepareQueries covers every keyframe before it is added");
+    assert(prepared->pose.x_m == graph_.poses[k].x_m && prepared->pose.y_m == graph_.poses[k].y_m &&
+           prepared->pose.theta_rad == graph_.poses[k].yaw_rad && "no solve since the query was prepared");
+    const std::vector<Candidate>& candidates = prepared->candidates;
+    const std::vector<std::optional<ScanClosure>>& matches = prepared->matches;
     if (candidates.empty()) return;
-    // The candidates are matched independently (in parallel), then added in their order.
-    std::vector<std::optional<ScanClosure>> matches(candidates.size());
-    arena_.execute([&] {
-      tbb::parallel_for(std::size_t{0}, candidates.size(), [&](std::size_t i) {
-        // Each candidate is a different submap: building its pooled field here is safe.
-        Submap& submap = submaps_[candidates[i].second];
-        const frontend::Pose2 anchor = ToPose(graph_.poses[submap.first_keyframe]);
-        matches[i] = MatchScanToSubmap(submap, scan, anchor.Between(query), drift_travel[candidates[i].second],
-                                       matcher_, o);
-      });
-    });
     result_->scan_closure_attempts += candidates.size();
     for (std::size_t i = 0; i < candidates.size(); ++i) {
       if (!matches[i]) continue;
-      const Submap& submap = submaps_[candidates[i].second];
+      const Submap& submap = submaps_[candidates[i].submap];
       const frontend::Pose2& z = matches[i]->pose_in_anchor;
       Se2Edge edge{static_cast<int>(submap.first_keyframe), static_cast<int>(k), z.x_m, z.y_m, z.theta_rad,
                    Eigen::Vector3d(1.0 / (o.sigma_xy_m * o.sigma_xy_m), 1.0 / (o.sigma_xy_m * o.sigma_xy_m),
@@ -242,6 +327,8 @@ class GraphBuilder {
   int next_landmark_id_;
   std::vector<std::size_t> closure_edges_;  // per result_->closures: its index in its edge list
   bool resolve_wanted_ = false;
+  std::size_t prepared_first_ = 0;  // the keyframe of prepared_[0]
+  std::vector<Query> prepared_;     // queries of keyframes prepared_first_ on, see PrepareQueries
   Eigen::Matrix2d previous_spread_ = 0.5 * Eigen::Matrix2d::Identity();  // the last keyframe's SurfaceNormalSpread
   tbb::task_arena arena_;
 };
@@ -300,16 +387,27 @@ frontend::Result<FusionResult> FuseFilterResult(const std::vector<frontend::Sens
   GraphOptimizerOptions resolve = options.solver;
   resolve.max_iterations = options.resolve_iterations;
   resolve.landmark_covariances = false;
-  for (std::size_t k = 0; k < result.keyframe_frames.size(); ++k) {
+  const std::size_t keyframe_count = result.keyframe_frames.size();
+  const std::size_t every = static_cast<std::size_t>(std::max(0, options.resolve_every_keyframes));
+  std::size_t prepared_until = 0;  // the scan-closure queries of keyframes before this are prepared
+  for (std::size_t k = 0; k < keyframe_count; ++k) {
+    if (k >= prepared_until) {
+      // Up to the next scheduled solve, which moves the poses the queries start from.
+      std::size_t last = keyframe_count - 1;
+      if (every > 0) last = std::min(last, std::max<std::size_t>(1, (k + every - 1) / every) * every);
+      builder.PrepareQueries(k, last);
+      prepared_until = last + 1;
+    }
     builder.AddKeyframe(k);
     const bool wanted = builder.TakeResolveWanted();
-    if (options.resolve_every_keyframes > 0 && k > 0 &&
-        (wanted || k % static_cast<std::size_t>(options.resolve_every_keyframes) == 0)) {
+    if (every > 0 && k > 0 && (wanted || k % every == 0)) {
       auto solved = OptimizeGraph(resolve, "backend", &result.graph);
       if (!solved) return solved.error();
       ++result.resolves;
+      if (wanted) prepared_until = k + 1;  // a solve off the schedule: prepare afresh
     }
   }
+  builder.DropPreparedQueries();
   result.graph_s = since(start);
   start = Clock::now();
   auto solved = OptimizeGraph(options.solver, "backend", &result.graph);

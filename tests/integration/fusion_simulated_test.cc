@@ -87,6 +87,37 @@ TEST(FusionSimulatedTest, ScanLoopClosuresPullTheDriftBack) {
   EXPECT_LT(RmseToTruth(fused.trajectory), 0.35 * RmseToTruth(DriftRun().drifting));
 }
 
+TEST(FusionSimulatedTest, WideSearchesOnTwoThreadsBuildTheGraphOfOneThread) {
+  // The queries of keyframes up to the next scheduled solve are matched ahead of time, in
+  // parallel; a closure from a widened window solves the graph at once and they are matched
+  // afresh. Either way the graph must be the one of matching keyframe by keyframe on one thread
+  // (which an assertion also checks: each prepared query started from the pose the graph holds).
+  const DriftingRun& run = DriftRun();
+  backend::FusionOptions options;
+  options.context_closures = false;
+  options.scan_closures.drift_m_per_m = 0.05;  // windows widen after 6 m of travel
+  options.scan_closures.drift_rad_per_m = 0.002;
+  const mapping::ScanMatcher matcher{mapping::ScanMatcherOptions{}};
+  auto one = backend::FuseFilterResult(run.frames, run.drifting, matcher, {}, {}, options);
+  options.threads = 2;
+  auto two = backend::FuseFilterResult(run.frames, run.drifting, matcher, {}, {}, options);
+  ASSERT_TRUE(one.ok() && two.ok());
+  // More solves than the schedule's: widened closures were found and solved at once.
+  const std::size_t scheduled = (one.value().keyframe_frames.size() - 1) / 50;
+  EXPECT_GT(one.value().resolves, scheduled);
+  EXPECT_EQ(two.value().resolves, one.value().resolves);
+  ASSERT_EQ(two.value().closures.size(), one.value().closures.size());
+  for (std::size_t i = 0; i < one.value().closures.size(); ++i) {
+    EXPECT_EQ(two.value().closures[i].from_id, one.value().closures[i].from_id) << i;
+    EXPECT_EQ(two.value().closures[i].to_id, one.value().closures[i].to_id) << i;
+  }
+  for (std::size_t i = 0; i < one.value().trajectory.size(); ++i) {
+    ASSERT_EQ(two.value().trajectory[i].pose.x_m, one.value().trajectory[i].pose.x_m) << i;
+    ASSERT_EQ(two.value().trajectory[i].pose.theta_rad, one.value().trajectory[i].pose.theta_rad) << i;
+  }
+  EXPECT_LT(RmseToTruth(one.value().trajectory), 0.35 * RmseToTruth(run.drifting));
+}
+
 TEST(FusionSimulatedTest, ReReadSignsPullTheDriftBack) {
   const backend::FusionResult fused = Fuse(false, true);
   std::size_t context_closures = 0;
