@@ -78,9 +78,14 @@ struct FusionOptions {
   // (store sample: re-readings of one sign scatter by 0.1-0.2 m, and without the floor one
   // sign became two or three landmarks per text).
   double detection_floor_m = 0.1;
-  // Re-solve after this many new keyframes (0: only the final solve).
+  // Re-solve after this many new keyframes (0: only the final solve), warm-started, for at most
+  // resolve_iterations iterations: a re-solve only places the next queries, the final solve
+  // converges. Five, not ten, halve the re-solves' time (Intel: 0.6 s in 34 of them) and were
+  // no worse: Intel seeds 0–5 0.0218 m mean relation error (was 0.0221), FR079 unchanged;
+  // simulated mixed / loops / grocery-store 0.132 / 0.484 / 0.039 m fused RMSE over four
+  // seeds (were 0.138 / 0.492 / 0.039).
   int resolve_every_keyframes = 50;
-  int resolve_iterations = 10;
+  int resolve_iterations = 5;
   // The loss on loop-closure edges (context and scan); the relative-pose edges have none.
   GraphOptimizerOptions solver{100, RobustLoss::kCauchy, 1.0, true};
   // A loop edge whose final χ² exceeds these (99 % for 3 and 2 degrees of freedom) is reported
