@@ -22,7 +22,7 @@ struct ScanMatcherOptions {
   // when no occupied cell is near its end.
   double likelihood_sigma = 0.075;
   double null_likelihood = -0.5;
-  // A cell counts as occupied above this log-odds.
+  // A cell counts as occupied when a beam ended in it and its log-odds are above this.
   double occupied_log_odds = 0.0;
   // First hill-climbing steps, halved after each pass that finds nothing better, until
   // 'refinements' halvings found nothing. GMapping halves five times; four (to 3.1 mm and
