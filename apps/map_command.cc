@@ -15,6 +15,7 @@
 #include "backend/fusion.h"
 #include "backend/g2o_io.h"
 #include "backend/fused_map.h"
+#include "backend/smooth_scan_refinement.h"
 #include "frontend/file_io.h"
 #include "frontend/odometry_repair.h"
 #include "frontend/sensor_frames.h"
@@ -176,7 +177,14 @@ int RunMapCommand(const MapCommandOptions& options) {
       mapping::ScanRefinementOptions refinement = config.refinement;
       refinement.threads = options.threads;
       const auto refinement_start = Clock::now();
-      refined_scans = mapping::RefineScansOnFinalMap(frames, filter.matcher(), refinement, &product.result);
+      if (config.smooth_refinement && refinement.enabled) {
+        backend::SmoothRefinementOptions smooth = config.fused_map.refinement;
+        smooth.threads = options.threads;
+        refined_scans = backend::RefineScansOnMap(frames, product.result.grid, config.rbpf.matcher, smooth,
+                                                  &product.result.trajectory);
+      } else {
+        refined_scans = mapping::RefineScansOnFinalMap(frames, filter.matcher(), refinement, &product.result);
+      }
       const double refinement_s = SecondsSince(refinement_start);
       product.landmarks = filter.BestParticle().context->landmarks();
       product.has_context = rbpf_options.use_context;

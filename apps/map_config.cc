@@ -66,6 +66,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("proposal", "angular_range_rad", c.rbpf.proposal.angular_range_rad);
   visit("proposal", "angular_step_rad", c.rbpf.proposal.angular_step_rad);
   visit("refinement", "enabled", c.refinement.enabled);
+  visit("refinement", "smooth", c.smooth_refinement);
   visit("refinement", "max_shift_m", c.refinement.max_shift_m);
   visit("refinement", "max_turn_rad", c.refinement.max_turn_rad);
   visit("refinement", "linear_odometry_reliability", c.refinement.linear_odometry_reliability);

@@ -103,6 +103,35 @@ TEST(MapCommandTest, FusedWritesTheGraphTheCrossCheckAndTheFilterResultBeside) {
   }
 }
 
+// The RMSE (Eq. 21) that 'contextslam eval TRAJ --truth LOG' prints.
+double RmseToTruth(const std::string& trajectory, const std::string& log) {
+  const RunResult run = RunContextslam("eval " + trajectory + " --truth " + log);
+  const std::string key = "RMSE (Eq. 21): ";
+  const std::size_t at = run.output.find(key);
+  if (run.exit_code != 0 || at == std::string::npos) return -1.0;
+  return std::stod(run.output.substr(at + key.size()));
+}
+
+TEST(MapCommandTest, SmoothRefinementPlacesTheStoreScansCloserToTheTruth) {
+  // The simulated store sample has the true poses. Its scans have 0.01 m range noise, which the
+  // hill climbing's last steps (1.6 mm) resolve but its piecewise-constant score does not: the
+  // smooth alignment measured 0.0401 m RMSE against 0.0431 m.
+  const std::string store = std::string(CONTEXTSLAM_SOURCE_DIR) + "/data/samples/store-like.clf.gz";
+  testing::TempDir dir;
+  const std::string config = dir.Write("smooth.yaml", "refinement:\n  smooth: true\n");
+  ASSERT_EQ(RunContextslam("map " + store + " -o " + dir.File("hill") + " --method rbpf").exit_code, 0);
+  const RunResult smooth = RunContextslam("map " + store + " -o " + dir.File("smooth") + " --method rbpf --config " + config);
+  ASSERT_EQ(smooth.exit_code, 0) << smooth.output;
+  const auto report = nlohmann::json::parse(frontend::ReadWholeFile(dir.File("smooth") + "/report.json").value());
+  EXPECT_TRUE(report["config"]["refinement"]["smooth"].get<bool>());
+  EXPECT_GT(report["filter"]["refined_scans"].get<int>(), 1000);  // of 1,674 scans
+  const double hill_rmse = RmseToTruth(dir.File("hill") + "/trajectory.tum", store);
+  const double smooth_rmse = RmseToTruth(dir.File("smooth") + "/trajectory.tum", store);
+  ASSERT_GT(hill_rmse, 0.0);
+  ASSERT_GT(smooth_rmse, 0.0);
+  EXPECT_LT(smooth_rmse, hill_rmse);
+}
+
 TEST(MapCommandTest, BadLogStopsWithFileLineReasonAndWritesNothing) {
   testing::TempDir dir;
   const std::string log = dir.Write("bad.log",
