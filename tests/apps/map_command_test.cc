@@ -113,9 +113,9 @@ double RmseToTruth(const std::string& trajectory, const std::string& log) {
 }
 
 TEST(MapCommandTest, SmoothRefinementPlacesTheStoreScansCloserToTheTruth) {
-  // The simulated store sample has the true poses. Its scans have 0.01 m range noise, which the
-  // hill climbing's last steps (1.6 mm) resolve but its piecewise-constant score does not: the
-  // smooth alignment measured 0.0401 m RMSE against 0.0431 m.
+  // The simulated store sample has the true poses. The hill climbing's score is piecewise
+  // constant below a cell, the smooth alignment's field is not: measured 0.0401 m RMSE for the
+  // smooth placement against 0.0431 m, a margin the sample's fixed seed keeps.
   const std::string store = std::string(CONTEXTSLAM_SOURCE_DIR) + "/data/samples/store-like.clf.gz";
   testing::TempDir dir;
   const std::string config = dir.Write("smooth.yaml", "refinement:\n  smooth: true\n");
