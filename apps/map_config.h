@@ -32,12 +32,11 @@ struct MapConfig {
   mapping::ScanRefinementOptions refinement;
   // Place the scans on the filter's final map by the fused map's smooth alignment (its
   // fused_map.* settings: a bicubic likelihood field, Levenberg-Marquardt from each pose)
-  // instead of the refinement's hill climbing. Off by default, which keeps the filter methods
-  // GMapping's scan placement. On, measured: Intel 0.023-0.026 m (seeds 0, 3, 4) where hill
-  // climbing gives 0.036-0.038, FR079 0.040-0.042 m (seeds 0, 2, 5) for 0.053-0.056, and
-  // the refinement takes 2.9 s instead of 5.8 s on Intel. It also changes the input of the
-  // fused method's graph, whose defaults were tuned on the hill-climbed poses.
-  bool smooth_refinement = false;
+  // instead of the refinement's hill climbing, whose score is piecewise constant below a cell.
+  // Measured against hill climbing: Intel 0.023-0.026 m (seeds 0, 3, 4) for 0.036-0.038,
+  // FR079 0.040-0.042 m (seeds 0, 2, 5) for 0.053-0.056, and 2.9 s instead of 5.8 s on Intel.
+  // Off gives GMapping's scan placement, for studies that want it.
+  bool smooth_refinement = true;
   // The backend of --method fused; its context noise is taken from rbpf.context.
   backend::FusionOptions backend;
   backend::FusedMapOptions fused_map;

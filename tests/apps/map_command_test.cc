@@ -115,16 +115,18 @@ double RmseToTruth(const std::string& trajectory, const std::string& log) {
 TEST(MapCommandTest, SmoothRefinementPlacesTheStoreScansCloserToTheTruth) {
   // The simulated store sample has the true poses. The hill climbing's score is piecewise
   // constant below a cell, the smooth alignment's field is not: measured 0.0401 m RMSE for the
-  // smooth placement against 0.0431 m, a margin the sample's fixed seed keeps.
+  // smooth placement (the default) against 0.0431 m, a margin the sample's fixed seed keeps.
   const std::string store = std::string(CONTEXTSLAM_SOURCE_DIR) + "/data/samples/store-like.clf.gz";
   testing::TempDir dir;
-  const std::string config = dir.Write("smooth.yaml", "refinement:\n  smooth: true\n");
-  ASSERT_EQ(RunContextslam("map " + store + " -o " + dir.File("hill") + " --method rbpf").exit_code, 0);
-  const RunResult smooth = RunContextslam("map " + store + " -o " + dir.File("smooth") + " --method rbpf --config " + config);
+  const std::string hill_config = dir.Write("hill.yaml", "refinement:\n  smooth: false\n");
+  ASSERT_EQ(RunContextslam("map " + store + " -o " + dir.File("hill") + " --method rbpf --config " + hill_config).exit_code, 0);
+  const RunResult smooth = RunContextslam("map " + store + " -o " + dir.File("smooth") + " --method rbpf");
   ASSERT_EQ(smooth.exit_code, 0) << smooth.output;
   const auto report = nlohmann::json::parse(frontend::ReadWholeFile(dir.File("smooth") + "/report.json").value());
   EXPECT_TRUE(report["config"]["refinement"]["smooth"].get<bool>());
   EXPECT_GT(report["filter"]["refined_scans"].get<int>(), 1000);  // of 1,674 scans
+  const auto hill_report = nlohmann::json::parse(frontend::ReadWholeFile(dir.File("hill") + "/report.json").value());
+  EXPECT_FALSE(hill_report["config"]["refinement"]["smooth"].get<bool>());
   const double hill_rmse = RmseToTruth(dir.File("hill") + "/trajectory.tum", store);
   const double smooth_rmse = RmseToTruth(dir.File("smooth") + "/trajectory.tum", store);
   ASSERT_GT(hill_rmse, 0.0);
