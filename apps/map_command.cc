@@ -179,6 +179,7 @@ int RunMapCommand(const MapCommandOptions& options) {
       const auto refinement_start = Clock::now();
       if (config.smooth_refinement && refinement.enabled) {
         backend::SmoothRefinementOptions smooth = config.fused_map.refinement;
+        smooth.enabled = true;  // fused_map.align_scans is the fused map's switch, not the filter's
         smooth.threads = options.threads;
         refined_scans = backend::RefineScansOnMap(frames, product.result.grid, config.rbpf.matcher, smooth,
                                                   &product.result.trajectory);

@@ -134,6 +134,17 @@ TEST(MapCommandTest, SmoothRefinementPlacesTheStoreScansCloserToTheTruth) {
   EXPECT_LT(smooth_rmse, hill_rmse);
 }
 
+TEST(MapCommandTest, TheFusedMapsSwitchLeavesTheFiltersPlacementOn) {
+  // The smooth placement reads the fused map's alignment settings, but not its switch.
+  const std::string store = std::string(CONTEXTSLAM_SOURCE_DIR) + "/data/samples/store-like.clf.gz";
+  testing::TempDir dir;
+  const std::string config = dir.Write("c.yaml", "fused_map:\n  align_scans: false\n");
+  const RunResult run = RunContextslam("map " + store + " -o " + dir.File("out") + " --method rbpf --config " + config);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto report = nlohmann::json::parse(frontend::ReadWholeFile(dir.File("out") + "/report.json").value());
+  EXPECT_GT(report["filter"]["refined_scans"].get<int>(), 1000);  // of 1,674 scans
+}
+
 TEST(MapCommandTest, BadLogStopsWithFileLineReasonAndWritesNothing) {
   testing::TempDir dir;
   const std::string log = dir.Write("bad.log",
