@@ -92,6 +92,9 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("graph", "odometry_sigma_yaw_rad", c.backend.odometry.sigma_yaw_rad);
   visit("graph", "odometry_sigma_yaw_per_m", c.backend.odometry.sigma_yaw_per_m);
   visit("graph", "odometry_sigma_yaw_per_rad", c.backend.odometry.sigma_yaw_per_rad);
+  visit("graph", "calibrate_odometry", c.backend.calibrate_odometry);
+  visit("graph", "odometry_scale_min", c.backend.odometry_scale_min);
+  visit("graph", "odometry_scale_max", c.backend.odometry_scale_max);
   visit("graph", "resolve_every_keyframes", c.backend.resolve_every_keyframes);
   visit("graph", "resolve_iterations", c.backend.resolve_iterations);
   visit("graph", "final_iterations", c.backend.solver.max_iterations);
@@ -117,12 +120,14 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("scan_closures", "min_score", c.backend.scan_closures.min_score);
   visit("scan_closures", "drift_m_per_m", c.backend.scan_closures.drift_m_per_m);
   visit("scan_closures", "drift_rad_per_m", c.backend.scan_closures.drift_rad_per_m);
+  visit("scan_closures", "drift_through_closures", c.backend.scan_closures.drift_through_closures);
   visit("scan_closures", "max_window_m", c.backend.scan_closures.max_window_m);
   visit("scan_closures", "max_window_rad", c.backend.scan_closures.max_window_rad);
   visit("scan_closures", "wide_cells", c.backend.scan_closures.wide_cells);
   visit("scan_closures", "wide_candidates", c.backend.scan_closures.wide_candidates);
   visit("scan_closures", "wide_min_score", c.backend.scan_closures.wide_min_score);
   visit("scan_closures", "wide_keyframe_stride", c.backend.scan_closures.wide_keyframe_stride);
+  visit("scan_closures", "widen_after_m", c.backend.scan_closures.widen_after_m);
   visit("scan_closures", "sigma_xy_m", c.backend.scan_closures.sigma_xy_m);
   visit("scan_closures", "sigma_yaw_rad", c.backend.scan_closures.sigma_yaw_rad);
   visit("context_closures", "enabled", c.backend.context_closures);
@@ -184,6 +189,7 @@ std::string ValidateMapConfig(const MapConfig& c) {
   if (!(b.degenerate_match_floor > 0.0 && b.degenerate_match_floor <= 1.0)) return "graph.degenerate_match_floor must lie in (0, 1]";
   if (!valid_noise(b.relative)) return "graph.relative_sigma_* must be positive (the per-metre and per-radian parts may be 0)";
   if (!valid_noise(b.odometry)) return "graph.odometry_sigma_* must be positive (the per-metre and per-radian parts may be 0)";
+  if (!(b.odometry_scale_min > 0.0 && b.odometry_scale_min <= b.odometry_scale_max)) return "graph.odometry_scale_min must be positive and not above odometry_scale_max";
   if (b.resolve_every_keyframes < 0 || b.resolve_iterations < 0 || b.solver.max_iterations < 0) return "graph.resolve_every_keyframes and the iteration counts must not be negative";
   if (c.robust_loss != "none" && c.robust_loss != "huber" && c.robust_loss != "cauchy") return "graph.robust_loss must be none, huber or cauchy, not '" + c.robust_loss + "'";
   if (!(b.solver.robust_scale > 0.0 && b.outlier_chi2_pose > 0.0 && b.outlier_chi2_landmark > 0.0)) return "graph.robust_scale and the outlier thresholds must be positive";
@@ -192,7 +198,7 @@ std::string ValidateMapConfig(const MapConfig& c) {
   if (!(b.submaps.field_sigma_m > 0.0 && s.search.linear_step_m > 0.0 && s.search.angular_step_rad > 0.0 && s.sigma_xy_m > 0.0 && s.sigma_yaw_rad > 0.0)) return "scan_closures sigmas and steps must be positive";
   if (!(s.search.window_m >= 0.0 && s.search.window_rad >= 0.0 && s.min_travel_m >= 0.0 && s.search_radius_m >= 0.0)) return "scan_closures windows, travel and radius must not be negative";
   if (!(s.search.min_known_fraction > 0.0 && s.search.min_known_fraction <= 1.0)) return "scan_closures.min_known_fraction must be in (0, 1]";
-  if (!(s.drift_m_per_m >= 0.0 && s.drift_rad_per_m >= 0.0 && s.max_window_m >= 0.0 && s.max_window_rad >= 0.0)) return "scan_closures drifts and maximum windows must not be negative";
+  if (!(s.drift_m_per_m >= 0.0 && s.drift_rad_per_m >= 0.0 && s.max_window_m >= 0.0 && s.max_window_rad >= 0.0 && s.widen_after_m >= 0.0)) return "scan_closures drifts, widen_after_m and maximum windows must not be negative";
   if (s.wide_cells < 1 || s.wide_candidates < 1 || s.wide_keyframe_stride < 1) return "scan_closures.wide_cells, wide_candidates and wide_keyframe_stride must be at least 1";
   if (!(b.context.gate_mahalanobis_squared > 0.0 && b.context.drift_per_m >= 0.0 && b.context.loop_min_distance_m >= 0.0 && b.detection_floor_m >= 0.0)) return "context_closures gate must be positive, drift, loop distance and detection floor not negative";
   const backend::FusedMapOptions& m = c.fused_map;

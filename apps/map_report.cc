@@ -78,6 +78,7 @@ nlohmann::json BackendReportJson(const backend::FusionResult& fusion, double sec
       {"outliers", outliers},
       {"closures", closures},
       {"resolves", fusion.resolves},
+      {"odometry_noise_scale", fusion.odometry_noise_scale},
       {"final_solve", {{"iterations", fusion.final_solve.iterations},
                        {"initial_cost", fusion.final_solve.initial_cost},
                        {"final_cost", fusion.final_solve.final_cost},

@@ -9,8 +9,10 @@ target_sources(contextslam_backend PRIVATE
   fusion.cc
   g2o_io.cc
   graph_optimizer.cc
+  graph_travel.cc
   keyframes.cc
   likelihood_field.cc
+  odometry_calibration.cc
   pose_graph.cc
   scan_degeneracy.cc
   scan_loop_closure.cc

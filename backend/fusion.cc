@@ -13,6 +13,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "backend/graph_travel.h"
+#include "backend/odometry_calibration.h"
 #include "backend/scan_degeneracy.h"
 
 namespace contextslam::backend {
@@ -86,6 +88,7 @@ class GraphBuilder {
         travel_(TravelAtKeyframes(filter, keyframes_)),
         associator_(options.context),
         next_landmark_id_(static_cast<int>(keyframes_.size())),
+        closure_links_(keyframes_.size()),
         arena_(std::max(1, options.threads)) {}
 
   void AddKeyframe(std::size_t k) {
@@ -264,12 +267,23 @@ class GraphBuilder {
     const ScanLoopClosureOptions& o = options_.scan_closures;
     // Widened searches cost more: only every wide_keyframe_stride keyframes.
     const bool may_widen = k % static_cast<std::size_t>(std::max(1, o.wide_keyframe_stride)) == 0;
+    const bool grows = o.drift_m_per_m > 0.0 || o.drift_rad_per_m > 0.0;
+    const std::vector<double> along =
+        may_widen && grows && o.drift_through_closures ? TravelAlongGraph(travel_, closure_links_, k)
+                                                        : std::vector<double>{};
     std::vector<std::pair<double, Candidate>> near;  // (distance, candidate)
     for (std::size_t s = 0; s < submaps_.size(); ++s) {
       const Submap& submap = submaps_[s];
       const double travel = travel_[k] - travel_[submap.last_keyframe];
       if (submap.last_keyframe >= k || travel < o.min_travel_m) continue;
-      const double drift_travel = may_widen ? travel : 0.0;
+      double drift_travel = 0.0;
+      if (may_widen) {
+        drift_travel = travel;
+        for (std::size_t j = submap.first_keyframe; j <= submap.last_keyframe && !along.empty(); ++j) {
+          drift_travel = std::min(drift_travel, along[j]);
+        }
+        if (drift_travel < o.widen_after_m) drift_travel = 0.0;
+      }
       const double radius = o.search_radius_m + WindowAfterTravel(o, drift_travel).window_m - o.search.window_m;
       double nearest = std::numeric_limits<double>::infinity();
       for (std::size_t j = submap.first_keyframe; j <= submap.last_keyframe; ++j) {
@@ -302,15 +316,26 @@ class GraphBuilder {
       if (!matches[i]) continue;
       const Submap& submap = submaps_[candidates[i].submap];
       const frontend::Pose2& z = matches[i]->pose_in_anchor;
-      Se2Edge edge{static_cast<int>(submap.first_keyframe), static_cast<int>(k), z.x_m, z.y_m, z.theta_rad,
-                   Eigen::Vector3d(1.0 / (o.sigma_xy_m * o.sigma_xy_m), 1.0 / (o.sigma_xy_m * o.sigma_xy_m),
-                                   1.0 / (o.sigma_yaw_rad * o.sigma_yaw_rad))
-                       .asDiagonal()};
+      const Eigen::Matrix3d information =
+          Eigen::Vector3d(1.0 / (o.sigma_xy_m * o.sigma_xy_m), 1.0 / (o.sigma_xy_m * o.sigma_xy_m),
+                          1.0 / (o.sigma_yaw_rad * o.sigma_yaw_rad))
+              .asDiagonal();
+      Se2Edge edge{static_cast<int>(submap.first_keyframe), static_cast<int>(k), z.x_m, z.y_m, z.theta_rad, information};
       edge.robust = true;
       graph_.pose_edges.push_back(edge);
       result_->closures.push_back({"scan", edge.from_id, edge.to_id, "", matches[i]->score});
       closure_edges_.push_back(graph_.pose_edges.size() - 1);
-      resolve_wanted_ = resolve_wanted_ || matches[i]->widened;
+      if (matches[i]->widened) {
+        // Solve at once only when the closure moves the estimate: one that agrees with it
+        // changes nothing the next queries start from.
+        const frontend::Pose2 now = ToPose(graph_.poses[submap.first_keyframe]).Between(ToPose(graph_.poses[k]));
+        const Eigen::Vector3d e(now.x_m - z.x_m, now.y_m - z.y_m, frontend::NormalizeAngle(now.theta_rad - z.theta_rad));
+        resolve_wanted_ = resolve_wanted_ || e.dot(information * e) > options_.outlier_chi2_pose;
+      }
+      for (std::size_t j = submap.first_keyframe; j <= submap.last_keyframe; ++j) {
+        closure_links_[k].push_back(j);
+        closure_links_[j].push_back(k);
+      }
     }
   }
 
@@ -327,6 +352,7 @@ class GraphBuilder {
   int next_landmark_id_;
   std::vector<std::size_t> closure_edges_;  // per result_->closures: its index in its edge list
   bool resolve_wanted_ = false;
+  std::vector<std::vector<std::size_t>> closure_links_;  // per keyframe: those scan closures tie it to
   std::size_t prepared_first_ = 0;  // the keyframe of prepared_[0]
   std::vector<Query> prepared_;     // queries of keyframes prepared_first_ on, see PrepareQueries
   Eigen::Matrix2d previous_spread_ = 0.5 * Eigen::Matrix2d::Identity();  // the last keyframe's SurfaceNormalSpread
@@ -365,12 +391,20 @@ frontend::Result<FusionResult> FuseFilterResult(const std::vector<frontend::Sens
                                                 const mapping::ScanMatcher& matcher,
                                                 const mapping::OccupancyGridOptions& grid_options,
                                                 const mapping::ScanInsertionOptions& insertion_options,
-                                                const FusionOptions& options) {
+                                                const FusionOptions& options_in) {
   FusionResult result;
   if (filter_trajectory.empty() || filter_trajectory.size() != frames.size()) {
     return frontend::InputError{"backend", 0, "the filter's trajectory must hold one pose per frame"};
   }
-  result.keyframe_frames = SelectKeyframes(filter_trajectory, frames, options.keyframes);
+  result.keyframe_frames = SelectKeyframes(filter_trajectory, frames, options_in.keyframes);
+  FusionOptions options = options_in;
+  if (options.odometry_edges && options.calibrate_odometry) {
+    result.odometry_noise_scale = std::clamp(
+        OdometryTranslationNoiseScale(frames, filter_trajectory, result.keyframe_frames, options.odometry),
+        options.odometry_scale_min, options.odometry_scale_max);
+    options.odometry.sigma_xy_m *= result.odometry_noise_scale;
+    options.odometry.sigma_xy_per_m *= result.odometry_noise_scale;
+  }
   using Clock = std::chrono::steady_clock;
   auto since = [](Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); };
   auto start = Clock::now();

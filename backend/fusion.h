@@ -35,8 +35,8 @@ struct RelativeEdgeNoise {
   double sigma_yaw_per_m = 0.0;
 };
 
-// The wheel odometry's edge noise (see FusionOptions::odometry_edges). 5 % per metre: with 3 %
-// Intel's error rises (its odometry is poor), with 10 % the loops world gains little.
+// The wheel odometry's edge noise (see FusionOptions::odometry_edges), before the calibration
+// to the log scales its translational part (FusionOptions::calibrate_odometry).
 inline RelativeEdgeNoise WheelOdometryNoise() {
   RelativeEdgeNoise noise;
   noise.sigma_xy_m = 0.005;
@@ -68,6 +68,15 @@ struct FusionOptions {
   // better nor worse.
   bool odometry_edges = true;
   RelativeEdgeNoise odometry = WheelOdometryNoise();
+  // Scale the odometry's translational noise by what this log shows
+  // (OdometryTranslationNoiseScale), within [min, max]: wheel odometry differs by robot and
+  // floor. Measured scales: Intel 2.1-2.4, FR079 0.84-0.87, the simulated worlds 0.27-0.56.
+  // Fused RMSE, four seeds each, simulated mixed / loops / grocery-store: 0.108 / 0.497 /
+  // 0.033 m against 0.135 / 0.521 / 0.034 with the model as it is; Intel seeds 0-5 0.0217 m
+  // mean relation error against 0.0221, FR079 unchanged.
+  bool calibrate_odometry = true;
+  double odometry_scale_min = 0.25;
+  double odometry_scale_max = 4.0;
   SubmapOptions submaps;
   ScanLoopClosureOptions scan_closures;
   bool context_closures = true;
@@ -117,6 +126,7 @@ struct FusionResult {
   std::size_t context_edges = 0;
   std::size_t scan_closure_attempts = 0;
   std::size_t resolves = 0;
+  double odometry_noise_scale = 1.0;  // the odometry edges' translational noise, times the model's
   OptimizationSummary final_solve;
   CrossCheck cross_check;
   // Wall time of the stages, seconds.

@@ -21,16 +21,21 @@ struct ScanLoopClosureOptions {
   int keyframe_stride = 2;
   int max_submaps_per_query = 3;
   CorrelativeSearchOptions search;
-  // The pose of a scan far along the path from a submap may be off by more than the search
-  // window. The window then grows by these per metre travelled since the submap's last keyframe,
-  // up to the maxima, and is searched in two levels first (SearchWide: blocks of 'wide_cells'
-  // cells, the best 'wide_candidates' of them searched finely); the submaps searched lie within
-  // search_radius_m plus that growth, and a closure it finds has the graph solved at once. 0 per
-  // metre: the window never grows. Off by default, for its cost: with 0.02 m and 0.001 rad per
-  // metre, the simulated loops world's fused error falls from 0.52 to 0.31 m (four seeds), but on
-  // Intel, whose error it leaves about as it was, the backend takes several times as long.
-  double drift_m_per_m = 0.0;
-  double drift_rad_per_m = 0.0;
+  // The pose of a scan far from a submap may be off by more than the search window. The window
+  // then grows by these per metre of travel between the two, up to the maxima, and is searched
+  // in two levels first (SearchWide: blocks of 'wide_cells' cells, the best 'wide_candidates' of
+  // them searched finely); the submaps searched lie within search_radius_m plus that growth, and
+  // a closure it finds that disagrees with the estimate has the graph solved at once. The travel
+  // is counted along the graph (drift_through_closures: through earlier scan closures, see
+  // TravelAlongGraph, which on Intel keeps it short), and only from widen_after_m on: drift that
+  // large only comes from a long excursion. Fused RMSE, four seeds, simulated loops world:
+  // 0.31 m against 0.50 without growth; mixed and grocery-store within 2 %; Intel's and
+  // FR079's relation errors within 0.2 mm, the graph's time on Intel 0.2-0.4 s longer. Along the
+  // path alone, the loops world gains about as much but Intel's graph takes 40 s. 0 per metre:
+  // the window never grows.
+  double drift_m_per_m = 0.05;
+  double drift_rad_per_m = 0.001;
+  bool drift_through_closures = true;
   double max_window_m = 3.0;
   double max_window_rad = 0.2;
   int wide_cells = 4;
@@ -40,6 +45,8 @@ struct ScanLoopClosureOptions {
   // Widened searches are costly: only at every this many keyframes (on the loops world, every
   // fourth loses most of the gain).
   int wide_keyframe_stride = 1;
+  // Widen only for a travel (as counted above) of at least this much.
+  double widen_after_m = 40.0;
   // A match must score this much (mean likelihood field over known beams) to become an edge.
   double min_score = 0.6;
   // Noise of an accepted closure (its information is the inverse square).

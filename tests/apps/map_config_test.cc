@@ -102,19 +102,39 @@ TEST(MapConfigTest, ReadsWhichScansMakeTheSubmaps) {
   EXPECT_FALSE(MapConfig{}.backend.submaps.keyframe_scans_only);
 }
 
+TEST(MapConfigTest, ReadsAndChecksTheOdometryCalibration) {
+  testing::TempDir dir;
+  auto off = LoadMapConfig(dir.Write("o.yaml", "graph:\n  calibrate_odometry: false\n  odometry_scale_min: 0.5\n"
+                                               "  odometry_scale_max: 2\n"),
+                           MapConfig{});
+  ASSERT_TRUE(off.ok()) << off.error().ToString();
+  EXPECT_FALSE(off.value().backend.calibrate_odometry);
+  EXPECT_DOUBLE_EQ(off.value().backend.odometry_scale_min, 0.5);
+  EXPECT_DOUBLE_EQ(off.value().backend.odometry_scale_max, 2.0);
+  auto crossed = LoadMapConfig(dir.Write("x.yaml", "graph:\n  odometry_scale_min: 3\n  odometry_scale_max: 2\n"), MapConfig{});
+  ASSERT_FALSE(crossed.ok());
+  EXPECT_THAT(crossed.error().reason, HasSubstr("odometry_scale_min must be positive and not above odometry_scale_max"));
+}
+
 TEST(MapConfigTest, ReadsAndChecksTheScanClosuresWidenedWindow) {
   testing::TempDir dir;
-  auto wide = LoadMapConfig(dir.Write("w.yaml", "scan_closures:\n  drift_m_per_m: 0.05\n  max_window_rad: 0.3\n"
-                                                "  wide_cells: 8\n  wide_min_score: 0.9\n"),
+  auto wide = LoadMapConfig(dir.Write("w.yaml", "scan_closures:\n  drift_m_per_m: 0.03\n  max_window_rad: 0.3\n"
+                                                "  wide_cells: 8\n  wide_min_score: 0.9\n"
+                                                "  drift_through_closures: false\n  widen_after_m: 15\n"),
                             MapConfig{});
   ASSERT_TRUE(wide.ok()) << wide.error().ToString();
-  EXPECT_DOUBLE_EQ(wide.value().backend.scan_closures.drift_m_per_m, 0.05);
+  EXPECT_DOUBLE_EQ(wide.value().backend.scan_closures.drift_m_per_m, 0.03);
+  EXPECT_FALSE(wide.value().backend.scan_closures.drift_through_closures);
+  EXPECT_DOUBLE_EQ(wide.value().backend.scan_closures.widen_after_m, 15.0);
   EXPECT_DOUBLE_EQ(wide.value().backend.scan_closures.max_window_rad, 0.3);
   EXPECT_EQ(wide.value().backend.scan_closures.wide_cells, 8);
   EXPECT_DOUBLE_EQ(wide.value().backend.scan_closures.wide_min_score, 0.9);
   auto negative = LoadMapConfig(dir.Write("n.yaml", "scan_closures:\n  drift_rad_per_m: -0.1\n"), MapConfig{});
   ASSERT_FALSE(negative.ok());
-  EXPECT_THAT(negative.error().reason, HasSubstr("drifts and maximum windows must not be negative"));
+  EXPECT_THAT(negative.error().reason, HasSubstr("must not be negative"));
+  auto negative_after = LoadMapConfig(dir.Write("a.yaml", "scan_closures:\n  widen_after_m: -1\n"), MapConfig{});
+  ASSERT_FALSE(negative_after.ok());
+  EXPECT_THAT(negative_after.error().reason, HasSubstr("must not be negative"));
   auto no_cells = LoadMapConfig(dir.Write("c.yaml", "scan_closures:\n  wide_candidates: 0\n"), MapConfig{});
   ASSERT_FALSE(no_cells.ok());
   EXPECT_THAT(no_cells.error().reason, HasSubstr("wide_cells, wide_candidates and wide_keyframe_stride must be at least 1"));

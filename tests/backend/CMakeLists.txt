@@ -9,7 +9,9 @@ contextslam_add_test(backend_tests
     fusion_test.cc
     g2o_io_test.cc
     graph_optimizer_test.cc
+    graph_travel_test.cc
     keyframes_test.cc
+    odometry_calibration_test.cc
     point_in_pose_residual_test.cc
     pose_prior_residual_test.cc
     range_bearing_residual_test.cc

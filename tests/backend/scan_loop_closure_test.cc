@@ -9,7 +9,6 @@ namespace {
 
 TEST(ScanLoopClosureTest, TheWindowGrowsWithTheTravelUpToItsMaximum) {
   ScanLoopClosureOptions options;  // ±0.3 m, ±0.1 rad; at most 3 m, 0.2 rad
-  EXPECT_DOUBLE_EQ(WindowAfterTravel(options, 1000.0).window_m, 0.3);  // off by default
   options.drift_m_per_m = 0.02;
   options.drift_rad_per_m = 0.001;
   EXPECT_DOUBLE_EQ(WindowAfterTravel(options, 5.0).window_m, 0.3);

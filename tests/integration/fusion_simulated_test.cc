@@ -97,6 +97,7 @@ TEST(FusionSimulatedTest, WideSearchesOnTwoThreadsBuildTheGraphOfOneThread) {
   options.context_closures = false;
   options.scan_closures.drift_m_per_m = 0.05;  // windows widen after 6 m of travel
   options.scan_closures.drift_rad_per_m = 0.002;
+  options.scan_closures.widen_after_m = 0.0;
   const mapping::ScanMatcher matcher{mapping::ScanMatcherOptions{}};
   auto one = backend::FuseFilterResult(run.frames, run.drifting, matcher, {}, {}, options);
   options.threads = 2;
