@@ -11,10 +11,14 @@ namespace contextslam::backend {
 
 struct FusedMapOptions {
   SmoothRefinementOptions refinement;
-  // Alignment rounds (see BuildFusedMap). On Intel one round takes the relation error from
-  // 0.042 m, 0.70° to 0.027 m, 0.43°, three to 0.0255 m, 0.42°, five to 0.0254 m; the rounds
-  // before the last align only the keyframes, an eighth of the scans.
-  int rounds = 3;
+  // Alignment rounds (see BuildFusedMap); the rounds before the last align only the keyframes,
+  // an eighth of the scans. On Intel (from hill-climbed filter poses) one round took the
+  // relation error from 0.042 m, 0.70° to 0.027 m, 0.43°, three to 0.0255 m, five to
+  // 0.0254 m. From the smooth placement two are as good as three within a millimetre (Intel
+  // seeds 0-5: 0.0216 m mean against 0.0213, FR079 0.0382 / 0.0367 m against 0.0375 /
+  // 0.0365; simulated worlds within 4 %), and the round saved keeps the backend within a
+  // quarter of the mapping time.
+  int rounds = 2;
 };
 
 // The fused occupancy grid. Scans are aligned by a ScanAligner to the map of the keyframes'

@@ -163,13 +163,13 @@ std::optional<frontend::Pose2> ScanAligner::Align(const std::vector<frontend::Se
     return result;
   };
   std::optional<frontend::Pose2> result = solve(start);
-  if (best < options_.recovery_below) {
-    // A poor fit from every start: also align from the best pose of an exhaustive search
-    // around the start, and keep whichever alignment fits the map better.
+  const double fit = result ? MeanField(field, placement, scan.end_points, *result) : best;
+  if (fit < options_.recovery_below) {
+    // A poor fit, even aligned: also align from the best pose of an exhaustive search around
+    // the start, and keep whichever alignment fits the map better.
     const CorrelativeMatch match = SearchCorrelative(field_->lookup, scan.end_points, start, options_.recovery_search);
     const std::optional<frontend::Pose2> recovered = match.ok ? solve(match.pose) : std::nullopt;
-    if (recovered && MeanField(field, placement, scan.end_points, *recovered) >
-                         MeanField(field, placement, scan.end_points, result ? *result : start) + options_.recovery_margin) {
+    if (recovered && MeanField(field, placement, scan.end_points, *recovered) > fit + options_.recovery_margin) {
       result = recovered;
     }
   }

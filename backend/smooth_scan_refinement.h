@@ -38,18 +38,19 @@ struct SmoothRefinementOptions {
   // Besides its own pose, a scan may start from where each of this many frames before and after
   // it, with the odometry between them, put it: whichever fits the map best.
   int neighbour_starts = 1;
-  // A scan that fits the map poorly from every start (mean field value of its end points below
+  // A scan that fits the map poorly even aligned (mean field value of its end points below
   // recovery_below; 0 turns this off) is also searched for around its start with the
   // correlative matcher, aligned from the best candidate too, and placed wherever its alignment
   // fits the map better by more than recovery_margin. These are scans put wrong by more than the
   // alignment may move them: Intel has frames whose own odometry is out of order. Intel fused,
   // seeds 0-5: relation error 0.0221 m, 0.32-0.43° (mean, range), against 0.0237 m,
   // 0.36-0.46° without; FR079 unchanged in translation, 0.45-0.48° against 0.45-0.49°. The
-  // window of ±0.2 m, ±0.05 rad costs 0.1 s on Intel (two threads), the matcher's own ±0.3 m,
-  // ±0.1 rad 0.8 s for about the same gain.
+  // window is ±0.2 m, ±0.05 rad in steps of two cells (the alignment from the best of them
+  // closes the last cell): one in eight of Intel's alignments recovers, and with one-cell steps
+  // and the fit tested before aligning, recoveries took 40 % of the filter's smooth placement.
   double recovery_below = 0.85;
   double recovery_margin = 0.02;
-  CorrelativeSearchOptions recovery_search{0.2, 0.05};
+  CorrelativeSearchOptions recovery_search{0.2, 0.05, 0.1, 0.01};
   // Frames are refined independently, in parallel; the result does not depend on this.
   int threads = 1;
 };
