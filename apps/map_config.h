@@ -33,8 +33,8 @@ struct MapConfig {
   // Place the scans on the filter's final map by the fused map's smooth alignment (its
   // fused_map.* settings: a bicubic likelihood field, Levenberg-Marquardt from each pose)
   // instead of the refinement's hill climbing, whose score is piecewise constant below a cell.
-  // Measured against hill climbing: Intel 0.023-0.026 m (seeds 0, 3, 4) for 0.036-0.038,
-  // FR079 0.040-0.042 m (seeds 0, 2, 5) for 0.053-0.056, and 2.9 s instead of 5.8 s on Intel.
+  // Measured against hill climbing, seeds 0-7: Intel 0.022-0.026 m relation error for
+  // 0.035-0.038, FR079 0.040-0.042 m for 0.052-0.056; on Intel 2.4 s instead of 5.8 s.
   // Off gives GMapping's scan placement, for studies that want it.
   bool smooth_refinement = true;
   // The backend of --method fused; its context noise is taken from rbpf.context.

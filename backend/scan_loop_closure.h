@@ -30,9 +30,9 @@ struct ScanLoopClosureOptions {
   // TravelAlongGraph, which on Intel keeps it short), and only from widen_after_m on: drift that
   // large only comes from a long excursion. Fused RMSE, four seeds, simulated loops world:
   // 0.31 m against 0.50 without growth; mixed and grocery-store within 2 %; Intel's and
-  // FR079's relation errors within 0.2 mm, the graph's time on Intel 0.2-0.4 s longer. Along the
-  // path alone, the loops world gains about as much but Intel's graph takes 40 s. 0 per metre:
-  // the window never grows.
+  // FR079's relation errors within 0.2 mm, the graph's time on Intel 0.2-0.4 s longer. Counted
+  // along the path from the first metre, the loops world gains more (0.21 m) but Intel's graph
+  // takes 40 s, not 1.4. 0 per metre: the window never grows.
   double drift_m_per_m = 0.05;
   double drift_rad_per_m = 0.001;
   bool drift_through_closures = true;
