@@ -71,6 +71,12 @@ std::vector<double> TravelAtKeyframes(const std::vector<frontend::StampedPose>& 
   return travel;
 }
 
+std::vector<std::pair<std::size_t, std::size_t>> SubmapKeyframes(const std::vector<Submap>& submaps) {
+  std::vector<std::pair<std::size_t, std::size_t>> ranges;
+  for (const Submap& submap : submaps) ranges.emplace_back(submap.first_keyframe, submap.last_keyframe);
+  return ranges;
+}
+
 // The graph under construction and where its loop edges sit in it.
 class GraphBuilder {
  public:
@@ -88,7 +94,7 @@ class GraphBuilder {
         travel_(TravelAtKeyframes(filter, keyframes_)),
         associator_(options.context),
         next_landmark_id_(static_cast<int>(keyframes_.size())),
-        closure_links_(keyframes_.size()),
+        loop_ties_(SubmapKeyframes(submaps_), keyframes_.size()),
         arena_(std::max(1, options.threads)) {}
 
   void AddKeyframe(std::size_t k) {
@@ -269,8 +275,7 @@ class GraphBuilder {
     const bool may_widen = k % static_cast<std::size_t>(std::max(1, o.wide_keyframe_stride)) == 0;
     const bool grows = o.drift_m_per_m > 0.0 || o.drift_rad_per_m > 0.0;
     const std::vector<double> along =
-        may_widen && grows && o.drift_through_closures ? TravelAlongGraph(travel_, closure_links_, k)
-                                                        : std::vector<double>{};
+        may_widen && grows && o.drift_through_closures ? loop_ties_.TravelFrom(travel_, k) : std::vector<double>{};
     std::vector<std::pair<double, Candidate>> near;  // (distance, candidate)
     for (std::size_t s = 0; s < submaps_.size(); ++s) {
       const Submap& submap = submaps_[s];
@@ -332,10 +337,7 @@ class GraphBuilder {
         const Eigen::Vector3d e(now.x_m - z.x_m, now.y_m - z.y_m, frontend::NormalizeAngle(now.theta_rad - z.theta_rad));
         resolve_wanted_ = resolve_wanted_ || e.dot(information * e) > options_.outlier_chi2_pose;
       }
-      for (std::size_t j = submap.first_keyframe; j <= submap.last_keyframe; ++j) {
-        closure_links_[k].push_back(j);
-        closure_links_[j].push_back(k);
-      }
+      loop_ties_.AddClosure(k, candidates[i].submap);
     }
   }
 
@@ -352,7 +354,7 @@ class GraphBuilder {
   int next_landmark_id_;
   std::vector<std::size_t> closure_edges_;  // per result_->closures: its index in its edge list
   bool resolve_wanted_ = false;
-  std::vector<std::vector<std::size_t>> closure_links_;  // per keyframe: those scan closures tie it to
+  LoopTies loop_ties_;  // the scan closures so far, for the travel along the graph
   std::size_t prepared_first_ = 0;  // the keyframe of prepared_[0]
   std::vector<Query> prepared_;     // queries of keyframes prepared_first_ on, see PrepareQueries
   Eigen::Matrix2d previous_spread_ = 0.5 * Eigen::Matrix2d::Identity();  // the last keyframe's SurfaceNormalSpread

@@ -27,7 +27,7 @@ struct ScanLoopClosureOptions {
   // them searched finely); the submaps searched lie within search_radius_m plus that growth, and
   // a closure it finds that disagrees with the estimate has the graph solved at once. The travel
   // is counted along the graph (drift_through_closures: through earlier scan closures, see
-  // TravelAlongGraph, which on Intel keeps it short), and only from widen_after_m on: drift that
+  // LoopTies::TravelFrom, which on Intel keeps it short), and only from widen_after_m on: drift that
   // large only comes from a long excursion. Fused RMSE, four seeds, simulated loops world:
   // 0.31 m against 0.50 without growth; mixed and grocery-store within 2 %; Intel's and
   // FR079's relation errors within 0.2 mm, the graph's time on Intel 0.2-0.4 s longer. Counted
