@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include "apps/map_config.h"
@@ -82,6 +83,17 @@ std::vector<frontend::Pose2> Poses(const std::vector<frontend::StampedPose>& tra
 // The poses in time order, those of equal stamps in frame order. Frames follow each sensor's
 // file order, whose stamps may step back (see frontend::CarmenReadOptions); a TUM file is read
 // as a time series.
+// The landmarks moved rigidly by 'by' (a position p becomes by ⊕ p), covariances turned with them.
+std::vector<mapping::ContextLandmark> MovedLandmarks(std::vector<mapping::ContextLandmark> landmarks,
+                                                     const frontend::Pose2& by) {
+  const Eigen::Matrix2d r = Eigen::Rotation2Dd(by.theta_rad).toRotationMatrix();
+  for (mapping::ContextLandmark& landmark : landmarks) {
+    landmark.mean_m = by.TransformPoint(landmark.mean_m);
+    landmark.covariance = r * landmark.covariance * r.transpose();
+  }
+  return landmarks;
+}
+
 std::vector<frontend::StampedPose> SortedByTime(std::vector<frontend::StampedPose> trajectory) {
   std::stable_sort(trajectory.begin(), trajectory.end(),
                    [](const auto& a, const auto& b) { return a.timestamp_s < b.timestamp_s; });
@@ -204,16 +216,21 @@ int RunMapCommand(const MapCommandOptions& options) {
         filtered = std::move(product);
         backend::FusedMapOptions fused_map_options = config.fused_map;
         fused_map_options.refinement.threads = options.threads;
-        std::size_t aligned_scans = 0;
+        backend::FusedMapReport fused_map_report;
         const auto fused_map_start = Clock::now();
+        // The filter's map frame is where its first frame's odometry put the robot.
         product = MapProduct{backend::BuildFusedMap(frames, fused.value().trajectory, fused.value().keyframe_frames,
-                                                    config.grid, config.insertion,
-                                                    config.rbpf.matcher, fused_map_options, &aligned_scans),
-                             fused.value().landmarks, true};
+                                                    config.grid, config.insertion, config.rbpf.matcher,
+                                                    fused_map_options, frames.front().odometry.pose, &fused_map_report),
+                             MovedLandmarks(fused.value().landmarks, fused_map_report.moved_by), true};
         const double fused_map_s = SecondsSince(fused_map_start);
         graph_g2o = backend::FormatG2o(fused.value().graph);
         backend_report = BackendReportJson(fused.value(), SecondsSince(backend_start));
-        backend_report["aligned_scans"] = aligned_scans;
+        backend_report["aligned_scans"] = fused_map_report.aligned_scans;
+        backend_report["anchored_to_start"] = fused_map_report.anchored;
+        backend_report["moved_by"] = {{"x_m", fused_map_report.moved_by.x_m},
+                                      {"y_m", fused_map_report.moved_by.y_m},
+                                      {"theta_rad", fused_map_report.moved_by.theta_rad}};
         backend_report["seconds"]["fused_map"] = fused_map_s;
       }
     }

@@ -137,6 +137,7 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("context_closures", "detection_floor_m", c.backend.detection_floor_m);
   visit("fused_map", "align_scans", c.fused_map.refinement.enabled);
   visit("fused_map", "rounds", c.fused_map.rounds);
+  visit("fused_map", "anchor_to_start", c.fused_map.anchor_to_start);
   visit("fused_map", "field_sigma_m", c.fused_map.refinement.field_sigma_m);
   visit("fused_map", "occupied_log_odds", c.fused_map.refinement.occupied_log_odds);
   visit("fused_map", "translation_weight", c.fused_map.refinement.translation_weight);

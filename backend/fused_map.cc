@@ -31,12 +31,16 @@ mapping::OccupancyGrid InsertFrames(const std::vector<frontend::SensorFrame>& fr
 // Aligns the frames 'which' (every frame when null) with 'aligner' and inserts their scans, in
 // that order, at the aligned poses (or the old ones where the alignment failed): the insertion,
 // which must keep the order, runs beside the alignments of the frames after it. Returns the
-// grid; the aligned poses replace those of 'trajectory', and 'aligned' counts them.
+// grid; the aligned poses replace those of 'trajectory', and 'aligned' counts them. With 'start'
+// (and 'which' null), every pose is then moved rigidly so that frame 0's aligned pose becomes
+// 'start' (not when frame 0 could not be aligned): the grid is drawn moved, and 'anchor' tells
+// the motion.
 mapping::OccupancyGrid AlignAndInsert(const std::vector<frontend::SensorFrame>& frames,
                                       const std::vector<std::size_t>* which, const ScanAligner& aligner,
                                       const mapping::OccupancyGridOptions& grid_options,
                                       const mapping::ScanInsertionOptions& insertion_options, int threads,
-                                      std::vector<frontend::StampedPose>* trajectory, std::size_t* aligned) {
+                                      const frontend::Pose2* start, std::vector<frontend::StampedPose>* trajectory,
+                                      std::size_t* aligned, FusedMapReport* anchor) {
   mapping::OccupancyGrid grid(grid_options);
   const std::size_t frame_count = std::min(frames.size(), trajectory->size());
   const std::size_t count = which != nullptr ? which->size() : frame_count;  // jobs
@@ -45,6 +49,9 @@ mapping::OccupancyGrid AlignAndInsert(const std::vector<frontend::SensorFrame>& 
   constexpr std::size_t kChunk = 32;  // frames per pipeline token
   std::size_t next = 0;
   std::atomic<std::size_t> moved{0};
+  std::vector<char> was_aligned(frame_count, 0);
+  frontend::Pose2 moved_by;  // identity until frame 0 sets it
+  const bool anchoring = start != nullptr && which == nullptr && frame_count > 0;
   tbb::task_arena arena(std::max(1, threads));
   arena.execute([&] {
     tbb::parallel_pipeline(
@@ -67,6 +74,7 @@ mapping::OccupancyGrid AlignAndInsert(const std::vector<frontend::SensorFrame>& 
                     if (f >= frame_count) continue;
                     if (const std::optional<frontend::Pose2> pose = aligner.Align(frames, input, f)) {
                       (*trajectory)[f].pose = *pose;
+                      was_aligned[f] = 1;
                       ++moved;
                     }
                   }
@@ -75,7 +83,15 @@ mapping::OccupancyGrid AlignAndInsert(const std::vector<frontend::SensorFrame>& 
             tbb::make_filter<std::size_t, void>(tbb::filter_mode::serial_in_order, [&](std::size_t first) {
               for (std::size_t j = first; j < std::min(first + kChunk, count); ++j) {
                 const std::size_t f = frame_of(j);
-                if (f < frame_count) mapping::InsertScan((*trajectory)[f].pose, frames[f].scan, insertion_options, &grid);
+                if (f >= frame_count) continue;
+                if (anchoring && f == 0 && was_aligned[0]) {
+                  moved_by = start->Compose((*trajectory)[0].pose.Inverse());
+                  anchor->anchored = true;
+                  anchor->moved_by = moved_by;
+                }
+                frontend::Pose2& pose = (*trajectory)[f].pose;
+                pose = moved_by.Compose(pose);
+                mapping::InsertScan(pose, frames[f].scan, insertion_options, &grid);
               }
             }));
   });
@@ -91,7 +107,8 @@ mapping::MappingResult BuildFusedMap(const std::vector<frontend::SensorFrame>& f
                                      const mapping::OccupancyGridOptions& grid_options,
                                      const mapping::ScanInsertionOptions& insertion_options,
                                      const mapping::ScanMatcherOptions& beams, const FusedMapOptions& options,
-                                     std::size_t* refined_scans) {
+                                     const frontend::Pose2& start, FusedMapReport* report) {
+  *report = FusedMapReport{};
   std::size_t refined = 0;
   const bool refine = options.refinement.enabled && options.rounds > 0;
   mapping::OccupancyGrid target =
@@ -101,11 +118,12 @@ mapping::MappingResult BuildFusedMap(const std::vector<frontend::SensorFrame>& f
     const ScanAligner aligner(target, beams, options.refinement);
     if (!aligner.usable()) break;
     if (round + 1 == options.rounds) {
-      mapping::MappingResult result{AlignAndInsert(frames, nullptr, aligner, grid_options, insertion_options,
-                                                   options.refinement.threads, &trajectory, &refined),
-                                    {}};
+      mapping::MappingResult result{
+          AlignAndInsert(frames, nullptr, aligner, grid_options, insertion_options, options.refinement.threads,
+                         options.anchor_to_start ? &start : nullptr, &trajectory, &refined, report),
+          {}};
       result.trajectory = std::move(trajectory);
-      if (refined_scans != nullptr) *refined_scans = refined;
+      report->aligned_scans = refined;
       return result;
     }
     // Only the keyframes make the next target, each inserted as soon as it is aligned; the
@@ -113,7 +131,7 @@ mapping::MappingResult BuildFusedMap(const std::vector<frontend::SensorFrame>& f
     const std::vector<frontend::StampedPose> before = trajectory;
     std::size_t keyframes_aligned = 0;
     target = AlignAndInsert(frames, &keyframe_frames, aligner, grid_options, insertion_options,
-                            options.refinement.threads, &trajectory, &keyframes_aligned);
+                            options.refinement.threads, nullptr, &trajectory, &keyframes_aligned, report);
     std::vector<Se2Vertex> aligned;
     for (std::size_t k = 0; k < keyframe_frames.size(); ++k) {
       const frontend::Pose2& p = trajectory[keyframe_frames[k]].pose;
@@ -121,7 +139,7 @@ mapping::MappingResult BuildFusedMap(const std::vector<frontend::SensorFrame>& f
     }
     trajectory = InterpolateFromKeyframes(before, keyframe_frames, aligned);
   }
-  if (refined_scans != nullptr) *refined_scans = refined;
+  report->aligned_scans = refined;
   mapping::MappingResult result{InsertFrames(frames, trajectory, nullptr, grid_options, insertion_options), {}};
   result.trajectory = std::move(trajectory);
   return result;

@@ -145,6 +145,52 @@ TEST(MapCommandTest, TheFusedMapsSwitchLeavesTheFiltersPlacementOn) {
   EXPECT_GT(report["filter"]["refined_scans"].get<int>(), 1000);  // of 1,674 scans
 }
 
+TEST(MapCommandTest, TheFusedMapIsMovedSoThatItsFirstScanLiesWhereTheRobotStarted) {
+  // The store sample's robot starts at its first odometry pose, (1, 2) facing along x, and the
+  // simulator's ground truth starts there too.
+  const std::string store = std::string(CONTEXTSLAM_SOURCE_DIR) + "/data/samples/store-like.clf.gz";
+  testing::TempDir dir;
+  const std::string kept_config = dir.Write("kept.yaml", "fused_map:\n  anchor_to_start: false\n");
+  ASSERT_EQ(RunContextslam("map " + store + " -o " + dir.File("kept") + " --method fused --config " + kept_config)
+                .exit_code,
+            0);
+  const RunResult run = RunContextslam("map " + store + " -o " + dir.File("anchored") + " --method fused");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const auto report = nlohmann::json::parse(frontend::ReadWholeFile(dir.File("anchored") + "/report.json").value());
+  ASSERT_TRUE(report["backend"]["anchored_to_start"].get<bool>());
+  const auto kept_report = nlohmann::json::parse(frontend::ReadWholeFile(dir.File("kept") + "/report.json").value());
+  EXPECT_FALSE(kept_report["backend"]["anchored_to_start"].get<bool>());
+  const auto trajectory =
+      frontend::ParseTum(frontend::ReadWholeFile(dir.File("anchored") + "/trajectory.tum").value(), "anchored");
+  ASSERT_TRUE(trajectory.ok());
+  EXPECT_NEAR(trajectory.value().front().pose.x_m, 1.0, 1e-6);
+  EXPECT_NEAR(trajectory.value().front().pose.y_m, 2.0, 1e-6);
+  EXPECT_NEAR(trajectory.value().front().pose.theta_rad, 0.0, 1e-6);
+  // Left in the graph's frame, the map lies a few centimetres off the truth as a whole (seed 0:
+  // 0.049 m RMSE); moved, half that (0.023 m).
+  const double kept_rmse = RmseToTruth(dir.File("kept") + "/trajectory.tum", store);
+  const double anchored_rmse = RmseToTruth(dir.File("anchored") + "/trajectory.tum", store);
+  ASSERT_GT(kept_rmse, 0.0);
+  ASSERT_GT(anchored_rmse, 0.0);
+  EXPECT_LT(anchored_rmse, 0.75 * kept_rmse);
+  // The landmarks moved with the map: each is the kept one moved by the reported motion.
+  const auto& by = report["backend"]["moved_by"];
+  const frontend::Pose2 moved_by(by["x_m"].get<double>(), by["y_m"].get<double>(), by["theta_rad"].get<double>());
+  const auto kept = nlohmann::json::parse(frontend::ReadWholeFile(dir.File("kept") + "/context.json").value());
+  const auto moved = nlohmann::json::parse(frontend::ReadWholeFile(dir.File("anchored") + "/context.json").value());
+  ASSERT_EQ(kept["landmarks"].size(), moved["landmarks"].size());
+  ASSERT_GT(kept["landmarks"].size(), 0u);
+  for (std::size_t i = 0; i < kept["landmarks"].size(); ++i) {
+    const auto& a = kept["landmarks"][i];
+    const auto& b = moved["landmarks"][i];
+    EXPECT_EQ(a["text"], b["text"]);
+    const Eigen::Vector2d expected =
+        moved_by.TransformPoint({a["mean"][0].get<double>(), a["mean"][1].get<double>()});
+    EXPECT_NEAR(b["mean"][0].get<double>(), expected.x(), 1e-9) << a["text"];
+    EXPECT_NEAR(b["mean"][1].get<double>(), expected.y(), 1e-9) << a["text"];
+  }
+}
+
 TEST(MapCommandTest, BadLogStopsWithFileLineReasonAndWritesNothing) {
   testing::TempDir dir;
   const std::string log = dir.Write("bad.log",

@@ -41,17 +41,27 @@ RoomRun CrossTheRoom() {
   return run;
 }
 
-mapping::MappingResult Fuse(const RoomRun& run, int threads, std::size_t* aligned) {
+mapping::MappingResult Fuse(const RoomRun& run, int threads, FusedMapReport* report, bool anchor = true) {
   FusedMapOptions options;
   options.refinement.threads = threads;
   options.refinement.neighbour_starts = 0;
-  return BuildFusedMap(run.frames, run.start, run.keyframes, {}, {}, {}, options, aligned);
+  options.anchor_to_start = anchor;
+  return BuildFusedMap(run.frames, run.start, run.keyframes, {}, {}, {}, options, run.truth.front(), report);
+}
+
+double MeanError(const std::vector<frontend::StampedPose>& poses, const std::vector<Pose2>& truth) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    sum += std::hypot(poses[i].pose.x_m - truth[i].x_m, poses[i].pose.y_m - truth[i].y_m);
+  }
+  return sum / static_cast<double>(truth.size());
 }
 
 TEST(FusedMapTest, AlignsTheScansAndInsertsEachAtItsAlignedPose) {
   const RoomRun run = CrossTheRoom();
-  std::size_t aligned = 0;
-  const mapping::MappingResult fused = Fuse(run, 2, &aligned);
+  FusedMapReport report;
+  const mapping::MappingResult fused = Fuse(run, 2, &report);
+  const std::size_t aligned = report.aligned_scans;
   ASSERT_EQ(fused.trajectory.size(), run.frames.size());
   EXPECT_GT(aligned, run.frames.size() / 2);
   // Closer to the truth than where the poses started: the keyframes' map is right, and the
@@ -79,12 +89,53 @@ TEST(FusedMapTest, AlignsTheScansAndInsertsEachAtItsAlignedPose) {
     }
   }
   // And the thread count changes nothing.
-  std::size_t aligned_one = 0;
-  const mapping::MappingResult one = Fuse(run, 1, &aligned_one);
-  EXPECT_EQ(aligned_one, aligned);
+  FusedMapReport report_one;
+  const mapping::MappingResult one = Fuse(run, 1, &report_one);
+  EXPECT_EQ(report_one.aligned_scans, aligned);
   for (std::size_t i = 0; i < run.frames.size(); ++i) {
     EXPECT_EQ(one.trajectory[i].pose.x_m, fused.trajectory[i].pose.x_m);
     EXPECT_EQ(one.trajectory[i].pose.theta_rad, fused.trajectory[i].pose.theta_rad);
+  }
+}
+
+// A graph whose frame slid off the start (every pose moved by the same few centimetres and a
+// degree, as gauge drift leaves it) gives a map that is right in itself but misplaced: the
+// first scan, aligned on it, lies off the start by that motion, and moving it back there puts
+// the whole run back on the truth.
+TEST(FusedMapTest, MovesTheMapSoThatTheFirstScanLiesAtTheStart) {
+  RoomRun run = CrossTheRoom();
+  const Pose2 drift(0.06, -0.04, 0.015);
+  for (frontend::StampedPose& p : run.start) p.pose = drift.Compose(p.pose);
+  FusedMapReport kept, moved;
+  const mapping::MappingResult in_graph_frame = Fuse(run, 2, &kept, false);
+  const mapping::MappingResult anchored = Fuse(run, 2, &moved, true);
+  EXPECT_FALSE(kept.anchored);
+  ASSERT_TRUE(moved.anchored);
+  // The first scan lies at the start, to rounding.
+  EXPECT_NEAR(anchored.trajectory[0].pose.x_m, run.truth[0].x_m, 1e-9);
+  EXPECT_NEAR(anchored.trajectory[0].pose.y_m, run.truth[0].y_m, 1e-9);
+  EXPECT_NEAR(anchored.trajectory[0].pose.theta_rad, run.truth[0].theta_rad, 1e-9);
+  // The motion is rigid: every anchored pose is the unanchored one moved by moved_by.
+  for (std::size_t i = 0; i < run.frames.size(); ++i) {
+    const Pose2 expected = moved.moved_by.Compose(in_graph_frame.trajectory[i].pose);
+    EXPECT_NEAR(anchored.trajectory[i].pose.x_m, expected.x_m, 1e-9) << "frame " << i;
+    EXPECT_NEAR(anchored.trajectory[i].pose.y_m, expected.y_m, 1e-9) << "frame " << i;
+    EXPECT_NEAR(anchored.trajectory[i].pose.theta_rad, expected.theta_rad, 1e-9) << "frame " << i;
+  }
+  // It undoes the drift (3.3 cm mean error in the graph's frame, 3.5 mm anchored), and the grid
+  // is drawn where the poses went.
+  EXPECT_GT(MeanError(in_graph_frame.trajectory, run.truth), 0.025);
+  EXPECT_LT(MeanError(anchored.trajectory, run.truth), 0.01);
+  const mapping::CellBox box = anchored.grid.KnownBounds();
+  ASSERT_FALSE(box.empty);
+  mapping::OccupancyGrid expected;
+  for (std::size_t i = 0; i < run.frames.size(); ++i) {
+    mapping::InsertScan(anchored.trajectory[i].pose, run.frames[i].scan, {}, &expected);
+  }
+  for (int y = box.min.y; y <= box.max.y; ++y) {
+    for (int x = box.min.x; x <= box.max.x; ++x) {
+      ASSERT_EQ(anchored.grid.LogOdds({x, y}), expected.LogOdds({x, y})) << "cell " << x << ", " << y;
+    }
   }
 }
 
