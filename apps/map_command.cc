@@ -80,9 +80,6 @@ std::vector<frontend::Pose2> Poses(const std::vector<frontend::StampedPose>& tra
   return poses;
 }
 
-// The poses in time order, those of equal stamps in frame order. Frames follow each sensor's
-// file order, whose stamps may step back (see frontend::CarmenReadOptions); a TUM file is read
-// as a time series.
 // The landmarks moved rigidly by 'by' (a position p becomes by ⊕ p), covariances turned with them.
 std::vector<mapping::ContextLandmark> MovedLandmarks(std::vector<mapping::ContextLandmark> landmarks,
                                                      const frontend::Pose2& by) {
@@ -94,6 +91,9 @@ std::vector<mapping::ContextLandmark> MovedLandmarks(std::vector<mapping::Contex
   return landmarks;
 }
 
+// The poses in time order, those of equal stamps in frame order. Frames follow each sensor's
+// file order, whose stamps may step back (see frontend::CarmenReadOptions); a TUM file is read
+// as a time series.
 std::vector<frontend::StampedPose> SortedByTime(std::vector<frontend::StampedPose> trajectory) {
   std::stable_sort(trajectory.begin(), trajectory.end(),
                    [](const auto& a, const auto& b) { return a.timestamp_s < b.timestamp_s; });
