@@ -49,8 +49,8 @@ mapping::OccupancyGrid AlignAndInsert(const std::vector<frontend::SensorFrame>& 
   constexpr std::size_t kChunk = 32;  // frames per pipeline token
   std::size_t next = 0;
   std::atomic<std::size_t> moved{0};
-  std::vector<char> was_aligned(frame_count, 0);
-  frontend::Pose2 moved_by;  // identity until frame 0 sets it
+  bool first_aligned = false;  // frame 0's, set by its alignment before its insertion reads it
+  frontend::Pose2 moved_by;    // identity until frame 0 sets it
   const bool anchoring = start != nullptr && which == nullptr && frame_count > 0;
   tbb::task_arena arena(std::max(1, threads));
   arena.execute([&] {
@@ -74,7 +74,7 @@ mapping::OccupancyGrid AlignAndInsert(const std::vector<frontend::SensorFrame>& 
                     if (f >= frame_count) continue;
                     if (const std::optional<frontend::Pose2> pose = aligner.Align(frames, input, f)) {
                       (*trajectory)[f].pose = *pose;
-                      was_aligned[f] = 1;
+                      if (f == 0) first_aligned = true;
                       ++moved;
                     }
                   }
@@ -84,7 +84,7 @@ mapping::OccupancyGrid AlignAndInsert(const std::vector<frontend::SensorFrame>& 
               for (std::size_t j = first; j < std::min(first + kChunk, count); ++j) {
                 const std::size_t f = frame_of(j);
                 if (f >= frame_count) continue;
-                if (anchoring && f == 0 && was_aligned[0]) {
+                if (anchoring && f == 0 && first_aligned) {
                   moved_by = start->Compose((*trajectory)[0].pose.Inverse());
                   anchor->anchored = true;
                   anchor->moved_by = moved_by;
