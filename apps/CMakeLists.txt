@@ -5,14 +5,13 @@ target_sources(contextslam_cli PRIVATE
   bench_command.cc
   eval_command.cc
   map_command.cc
-  map_config.cc
-  map_report.cc
+  online_bench.cc
   optimize_command.cc
   progress_bar.cc
   simulate_command.cc
 )
 target_link_libraries(contextslam_cli
-  PUBLIC contextslam::backend contextslam::eval CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC contextslam::pipeline contextslam::eval CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE ${CONTEXTSLAM_YAML_TARGET})
 contextslam_target_options(contextslam_cli)
 

@@ -12,8 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/map_command.h"
-#include "apps/map_config.h"
+#include "apps/online_bench.h"
 #include "frontend/file_io.h"
+#include "pipeline/method.h"
+#include "pipeline/slam_config.h"
 
 namespace contextslam::apps {
 namespace {
@@ -121,7 +123,7 @@ CLI::App* AddBenchCommand(CLI::App& app, BenchCommandOptions* o) {
   CLI::App* bench = app.add_subcommand("bench", "Throughput and memory of a mapping run on a CARMEN log, as a table");
   bench->add_option("LOG", o->log_path, "CARMEN log file")->required()->check(CLI::ExistingFile);
   bench->add_option("--method", o->method, "Mapping method")
-      ->check(CLI::IsMember({"odometry", "rbpf", "contextslam", "fused"}))
+      ->check(CLI::IsMember(pipeline::MethodNames()))
       ->capture_default_str();
   bench->add_option("--particles", o->particles, "Number of particles (rbpf.particles)")->check(CLI::PositiveNumber);
   bench->add_option("--threads", o->threads, "Worker threads")->check(CLI::PositiveNumber)->capture_default_str();
@@ -129,10 +131,15 @@ CLI::App* AddBenchCommand(CLI::App& app, BenchCommandOptions* o) {
   bench->add_option("--repeat", o->repeat, "Runs; the wall time reported is their median")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  bench->add_flag("--online", o->online, "Feed the log frame by frame; time AddFrame and Snapshot");
+  bench->add_option("--snapshot-hz", o->snapshot_hz, "--online: snapshots per second of log time")
+      ->capture_default_str();
+  bench->add_option("--online-trajectory", o->online_trajectory, "--online: write each frame's online pose here (TUM)");
   return bench;
 }
 
 int RunBenchCommand(const BenchCommandOptions& options) {
+  if (options.online) return RunOnlineBench(options);
   if (options.repeat < 1) return Fail("--repeat must be at least 1");
   const ScratchDir scratch;
   if (!scratch.ok()) return Fail("cannot create a temporary folder");
@@ -142,12 +149,12 @@ int RunBenchCommand(const BenchCommandOptions& options) {
   map.method = options.method;
   map.threads = options.threads;
   map.seed = options.seed;
-  int particles = MapConfig{}.rbpf.particles;
+  int particles = pipeline::SlamConfig{}.rbpf.particles;
   if (options.particles) {
     particles = *options.particles;
     map.config_path = (scratch.path() / "bench.yaml").string();
-    auto written = frontend::WriteFileAtomically(
-        map.config_path, "rbpf:\n  particles: " + std::to_string(particles) + "\n");
+    auto written =
+        frontend::WriteFileAtomically(map.config_path, "rbpf:\n  particles: " + std::to_string(particles) + "\n");
     if (!written) return Fail(written.error().ToString());
   }
 

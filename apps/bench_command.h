@@ -11,11 +11,15 @@ namespace contextslam::apps {
 // repeated 'repeat' times, measured.
 struct BenchCommandOptions {
   std::string log_path;
-  std::string method = "rbpf";     // odometry | rbpf | contextslam
-  std::optional<int> particles;    // rbpf.particles; the configuration's default when absent
+  std::string method = "rbpf";   // odometry | rbpf | contextslam | fused
+  std::optional<int> particles;  // rbpf.particles; the configuration's default when absent
   int threads = 1;
   unsigned seed = 0;
   int repeat = 1;
+  // Feed the log frame by frame and time AddFrame and Snapshot (see RunOnlineBench).
+  bool online = false;
+  double snapshot_hz = 2.0;
+  std::string online_trajectory;  // where --online writes the pose of each frame (TUM)
 };
 
 // Adds the `bench` subcommand to 'app'; when it is chosen, RunBenchCommand(*options) runs it.

@@ -34,8 +34,7 @@ int EvaluateRelations(const EvalCommandOptions& options, const std::vector<front
     return Fail(frontend::InputError{options.relations_path, 0,
                                      "no relation matched: none of its " + std::to_string(relations.value().size()) +
                                          " relations has both timestamps among the " +
-                                         std::to_string(trajectory.size()) + " poses of " +
-                                         options.trajectory_path}
+                                         std::to_string(trajectory.size()) + " poses of " + options.trajectory_path}
                     .ToString());
   }
   if (options.json) {
@@ -52,8 +51,11 @@ int EvaluateRelations(const EvalCommandOptions& options, const std::vector<front
   }
   std::cout << "relations: " << r.matched << " matched, " << r.unmatched << " unmatched (of "
             << relations.value().size() << " in " << options.relations_path << ")\n"
-            << "translational error: " << Fixed(r.translation_mean_m, 4) << " ± " << Fixed(r.translation_std_m, 4) << " m" << "\n"
-            << "rotational error: " << Fixed(r.rotation_mean_deg, 3) << " ± " << Fixed(r.rotation_std_deg, 3) << " deg" << "\n";
+            << "translational error: " << Fixed(r.translation_mean_m, 4) << " ± " << Fixed(r.translation_std_m, 4)
+            << " m"
+            << "\n"
+            << "rotational error: " << Fixed(r.rotation_mean_deg, 3) << " ± " << Fixed(r.rotation_std_deg, 3) << " deg"
+            << "\n";
   return 0;
 }
 
@@ -84,9 +86,12 @@ int EvaluateTruth(const EvalCommandOptions& options, const std::vector<frontend:
     return 0;
   }
   std::cout << "poses: " << r.count << " compared, " << r.unmatched << " outside the ground truth's time span\n"
-            << "RMSE (Eq. 21): " << Fixed(r.rmse_m, 4) << " m" << "\n"
-            << "heading RMSE: " << Fixed(r.heading_rmse_deg, 3) << " deg" << "\n"
-            << "max error: " << Fixed(r.max_error_m, 4) << " m" << "\n";
+            << "RMSE (Eq. 21): " << Fixed(r.rmse_m, 4) << " m"
+            << "\n"
+            << "heading RMSE: " << Fixed(r.heading_rmse_deg, 3) << " deg"
+            << "\n"
+            << "max error: " << Fixed(r.max_error_m, 4) << " m"
+            << "\n";
   return 0;
 }
 
@@ -94,11 +99,12 @@ int EvaluateTruth(const EvalCommandOptions& options, const std::vector<frontend:
 
 CLI::App* AddEvalCommand(CLI::App& app, EvalCommandOptions* o) {
   CLI::App* eval = app.add_subcommand(
-      "eval", "Accuracy of a TUM trajectory: relative error against a relations file (Kuemmerle et al. 2009) "
-              "or RMSE (Eq. 21) against the TRUEPOS ground truth of a log");
+      "eval",
+      "Accuracy of a TUM trajectory: relative error against a relations file (Kuemmerle et al. 2009) "
+      "or RMSE (Eq. 21) against the TRUEPOS ground truth of a log");
   eval->add_option("TRAJ", o->trajectory_path, "TUM trajectory (timestamp x y z qx qy qz qw)")->required();
-  CLI::Option* relations =
-      eval->add_option("--relations", o->relations_path, "Freiburg relations file (timestamp1 timestamp2 x y z roll pitch yaw)");
+  CLI::Option* relations = eval->add_option("--relations", o->relations_path,
+                                            "Freiburg relations file (timestamp1 timestamp2 x y z roll pitch yaw)");
   CLI::Option* truth = eval->add_option("--truth", o->truth_log_path, "CARMEN log with TRUEPOS ground truth");
   relations->excludes(truth);
   truth->excludes(relations);

@@ -66,8 +66,8 @@ int RunOptimizeCommand(const OptimizeCommandOptions& options) {
   const backend::OptimizationSummary& s = summary.value();
   if (!s.usable) return Fail(options.graph_path + ": the solver found no usable solution: " + s.report);
 
-  std::cout << "graph: " << graph.value().poses.size() << " poses, " << graph.value().landmarks.size()
-            << " landmarks, " << graph.value().pose_edges.size() + graph.value().landmark_edges.size() << " edges\n"
+  std::cout << "graph: " << graph.value().poses.size() << " poses, " << graph.value().landmarks.size() << " landmarks, "
+            << graph.value().pose_edges.size() + graph.value().landmark_edges.size() << " edges\n"
             << "iterations: " << s.iterations << "\n"
             << "initial cost: " << General(s.initial_cost, 10) << "\n"
             << "final cost: " << General(s.final_cost, 10) << "\n"

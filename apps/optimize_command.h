@@ -8,11 +8,11 @@ namespace contextslam::apps {
 
 // What `contextslam optimize` was asked to do.
 struct OptimizeCommandOptions {
-  std::string graph_path;        // g2o input (VERTEX_SE2, VERTEX_XY, EDGE_SE2, EDGE_SE2_XY, FIX)
-  std::string output_path;       // -o: g2o output, written atomically
-  int max_iterations = 100;      // --max-iterations
-  std::string robust = "none";   // --robust: none, huber or cauchy, on every edge
-  double robust_scale = 1.0;     // --robust-scale: the loss scale in standard deviations
+  std::string graph_path;       // g2o input (VERTEX_SE2, VERTEX_XY, EDGE_SE2, EDGE_SE2_XY, FIX)
+  std::string output_path;      // -o: g2o output, written atomically
+  int max_iterations = 100;     // --max-iterations
+  std::string robust = "none";  // --robust: none, huber or cauchy, on every edge
+  double robust_scale = 1.0;    // --robust-scale: the loss scale in standard deviations
 };
 
 // Adds the `optimize` subcommand to 'app'; when it is chosen, RunOptimizeCommand(*options) runs it.

@@ -25,7 +25,8 @@ CLI::App* AddSimulateCommand(CLI::App& app, SimulateCommandOptions* o) {
       "simulate", "Drive a route in a simulated world and write a CARMEN log with TRUEPOS and CONTEXT");
   sim->add_option("WORLD", o->world_path, "World file (YAML, version 1)")->required()->check(CLI::ExistingFile);
   sim->add_option("-o,--output", o->output_log, "CARMEN log to write (.gz to compress)");
-  sim->add_option("--render", o->render_png, "Draw the world (walls, texts, signs, products, people, routes) to this PNG");
+  sim->add_option("--render", o->render_png,
+                  "Draw the world (walls, texts, signs, products, people, routes) to this PNG");
   sim->add_option("--route", o->route, "Route index")->check(CLI::NonNegativeNumber)->capture_default_str();
   sim->add_option("--seed", o->seed, "Random seed (random landmarks and people, all noise)")->capture_default_str();
   sim->add_option("--duration", o->duration_s,
@@ -36,7 +37,8 @@ CLI::App* AddSimulateCommand(CLI::App& app, SimulateCommandOptions* o) {
 }
 
 int RunSimulateCommand(const SimulateCommandOptions& options) {
-  if (options.output_log.empty() && options.render_png.empty()) return Fail("give -o LOG and/or --render PNG (see --help)");
+  if (options.output_log.empty() && options.render_png.empty())
+    return Fail("give -o LOG and/or --render PNG (see --help)");
   auto world_or_error = eval::LoadWorld(options.world_path);
   if (!world_or_error) return Fail(world_or_error.error().ToString());
   const eval::World& world = world_or_error.value();
@@ -60,9 +62,9 @@ int RunSimulateCommand(const SimulateCommandOptions& options) {
   const eval::Simulation& sim = sim_or_error.value();
   auto written = frontend::WriteCarmenLog(options.output_log, sim.log);
   if (!written) return Fail(written.error().ToString());
-  std::cout << "contextslam simulate: " << world.name << " route " << options.route << " seed " << options.seed
-            << ": " << eval::SummaryText(sim.summary) << (sim.summary.route_finished ? "" : " (route not finished)")
-            << " -> " << options.output_log << "\n";
+  std::cout << "contextslam simulate: " << world.name << " route " << options.route << " seed " << options.seed << ": "
+            << eval::SummaryText(sim.summary) << (sim.summary.route_finished ? "" : " (route not finished)") << " -> "
+            << options.output_log << "\n";
   return 0;
 }
 

@@ -11,8 +11,8 @@ namespace contextslam::apps {
 // What `contextslam simulate` was asked to do.
 struct SimulateCommandOptions {
   std::string world_path;
-  std::string output_log;   // -o: the CARMEN log to write (.gz compresses)
-  std::string render_png;   // --render: a picture of the world instead of (or besides) a log
+  std::string output_log;  // -o: the CARMEN log to write (.gz compresses)
+  std::string render_png;  // --render: a picture of the world instead of (or besides) a log
   int route = 0;
   std::uint64_t seed = 0;
   std::optional<double> duration_s;

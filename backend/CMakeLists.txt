@@ -6,13 +6,16 @@ target_sources(contextslam_backend PRIVATE
   context_association.cc
   correlative_matcher.cc
   cross_check.cc
+  edge_models.cc
   fusion.cc
   g2o_io.cc
   graph_optimizer.cc
+  graph_solver.cc
   graph_travel.cc
   keyframes.cc
   likelihood_field.cc
   odometry_calibration.cc
+  online_fusion.cc
   pose_graph.cc
   scan_degeneracy.cc
   scan_loop_closure.cc

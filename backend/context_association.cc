@@ -5,8 +5,8 @@
 namespace contextslam::backend {
 
 Association ContextAssociator::Associate(const std::string& text, const Eigen::Vector2d& point_world,
-                                         const Eigen::Matrix2d& covariance_world, double travel_m,
-                                         int new_vertex_id, PoseGraph* graph) {
+                                         const Eigen::Matrix2d& covariance_world, double travel_m, int new_vertex_id,
+                                         PoseGraph* graph) {
   Association best;
   bool found = false;
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
@@ -16,8 +16,8 @@ Association ContextAssociator::Associate(const std::string& text, const Eigen::V
     const Eigen::Vector2d innovation = point_world - Eigen::Vector2d(landmark.x_m, landmark.y_m);
     // The landmark's own uncertainty: about one detection's, averaged over its observations.
     const double drift = options_.drift_per_m * (travel_m - track.last_seen_travel_m);
-    const Eigen::Matrix2d s = covariance_world * (1.0 + 1.0 / track.observations) +
-                              drift * drift * Eigen::Matrix2d::Identity();
+    const Eigen::Matrix2d s =
+        covariance_world * (1.0 + 1.0 / track.observations) + drift * drift * Eigen::Matrix2d::Identity();
     const double d2 = innovation.dot(s.inverse() * innovation);
     if (d2 > options_.gate_mahalanobis_squared || (found && d2 >= best.mahalanobis_squared)) continue;
     found = true;

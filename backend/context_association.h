@@ -33,7 +33,7 @@ struct LandmarkTrack {
 };
 
 struct Association {
-  std::size_t track = 0;      // index into the associator's tracks
+  std::size_t track = 0;  // index into the associator's tracks
   bool new_landmark = false;
   bool loop_closure = false;
   double mahalanobis_squared = 0.0;  // of the chosen landmark (0 for a new one)
@@ -52,8 +52,7 @@ class ContextAssociator {
   // appended to graph->landmarks with vertex id 'new_vertex_id'; an associated one moves to the
   // running mean of its detections (the next solve replaces it).
   Association Associate(const std::string& text, const Eigen::Vector2d& point_world,
-                        const Eigen::Matrix2d& covariance_world, double travel_m, int new_vertex_id,
-                        PoseGraph* graph);
+                        const Eigen::Matrix2d& covariance_world, double travel_m, int new_vertex_id, PoseGraph* graph);
 
   const std::vector<LandmarkTrack>& tracks() const { return tracks_; }
 

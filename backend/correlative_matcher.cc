@@ -73,8 +73,8 @@ void ScoreWindow(const LikelihoodField& field, const std::vector<Eigen::Vector2d
     // field read row by row, where candidate by candidate they would be scattered. Every
     // candidate still sums its points in their order, so the scores are the same to the bit.
     for (const Eigen::Vector2i& c : cells) {
-      const bool inside = c.x() - reach >= 0 && c.y() - reach >= 0 && c.x() + reach < field.width() &&
-                          c.y() + reach < field.height();
+      const bool inside =
+          c.x() - reach >= 0 && c.y() - reach >= 0 && c.x() + reach < field.width() && c.y() + reach < field.height();
       for (int iy = 0; iy < side; ++iy) {
         const int y = c.y() - reach + iy * step_cells;
         double* sum = sums.data() + static_cast<std::size_t>(iy) * side;
@@ -117,8 +117,9 @@ std::vector<CorrelativeMatch> SearchCorrelativeBest(const LikelihoodField& field
                                                     const frontend::Pose2& initial,
                                                     const CorrelativeSearchOptions& options, std::size_t count) {
   std::vector<CorrelativeMatch> best;
-  ScoreWindow(field, points, initial, options,
-              [&](const frontend::Pose2& pose, double score) { best.push_back({pose, score, true}); });
+  ScoreWindow(field, points, initial, options, [&](const frontend::Pose2& pose, double score) {
+    best.push_back({pose, score, true});
+  });
   // Best first; among equal scores, the earlier candidate.
   std::stable_sort(best.begin(), best.end(),
                    [](const CorrelativeMatch& a, const CorrelativeMatch& b) { return a.score > b.score; });

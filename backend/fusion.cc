@@ -8,11 +8,13 @@
 #include <optional>
 #include <utility>
 
-#include <Eigen/Geometry>
-#include <Eigen/LU>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 
+#include "backend/edge_models.h"
+#include "backend/graph_solver.h"
 #include "backend/graph_travel.h"
 #include "backend/odometry_calibration.h"
 #include "backend/scan_degeneracy.h"
@@ -23,36 +25,6 @@ namespace {
 frontend::Pose2 ToPose(const Se2Vertex& v) { return {v.x_m, v.y_m, v.yaw_rad}; }
 
 Eigen::Matrix2d Rotation(double theta) { return Eigen::Rotation2Dd(theta).toRotationMatrix(); }
-
-Eigen::Matrix3d RelativeInformation(const frontend::Pose2& motion, const RelativeEdgeNoise& noise) {
-  const double distance = std::hypot(motion.x_m, motion.y_m);
-  const double sigma_xy = noise.sigma_xy_m + noise.sigma_xy_per_m * distance;
-  const double sigma_yaw =
-      noise.sigma_yaw_rad + noise.sigma_yaw_per_m * distance + noise.sigma_yaw_per_rad * std::abs(motion.theta_rad);
-  return Eigen::Vector3d(1.0 / (sigma_xy * sigma_xy), 1.0 / (sigma_xy * sigma_xy), 1.0 / (sigma_yaw * sigma_yaw))
-      .asDiagonal();
-}
-
-// The filter's pose at time 't', linear between the frames around it ('frame' is the frame that
-// delivered a detection made at 't', so t lies between it and the frame before).
-frontend::Pose2 FilterPoseAt(const std::vector<frontend::StampedPose>& trajectory, std::size_t frame, double t) {
-  const frontend::StampedPose& after = trajectory[frame];
-  if (frame == 0 || t >= after.timestamp_s) return after.pose;
-  const frontend::StampedPose& before = trajectory[frame - 1];
-  const double span = after.timestamp_s - before.timestamp_s;
-  if (span <= 0.0 || t <= before.timestamp_s) return before.pose;
-  return frontend::Interpolate(before.pose, after.pose, (t - before.timestamp_s) / span);
-}
-
-// Covariance of a detection's planar position from its range-bearing noise, J R Jᵀ, plus the
-// floor σ_f² I.
-Eigen::Matrix2d DetectionCovariance(const mapping::RangeBearing& rb, const mapping::ContextSensorNoise& noise,
-                                    double floor_m) {
-  const double c = std::cos(rb(1)), s = std::sin(rb(1));
-  Eigen::Matrix2d j;
-  j << c, -rb(0) * s, s, rb(0) * c;
-  return j * noise.Covariance() * j.transpose() + floor_m * floor_m * Eigen::Matrix2d::Identity();
-}
 
 // Cumulative path length of the filter's trajectory at each keyframe.
 std::vector<double> TravelAtKeyframes(const std::vector<frontend::StampedPose>& trajectory,
@@ -106,9 +78,9 @@ class GraphBuilder {
     const Query* prepared = PreparedQuery(k);
     Eigen::Matrix2d spread = 0.5 * Eigen::Matrix2d::Identity();
     if (weigh_by_surfaces) {
-      spread = SurfaceNormalSpread(prepared != nullptr
-                                       ? prepared->scan.end_points
-                                       : mapping::PrepareScan(frames_[keyframes_[k]].scan, matcher_.options()).end_points);
+      spread = SurfaceNormalSpread(
+          prepared != nullptr ? prepared->scan.end_points
+                              : mapping::PrepareScan(frames_[keyframes_[k]].scan, matcher_.options()).end_points);
     }
     if (k == 0) {
       graph_.poses.push_back({0, filter_pose.x_m, filter_pose.y_m, filter_pose.theta_rad});
@@ -154,7 +126,9 @@ class GraphBuilder {
     prepared_first_ = first;
     prepared_.resize(last - first + 1);
     std::vector<frontend::Pose2> predicted;  // keyframes first … last
-    auto pose_of = [&](std::size_t j) { return j < graph_.poses.size() ? ToPose(graph_.poses[j]) : predicted[j - first]; };
+    auto pose_of = [&](std::size_t j) {
+      return j < graph_.poses.size() ? ToPose(graph_.poses[j]) : predicted[j - first];
+    };
     for (std::size_t k = first; k <= last; ++k) {
       const frontend::Pose2 filter_pose = filter_[keyframes_[k]].pose;
       predicted.push_back(k == 0 ? filter_pose
@@ -222,17 +196,16 @@ class GraphBuilder {
     const frontend::Pose2 filter_pose = filter_[frame].pose;
     const frontend::Pose2 estimate = ToPose(graph_.poses[k]);
     for (const frontend::ContextObservation& o : frames_[frame].context) {
-      const mapping::RangeBearing rb = mapping::ToRangeBearing(o.position_m);
       // The detection in the keyframe's frame: the robot moved a little since the camera saw it.
-      const frontend::Pose2 offset = filter_pose.Between(FilterPoseAt(filter_, frame, o.timestamp_s));
-      const Eigen::Vector2d point = offset.TransformPoint({rb(0) * std::cos(rb(1)), rb(0) * std::sin(rb(1))});
-      const Eigen::Matrix2d r_offset = Rotation(offset.theta_rad);
-      const Eigen::Matrix2d covariance =
-          r_offset * DetectionCovariance(rb, options_.context_noise, options_.detection_floor_m) * r_offset.transpose();
+      const frontend::Pose2 offset = filter_pose.Between(PoseAtTime(filter_, frame, o.timestamp_s));
+      const KeyframeDetection d =
+          DetectionInKeyframe(o.position_m, offset, options_.context_noise, options_.detection_floor_m);
+      const Eigen::Vector2d& point = d.point;
+      const Eigen::Matrix2d& covariance = d.covariance;
       const Eigen::Matrix2d r_world = Rotation(estimate.theta_rad);
-      const Association a = associator_.Associate(o.text, estimate.TransformPoint(point),
-                                                  r_world * covariance * r_world.transpose(), travel_[k],
-                                                  next_landmark_id_, &graph_);
+      const Association a =
+          associator_.Associate(o.text, estimate.TransformPoint(point), r_world * covariance * r_world.transpose(),
+                                travel_[k], next_landmark_id_, &graph_);
       if (a.new_landmark) ++next_landmark_id_;
       const int landmark_id = graph_.landmarks[associator_.tracks()[a.track].vertex].id;
       Se2XyEdge edge{static_cast<int>(k), landmark_id, point.x(), point.y(), covariance.inverse()};
@@ -325,7 +298,8 @@ class GraphBuilder {
           Eigen::Vector3d(1.0 / (o.sigma_xy_m * o.sigma_xy_m), 1.0 / (o.sigma_xy_m * o.sigma_xy_m),
                           1.0 / (o.sigma_yaw_rad * o.sigma_yaw_rad))
               .asDiagonal();
-      Se2Edge edge{static_cast<int>(submap.first_keyframe), static_cast<int>(k), z.x_m, z.y_m, z.theta_rad, information};
+      Se2Edge edge{
+          static_cast<int>(submap.first_keyframe), static_cast<int>(k), z.x_m, z.y_m, z.theta_rad, information};
       edge.robust = true;
       graph_.pose_edges.push_back(edge);
       result_->closures.push_back({"scan", edge.from_id, edge.to_id, "", matches[i]->score});
@@ -334,7 +308,8 @@ class GraphBuilder {
         // Solve at once only when the closure moves the estimate: one that agrees with it
         // changes nothing the next queries start from.
         const frontend::Pose2 now = ToPose(graph_.poses[submap.first_keyframe]).Between(ToPose(graph_.poses[k]));
-        const Eigen::Vector3d e(now.x_m - z.x_m, now.y_m - z.y_m, frontend::NormalizeAngle(now.theta_rad - z.theta_rad));
+        const Eigen::Vector3d e(now.x_m - z.x_m, now.y_m - z.y_m,
+                                frontend::NormalizeAngle(now.theta_rad - z.theta_rad));
         resolve_wanted_ = resolve_wanted_ || e.dot(information * e) > options_.outlier_chi2_pose;
       }
       loop_ties_.AddClosure(k, candidates[i].submap);
@@ -354,7 +329,7 @@ class GraphBuilder {
   int next_landmark_id_;
   std::vector<std::size_t> closure_edges_;  // per result_->closures: its index in its edge list
   bool resolve_wanted_ = false;
-  LoopTies loop_ties_;  // the scan closures so far, for the travel along the graph
+  LoopTies loop_ties_;              // the scan closures so far, for the travel along the graph
   std::size_t prepared_first_ = 0;  // the keyframe of prepared_[0]
   std::vector<Query> prepared_;     // queries of keyframes prepared_first_ on, see PrepareQueries
   Eigen::Matrix2d previous_spread_ = 0.5 * Eigen::Matrix2d::Identity();  // the last keyframe's SurfaceNormalSpread
@@ -381,8 +356,8 @@ std::vector<frontend::StampedPose> InterpolateFromKeyframes(const std::vector<fr
     const frontend::StampedPose& kb = filter_trajectory[keyframe_frames[a + 1]];
     const frontend::Pose2 from_b = ToPose(keyframe_poses[a + 1]).Compose(kb.pose.Between(frame.pose));
     // By frame count, as the filter spreads its corrections (log stamps may step back).
-    const double t = static_cast<double>(f - keyframe_frames[a]) /
-                     static_cast<double>(keyframe_frames[a + 1] - keyframe_frames[a]);
+    const double t =
+        static_cast<double>(f - keyframe_frames[a]) / static_cast<double>(keyframe_frames[a + 1] - keyframe_frames[a]);
     trajectory.push_back({frame.timestamp_s, frontend::Interpolate(from_a, from_b, t)});
   }
   return trajectory;
@@ -401,9 +376,9 @@ frontend::Result<FusionResult> FuseFilterResult(const std::vector<frontend::Sens
   result.keyframe_frames = SelectKeyframes(filter_trajectory, frames, options_in.keyframes);
   FusionOptions options = options_in;
   if (options.odometry_edges && options.calibrate_odometry) {
-    result.odometry_noise_scale = std::clamp(
-        OdometryTranslationNoiseScale(frames, filter_trajectory, result.keyframe_frames, options.odometry),
-        options.odometry_scale_min, options.odometry_scale_max);
+    result.odometry_noise_scale =
+        std::clamp(OdometryTranslationNoiseScale(frames, filter_trajectory, result.keyframe_frames, options.odometry),
+                   options.odometry_scale_min, options.odometry_scale_max);
     options.odometry.sigma_xy_m *= result.odometry_noise_scale;
     options.odometry.sigma_xy_per_m *= result.odometry_noise_scale;
   }
@@ -437,7 +412,7 @@ frontend::Result<FusionResult> FuseFilterResult(const std::vector<frontend::Sens
     builder.AddKeyframe(k);
     const bool wanted = builder.TakeResolveWanted();
     if (every > 0 && k > 0 && (wanted || k % every == 0)) {
-      auto solved = OptimizeGraph(resolve, "backend", &result.graph);
+      auto solved = SolveUsable(resolve, "backend", &result.graph);
       if (!solved) return solved.error();
       ++result.resolves;
       if (wanted) prepared_until = k + 1;  // a solve off the schedule: prepare afresh
@@ -446,7 +421,7 @@ frontend::Result<FusionResult> FuseFilterResult(const std::vector<frontend::Sens
   builder.DropPreparedQueries();
   result.graph_s = since(start);
   start = Clock::now();
-  auto solved = OptimizeGraph(options.solver, "backend", &result.graph);
+  auto solved = SolveUsable(options.solver, "backend", &result.graph);
   if (!solved) return solved.error();
   result.final_solve = solved.value();
   result.final_solve_s = since(start);

@@ -13,6 +13,7 @@
 
 #include "backend/context_association.h"
 #include "backend/cross_check.h"
+#include "backend/edge_models.h"
 #include "backend/graph_optimizer.h"
 #include "backend/keyframes.h"
 #include "backend/pose_graph.h"
@@ -25,55 +26,21 @@
 
 namespace contextslam::backend {
 
-// Noise of a relative-pose edge between consecutive keyframes: a floor plus parts that grow
-// with the motion.
-struct RelativeEdgeNoise {
-  double sigma_xy_m = 0.01;
-  double sigma_xy_per_m = 0.02;
-  double sigma_yaw_rad = 0.003;
-  double sigma_yaw_per_rad = 0.02;
-  double sigma_yaw_per_m = 0.0;
-};
-
-// The wheel odometry's edge noise (see FusionOptions::odometry_edges), before the calibration
-// to the log scales its translational part (FusionOptions::calibrate_odometry).
-inline RelativeEdgeNoise WheelOdometryNoise() {
-  RelativeEdgeNoise noise;
-  noise.sigma_xy_m = 0.005;
-  noise.sigma_xy_per_m = 0.05;
-  noise.sigma_yaw_rad = 0.02;
-  noise.sigma_yaw_per_rad = 0.2;
-  noise.sigma_yaw_per_m = 0.1;
-  return noise;
-}
-
+// The measurements behind these defaults: docs/tuning.md.
 struct FusionOptions {
   KeyframeOptions keyframes;
   // The filter's motion between keyframes (its proposal covariance is of a particle's absolute
   // pose in its own map, not of this motion, and frames between filter updates have none).
   RelativeEdgeNoise relative;
-  // Below 1, the filter's edges keep only this share of their translational information along
-  // directions its keyframes' scans do not fix (MatchInformationShare of the two keyframes'
-  // SurfaceNormalSpread): along a corridor, the odometry edge then holds more of the motion.
-  // 1: off. With 0.3, four seeds each: simulated grocery-store / loops / mixed worlds' fused RMSE
-  // 0.039 / 0.492 / 0.138 m against 0.044 / 0.519 / 0.140; Intel, FR079 and the store sample
-  // within a few tenths of a millimetre of it either way. 0.1 and 0.2 gain less on the grocery
-  // store, more on the mixed world.
+  // Share (1: off) of a filter edge's translational information kept along directions the scans
+  // do not fix (MatchInformationShare): along a corridor the odometry edge then holds the motion.
   double degenerate_match_floor = 0.3;
-  // A second edge between consecutive keyframes, from the wheel odometry. Where the filter's
-  // matches lean one way (along corridors, where its map shrinks a few per cent), the drift is
-  // the same in every loop and no loop closure sees it; odometry, noisy but unbiased, holds the
-  // scale. Simulated mixed / loops / grocery-store worlds, four seeds each: fused RMSE 0.139 /
-  // 0.518 / 0.044 m against 0.161 / 0.627 / 0.051 without these edges; Intel and FR079 neither
-  // better nor worse.
+  // A second edge between consecutive keyframes, from the wheel odometry: noisy but unbiased, it
+  // holds the scale where the filter's matches drift the same way in every loop (corridors).
   bool odometry_edges = true;
   RelativeEdgeNoise odometry = WheelOdometryNoise();
-  // Scale the odometry's translational noise by what this log shows
-  // (OdometryTranslationNoiseScale), within [min, max]: wheel odometry differs by robot and
-  // floor. Measured scales: Intel 2.1-2.4, FR079 0.84-0.87, the simulated worlds 0.27-0.56.
-  // Fused RMSE, four seeds each, simulated mixed / loops / grocery-store: 0.108 / 0.497 /
-  // 0.033 m against 0.135 / 0.521 / 0.034 with the model as it is; Intel seeds 0-5 0.0217 m
-  // mean relation error against 0.0221, FR079 unchanged.
+  // Scale the odometry's translational noise by what this log shows (OdometryTranslationNoiseScale),
+  // within [min, max]: wheel odometry differs by robot and floor.
   bool calibrate_odometry = true;
   double odometry_scale_min = 0.25;
   double odometry_scale_max = 4.0;
@@ -82,21 +49,24 @@ struct FusionOptions {
   bool context_closures = true;
   ContextAssociationOptions context;
   mapping::ContextSensorNoise context_noise;  // σ_r, σ_θ of the detections
-  // A floor on a detection's position noise, added in every direction: close under a sign,
-  // r·σ_θ would claim millimetres, while where a text is read on a sign varies by its extent
-  // (store sample: re-readings of one sign scatter by 0.1-0.2 m, and without the floor one
-  // sign became two or three landmarks per text).
+  // A floor on a detection's position noise, in every direction: close under a sign r·σ_θ would
+  // claim millimetres, but where a text is read on a sign varies by the sign's extent.
   double detection_floor_m = 0.1;
   // Re-solve after this many new keyframes (0: only the final solve), warm-started, for at most
-  // resolve_iterations iterations: a re-solve only places the next queries, the final solve
-  // converges. Five, not ten, halve the re-solves' time (Intel: 0.6 s in 34 of them) and were
-  // no worse: Intel seeds 0–5 0.0218 m mean relation error (was 0.0221), FR079 unchanged;
-  // simulated mixed / loops / grocery-store 0.132 / 0.484 / 0.039 m fused RMSE over four
-  // seeds (were 0.138 / 0.492 / 0.039).
+  // resolve_iterations: a re-solve only places the next queries, the final solve converges.
   int resolve_every_keyframes = 50;
   int resolve_iterations = 5;
+  // The online graph (OnlineFusion), whose keyframes are the filter's updates, about twice as
+  // far apart: re-solved after this many of them (resolve_iterations), and at once after a loop
+  // closure that moves it (with up to solver.max_iterations: the loop may move far).
+  int online_resolve_every_keyframes = 10;
   // The loss on loop-closure edges (context and scan); the relative-pose edges have none.
-  GraphOptimizerOptions solver{100, RobustLoss::kCauchy, 1.0, true};
+  GraphOptimizerOptions solver = [] {
+    GraphOptimizerOptions o;
+    o.robust_loss = RobustLoss::kCauchy;
+    o.landmark_covariances = true;
+    return o;
+  }();
   // A loop edge whose final χ² exceeds these (99 % for 3 and 2 degrees of freedom) is reported
   // as an outlier: the robust loss let it go.
   double outlier_chi2_pose = 11.34;
@@ -108,19 +78,19 @@ struct FusionOptions {
 
 // A loop-closure edge of the final graph.
 struct LoopClosure {
-  std::string kind;  // "scan" or "context"
-  int from_id = 0;   // pose vertex (a submap's anchor, or the observing keyframe)
-  int to_id = 0;     // pose vertex (the matched keyframe) or landmark vertex
-  std::string text;  // context only
+  std::string kind;    // "scan" or "context"
+  int from_id = 0;     // pose vertex (a submap's anchor, or the observing keyframe)
+  int to_id = 0;       // pose vertex (the matched keyframe) or landmark vertex
+  std::string text;    // context only
   double score = 0.0;  // scan: the match score; context: the gate's Mahalanobis distance²
   double chi2 = 0.0;   // at the final solution
   bool outlier = false;
 };
 
 struct FusionResult {
-  PoseGraph graph;                            // the final, optimized graph
-  std::vector<std::size_t> keyframe_frames;   // frame index of each pose vertex (id = position)
-  std::vector<frontend::StampedPose> trajectory;  // one optimized pose per frame
+  PoseGraph graph;                                  // the final, optimized graph
+  std::vector<std::size_t> keyframe_frames;         // frame index of each pose vertex (id = position)
+  std::vector<frontend::StampedPose> trajectory;    // one optimized pose per frame
   std::vector<mapping::ContextLandmark> landmarks;  // at the optimized positions, marginal covariances
   std::vector<LoopClosure> closures;
   std::size_t context_edges = 0;

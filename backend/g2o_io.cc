@@ -35,7 +35,8 @@ class FieldReader {
     const std::string* f = Next(name);
     if (f == nullptr) return value;
     const auto [end, ec] = std::from_chars(f->data(), f->data() + f->size(), value);
-    if (ec != std::errc() || end != f->data() + f->size()) Fail(std::string(name) + " '" + *f + "' is not an integer id");
+    if (ec != std::errc() || end != f->data() + f->size())
+      Fail(std::string(name) + " '" + *f + "' is not an integer id");
     return value;
   }
 

@@ -85,8 +85,8 @@ frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions&
                              e.robust ? MakeLoss(options) : nullptr, poses.at(e.from_id), poses.at(e.to_id));
   }
   for (const Se2XyEdge& e : graph->landmark_edges) {
-    problem.AddResidualBlock(PointInPoseResidual::Create({e.x_m, e.y_m}, e.information), e.robust ? MakeLoss(options) : nullptr,
-                             poses.at(e.pose_id), landmarks.at(e.landmark_id));
+    problem.AddResidualBlock(PointInPoseResidual::Create({e.x_m, e.y_m}, e.information),
+                             e.robust ? MakeLoss(options) : nullptr, poses.at(e.pose_id), landmarks.at(e.landmark_id));
   }
   // Vertices without edges still become blocks, so that FIX and the gauge apply to them.
   ceres::Manifold* pose_manifold = PoseManifold::Create();

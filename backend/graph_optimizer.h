@@ -16,9 +16,9 @@ namespace contextslam::backend {
 enum class RobustLoss { kNone, kHuber, kCauchy };
 
 struct GraphOptimizerOptions {
-  int max_iterations = 100;               // Levenberg-Marquardt iterations at most
+  int max_iterations = 100;  // Levenberg-Marquardt iterations at most
   RobustLoss robust_loss = RobustLoss::kNone;
-  double robust_scale = 1.0;              // 'a' above, in whitened units (standard deviations)
+  double robust_scale = 1.0;  // 'a' above, in whitened units (standard deviations)
   // Also estimate each landmark's marginal covariance at the solution (ceres::Covariance).
   bool landmark_covariances = false;
 };
@@ -29,8 +29,8 @@ struct OptimizationSummary {
   double initial_cost = 0.0;
   double final_cost = 0.0;
   double time_s = 0.0;
-  bool usable = false;       // Ceres' IsSolutionUsable()
-  std::string report;        // Ceres' BriefReport()
+  bool usable = false;  // Ceres' IsSolutionUsable()
+  std::string report;   // Ceres' BriefReport()
   // Per landmark vertex id, when asked for and computable (a landmark seen once from one pose
   // is still determined: the pose fixes it in both axes).
   std::map<int, Eigen::Matrix2d> landmark_covariances;

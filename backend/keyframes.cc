@@ -12,8 +12,8 @@ std::vector<std::size_t> SelectKeyframes(const std::vector<frontend::StampedPose
   keyframes.push_back(0);
   for (std::size_t i = 1; i < trajectory.size(); ++i) {
     const frontend::Pose2 moved = trajectory[keyframes.back()].pose.Between(trajectory[i].pose);
-    const bool far = std::hypot(moved.x_m, moved.y_m) >= options.distance_m ||
-                     std::abs(moved.theta_rad) >= options.angle_rad;
+    const bool far =
+        std::hypot(moved.x_m, moved.y_m) >= options.distance_m || std::abs(moved.theta_rad) >= options.angle_rad;
     const bool context = options.at_context && i < frames.size() && !frames[i].context.empty();
     if (far || context || i + 1 == trajectory.size()) keyframes.push_back(i);
   }

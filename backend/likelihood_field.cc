@@ -8,7 +8,7 @@
 namespace contextslam::backend {
 
 std::vector<float> CellDistancesToObstacles(const mapping::OccupancyGrid& grid, const mapping::CellBox& box,
-                                        double occupied_log_odds) {
+                                            double occupied_log_odds) {
   const int width = box.Width(), height = box.Height();
   // distanceTransform measures the distance to the nearest zero pixel: obstacles are 0.
   cv::Mat free(height, width, CV_8UC1, cv::Scalar(255));

@@ -12,7 +12,7 @@ namespace contextslam::backend {
 // Per cell of 'box' (row-major, box.Width() per row): the distance in cells from the cell to the
 // nearest cell of 'grid' above 'occupied_log_odds' (OpenCV's exact Euclidean distance transform).
 std::vector<float> CellDistancesToObstacles(const mapping::OccupancyGrid& grid, const mapping::CellBox& box,
-                                        double occupied_log_odds);
+                                            double occupied_log_odds);
 
 // A precomputed scan-matching score over a grid's known area (Olson, "Real-time correlative scan
 // matching", ICRA 2009): per cell exp(-d² / (2σ²)), d the distance from the cell to the nearest

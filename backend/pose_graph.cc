@@ -62,4 +62,19 @@ std::optional<std::string> FindGraphProblem(const PoseGraph& graph) {
   return std::nullopt;
 }
 
+PoseGraph MovedGraph(PoseGraph graph, const frontend::Pose2& by) {
+  for (Se2Vertex& v : graph.poses) {
+    const frontend::Pose2 moved = by.Compose({v.x_m, v.y_m, v.yaw_rad});
+    v.x_m = moved.x_m;
+    v.y_m = moved.y_m;
+    v.yaw_rad = moved.theta_rad;
+  }
+  for (XyVertex& v : graph.landmarks) {
+    const Eigen::Vector2d moved = by.TransformPoint({v.x_m, v.y_m});
+    v.x_m = moved.x();
+    v.y_m = moved.y();
+  }
+  return graph;
+}
+
 }  // namespace contextslam::backend

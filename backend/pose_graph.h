@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "frontend/pose2.h"
+
 namespace contextslam::backend {
 
 // A robot pose (g2o VERTEX_SE2): position and heading in the world frame.
@@ -63,5 +65,9 @@ struct PoseGraph {
 // FIX naming a vertex that is absent or of the wrong kind, a non-finite number, or an
 // information matrix that is not symmetric positive definite.
 std::optional<std::string> FindGraphProblem(const PoseGraph& graph);
+
+// 'graph' moved rigidly by 'by': every pose p becomes by ⊕ p, every landmark by's transform of
+// it. Edges are relative and stay as they are; the graph's optimum moves with it.
+PoseGraph MovedGraph(PoseGraph graph, const frontend::Pose2& by);
 
 }  // namespace contextslam::backend

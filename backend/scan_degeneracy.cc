@@ -6,8 +6,7 @@
 
 namespace contextslam::backend {
 
-Eigen::Matrix2d SurfaceNormalSpread(const std::vector<Eigen::Vector2d>& end_points, double max_gap_m,
-                                    int min_normals) {
+Eigen::Matrix2d SurfaceNormalSpread(const std::vector<Eigen::Vector2d>& end_points, double max_gap_m, int min_normals) {
   Eigen::Matrix2d sum = Eigen::Matrix2d::Zero();
   int count = 0;
   for (std::size_t i = 1; i + 1 < end_points.size(); ++i) {

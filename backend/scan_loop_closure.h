@@ -10,6 +10,7 @@
 
 namespace contextslam::backend {
 
+// The measurements behind these defaults: docs/tuning.md.
 struct ScanLoopClosureOptions {
   bool enabled = true;
   // Only submaps whose last keyframe lies this far back along the path are loop candidates
@@ -27,12 +28,8 @@ struct ScanLoopClosureOptions {
   // them searched finely); the submaps searched lie within search_radius_m plus that growth, and
   // a closure it finds that disagrees with the estimate has the graph solved at once. The travel
   // is counted along the graph (drift_through_closures: through earlier scan closures, see
-  // LoopTies::TravelFrom, which on Intel keeps it short), and only from widen_after_m on: drift that
-  // large only comes from a long excursion. Fused RMSE, four seeds, simulated loops world:
-  // 0.31 m against 0.50 without growth; mixed and grocery-store within 2 %; Intel's and
-  // FR079's relation errors within 0.2 mm, the graph's time on Intel 0.2-0.4 s longer. Counted
-  // along the path from the first metre, the loops world gains more (0.21 m) but Intel's graph
-  // takes 40 s, not 1.4. 0 per metre: the window never grows.
+  // LoopTies::TravelFrom), and only from widen_after_m on: drift that large only comes from a
+  // long excursion, and counting less keeps the search cheap. 0 per metre: the window never grows.
   double drift_m_per_m = 0.05;
   double drift_rad_per_m = 0.001;
   bool drift_through_closures = true;
@@ -42,8 +39,8 @@ struct ScanLoopClosureOptions {
   int wide_candidates = 256;
   // A widened window holds more poses that fit by chance: its best must score this much.
   double wide_min_score = 0.75;
-  // Widened searches are costly: only at every this many keyframes (on the loops world, every
-  // fourth loses most of the gain).
+  // Widened searches are costly: only at every this many keyframes (sparser, they lose most of
+  // their gain).
   int wide_keyframe_stride = 1;
   // Widen only for a travel (as counted above) of at least this much.
   double widen_after_m = 40.0;

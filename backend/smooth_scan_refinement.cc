@@ -178,8 +178,7 @@ std::optional<frontend::Pose2> ScanAligner::Align(const std::vector<frontend::Se
 
 std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, const mapping::OccupancyGrid& grid,
                              const mapping::ScanMatcherOptions& beams, const SmoothRefinementOptions& options,
-                             std::vector<frontend::StampedPose>* trajectory,
-                             const std::vector<std::size_t>* which) {
+                             std::vector<frontend::StampedPose>* trajectory, const std::vector<std::size_t>* which) {
   const ScanAligner aligner(grid, beams, options);
   if (!aligner.usable()) return 0;
   const std::size_t count = std::min(frames.size(), trajectory->size());

@@ -12,6 +12,7 @@
 
 namespace contextslam::backend {
 
+// The measurements behind these defaults: docs/tuning.md.
 struct SmoothRefinementOptions {
   bool enabled = true;
   // Kernel of the likelihood field the scans are aligned to.
@@ -22,14 +23,11 @@ struct SmoothRefinementOptions {
   double translation_weight = 1.0;
   double rotation_weight = 1.0;
   int max_iterations = 10;
-  // Ceres stops when an iteration lowers the cost by less than this fraction. 1e-3, not Ceres's
-  // 1e-6: Intel's 13,000 scans then take 3.8 iterations each, not 7, and 1.5 s, not 2.4, on one
-  // thread; relation errors (Intel and FR079, four seeds each) are unchanged to 0.1 mm.
+  // Ceres stops when an iteration lowers the cost by less than this fraction: 1e-3, not Ceres's
+  // 1e-6, takes about half the iterations at no cost in accuracy.
   double function_tolerance = 1e-3;
-  // Beams closer in angle than this are thinned out before aligning. Every beam by default: the
-  // filter thins beams so that particle weights do not sharpen with a denser laser, but here each
-  // pose is a least-squares fit of its own that more beams only make less noisy (FR079's 0.5°
-  // laser: rotation error 0.548° with 1° thinning, 0.512° with every beam).
+  // Beams closer in angle than this are thinned out (0: every beam): unlike a particle weight,
+  // each pose here is a least-squares fit of its own that more beams only make less noisy.
   double min_beam_spacing_rad = 0.0;
   // A refined pose further than this from the pose it started from (its own, a neighbour's, or
   // the recovery's candidate) is not trusted, and that start is not used.
@@ -38,16 +36,11 @@ struct SmoothRefinementOptions {
   // Besides its own pose, a scan may start from where each of this many frames before and after
   // it, with the odometry between them, put it: whichever fits the map best.
   int neighbour_starts = 1;
-  // A scan that fits the map poorly even aligned (mean field value of its end points below
-  // recovery_below; 0 turns this off) is also searched for around its start with the
-  // correlative matcher, aligned from the best candidate too, and placed wherever its alignment
-  // fits the map better by more than recovery_margin. These are scans put wrong by more than the
-  // alignment may move them: Intel has frames whose own odometry is out of order. Intel fused,
-  // seeds 0-5: relation error 0.0221 m, 0.32-0.43° (mean, range), against 0.0237 m,
-  // 0.36-0.46° without; FR079 unchanged in translation, 0.45-0.48° against 0.45-0.49°. The
-  // window is ±0.2 m, ±0.05 rad in steps of two cells (the alignment from the best of them
-  // closes the last cell): one in eight of Intel's alignments recovers, and with one-cell steps
-  // and the fit tested before aligning, recoveries took 40 % of the filter's smooth placement.
+  // A scan that fits poorly even aligned (mean field value of its end points below recovery_below;
+  // 0: off) is also searched for with the correlative matcher, aligned from the best candidate,
+  // and placed there if that fits better by more than recovery_margin: scans put wrong beyond the
+  // alignment's reach (frames whose odometry is out of order). The window is searched in steps of
+  // two cells, for time; the alignment from the best of them closes the last cell.
   double recovery_below = 0.85;
   double recovery_margin = 0.02;
   CorrelativeSearchOptions recovery_search{0.2, 0.05, 0.1, 0.01};

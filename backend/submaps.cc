@@ -34,9 +34,10 @@ std::vector<Submap> BuildSubmaps(const std::vector<frontend::SensorFrame>& frame
   };
   tbb::task_arena arena(std::max(1, options.threads));
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, submaps.size()), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t i = r.begin(); i != r.end(); ++i) build(submaps[i]);
-    });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, submaps.size()),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        for (std::size_t i = r.begin(); i != r.end(); ++i) build(submaps[i]);
+                      });
   });
   return submaps;
 }

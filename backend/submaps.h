@@ -11,6 +11,7 @@
 
 namespace contextslam::backend {
 
+// The measurements behind these defaults: docs/tuning.md.
 struct SubmapOptions {
   // Keyframes per submap; consecutive submaps share their boundary keyframe.
   int keyframes = 20;
@@ -18,10 +19,7 @@ struct SubmapOptions {
   double field_sigma_m = 0.05;
   double occupied_log_odds = 0.0;
   // Only the keyframes' scans go into a submap, not every frame between. Off: a submap of every
-  // frame is the steadier one. With the keyframes alone, Intel's fused relation error falls
-  // (seeds 1-4: 0.0236 m, 0.38° against 0.0242 m, 0.39°), as do the simulated mixed and
-  // grocery-store worlds', and the submaps take a third of the time (0.56 s, not 1.6); but on the
-  // store sample it rises from 0.057 to 0.065 m (six seeds, three of them 40-60 % worse).
+  // frame is the steadier one; the keyframes alone are faster, and better on some logs only.
   bool keyframe_scans_only = false;
   // Submaps are built independently, in parallel; the result does not depend on this.
   int threads = 1;

@@ -17,7 +17,7 @@ target_sources(contextslam_eval PRIVATE
   world_render.cc
 )
 target_link_libraries(contextslam_eval
-  PUBLIC contextslam::search contextslam::frontend Eigen3::Eigen
+  PUBLIC contextslam::frontend Eigen3::Eigen
   PRIVATE ${CONTEXTSLAM_YAML_TARGET} opencv_core opencv_imgproc)
 contextslam_target_options(contextslam_eval)
 

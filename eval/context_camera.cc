@@ -49,8 +49,7 @@ std::vector<std::size_t> ContextCamera::VisibleLandmarks(const WallBitmap& walls
 }
 
 std::vector<frontend::ContextObservation> ContextCamera::Observe(const WallBitmap& walls,
-                                                                 const frontend::Pose2& robot_pose,
-                                                                 double timestamp_s,
+                                                                 const frontend::Pose2& robot_pose, double timestamp_s,
                                                                  std::mt19937_64& rng) const {
   std::normal_distribution<double> unit(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);

@@ -5,8 +5,7 @@
 
 namespace contextslam::eval {
 
-double CastRayOnWalls(const WallBitmap& walls, const Eigen::Vector2d& origin_m, double angle_rad,
-                      double max_range_m) {
+double CastRayOnWalls(const WallBitmap& walls, const Eigen::Vector2d& origin_m, double angle_rad, double max_range_m) {
   // Work in cell units: the ray is g + t·d with g the origin in cells, t in cells.
   const double res = walls.resolution_m;
   const double gx = (origin_m.x() - walls.origin_m.x()) / res;
@@ -43,8 +42,7 @@ double CastRayOnWalls(const WallBitmap& walls, const Eigen::Vector2d& origin_m, 
   return kNoHit;
 }
 
-double CastRayOnCircle(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& direction,
-                       const Circle& circle) {
+double CastRayOnCircle(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& direction, const Circle& circle) {
   // |o + t·d - c|² = r²  with |d| = 1:  t² + 2·b·t + c0 = 0.
   const Eigen::Vector2d oc = origin_m - circle.center_m;
   const double b = direction.dot(oc);
@@ -65,8 +63,7 @@ LidarSimulator::LidarSimulator(const LidarSettings& settings) : settings_(settin
 }
 
 void LidarSimulator::TrueRanges(const WallBitmap& walls, const std::vector<Circle>& legs,
-                                const frontend::Pose2& laser_pose,
-                                std::vector<double>* ranges_m) const {
+                                const frontend::Pose2& laser_pose, std::vector<double>* ranges_m) const {
   const int n = settings_.beams;
   const double max_range = settings_.max_range_m;
   ranges_m->assign(static_cast<std::size_t>(n), kNoHit);

@@ -28,13 +28,11 @@ struct Circle {
 // boundary of the first wall cell it enters (a grid traversal that visits every cell the ray
 // crosses, Amanatides & Woo 1987), or kNoHit when no wall lies within 'max_range_m'. A ray that
 // starts inside a wall returns 0.
-double CastRayOnWalls(const WallBitmap& walls, const Eigen::Vector2d& origin_m, double angle_rad,
-                      double max_range_m);
+double CastRayOnWalls(const WallBitmap& walls, const Eigen::Vector2d& origin_m, double angle_rad, double max_range_m);
 
 // Distance along the ray from 'origin_m' with unit direction 'direction' to the first point of
 // 'circle', or kNoHit when it misses or the origin is inside the circle.
-double CastRayOnCircle(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& direction,
-                       const Circle& circle);
+double CastRayOnCircle(const Eigen::Vector2d& origin_m, const Eigen::Vector2d& direction, const Circle& circle);
 
 // A planar lidar in a simulated world (sensors.lidar): beams evenly spread over the field of
 // view centred on the heading, ranges from exact ray casting on walls and legs, plus Gaussian
@@ -51,13 +49,12 @@ class LidarSimulator {
 
   // The noise-free distances of every beam for a laser at 'laser_pose' (world frame), kNoHit
   // where nothing is within max range. 'legs' are extra circular obstacles.
-  void TrueRanges(const WallBitmap& walls, const std::vector<Circle>& legs,
-                  const frontend::Pose2& laser_pose, std::vector<double>* ranges_m) const;
+  void TrueRanges(const WallBitmap& walls, const std::vector<Circle>& legs, const frontend::Pose2& laser_pose,
+                  std::vector<double>* ranges_m) const;
 
   // One noisy scan (laser frame) taken at 'laser_pose' at 'timestamp_s'.
-  frontend::LaserScan Scan(const WallBitmap& walls, const std::vector<Circle>& legs,
-                           const frontend::Pose2& laser_pose, double timestamp_s,
-                           std::mt19937_64& rng) const;
+  frontend::LaserScan Scan(const WallBitmap& walls, const std::vector<Circle>& legs, const frontend::Pose2& laser_pose,
+                           double timestamp_s, std::mt19937_64& rng) const;
 
  private:
   LidarSettings settings_;

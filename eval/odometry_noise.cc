@@ -18,18 +18,15 @@ OdometryMotion DecomposeMotion(const Pose2& from, const Pose2& to) {
 
 Pose2 ApplyMotion(const Pose2& pose, const OdometryMotion& m) {
   const double heading = pose.theta_rad + m.rot1_rad;
-  return {pose.x_m + m.trans_m * std::cos(heading), pose.y_m + m.trans_m * std::sin(heading),
-          heading + m.rot2_rad};
+  return {pose.x_m + m.trans_m * std::cos(heading), pose.y_m + m.trans_m * std::sin(heading), heading + m.rot2_rad};
 }
 
 Eigen::Vector3d MotionNoiseVariances(const OdometryMotion& m, const OdometrySettings& s) {
   const double r1 = m.rot1_rad * m.rot1_rad, t = m.trans_m * m.trans_m, r2 = m.rot2_rad * m.rot2_rad;
-  return {s.alpha[0] * r1 + s.alpha[1] * t, s.alpha[2] * t + s.alpha[3] * (r1 + r2),
-          s.alpha[0] * r2 + s.alpha[1] * t};
+  return {s.alpha[0] * r1 + s.alpha[1] * t, s.alpha[2] * t + s.alpha[3] * (r1 + r2), s.alpha[0] * r2 + s.alpha[1] * t};
 }
 
-OdometryMotion SampleNoisyMotion(const OdometryMotion& m, const OdometrySettings& s,
-                                 std::mt19937_64& rng) {
+OdometryMotion SampleNoisyMotion(const OdometryMotion& m, const OdometrySettings& s, std::mt19937_64& rng) {
   const Eigen::Vector3d variance = MotionNoiseVariances(m, s);
   std::normal_distribution<double> unit(0.0, 1.0);
   OdometryMotion noisy;

@@ -30,8 +30,7 @@ frontend::Pose2 ApplyMotion(const frontend::Pose2& pose, const OdometryMotion& m
 //   rot1:  alpha1·rot1² + alpha2·trans²
 //   trans: alpha3·trans² + alpha4·(rot1² + rot2²)
 //   rot2:  alpha1·rot2² + alpha2·trans²
-OdometryMotion SampleNoisyMotion(const OdometryMotion& motion, const OdometrySettings& settings,
-                                 std::mt19937_64& rng);
+OdometryMotion SampleNoisyMotion(const OdometryMotion& motion, const OdometrySettings& settings, std::mt19937_64& rng);
 
 // The variances above for 'motion', in the order rot1, trans, rot2.
 Eigen::Vector3d MotionNoiseVariances(const OdometryMotion& motion, const OdometrySettings& settings);

@@ -12,9 +12,9 @@ namespace contextslam::eval {
 // Leg geometry of a simulated person, metres.
 struct LegOptions {
   double leg_radius_m = 0.06;
-  double leg_separation_m = 0.3;   // distance between the two legs, side by side
-  double stride_length_m = 0.7;    // distance walked per full gait cycle
-  double swing_amplitude_m = 0.15; // how far each leg swings ahead of / behind the body
+  double leg_separation_m = 0.3;    // distance between the two legs, side by side
+  double stride_length_m = 0.7;     // distance walked per full gait cycle
+  double swing_amplitude_m = 0.15;  // how far each leg swings ahead of / behind the body
 };
 
 // Moving people (Section 5.1: circle movers; walkers for the store), each seen by the lidar as

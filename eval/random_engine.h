@@ -8,7 +8,7 @@ namespace contextslam::eval {
 // Independent random streams of one simulation: each part of the simulator draws from its own
 // engine, so that changing one sensor's settings does not change another's noise.
 enum class RandomStream : std::uint32_t {
-  kWorld = 1,     // random landmarks and people
+  kWorld = 1,  // random landmarks and people
   kLidar = 2,
   kOdometry = 3,
   kContext = 4,

@@ -19,9 +19,7 @@ using frontend::MessageStamp;
 using frontend::Pose2;
 
 // Due when the clock has reached the count-th tick of a 'rate_hz' stream.
-bool Due(double t_s, std::size_t count, double rate_hz) {
-  return t_s + 1e-9 >= static_cast<double>(count) / rate_hz;
-}
+bool Due(double t_s, std::size_t count, double rate_hz) { return t_s + 1e-9 >= static_cast<double>(count) / rate_hz; }
 
 std::string Number(double value) {
   std::ostringstream s;
@@ -34,10 +32,10 @@ std::string Number(double value) {
 frontend::Result<Simulation> Simulate(const World& world, const SimulatorOptions& options) {
   if (world.routes.empty()) return frontend::InputError{world.file, 0, "the world has no routes to drive"};
   if (options.route < 0 || options.route >= static_cast<int>(world.routes.size())) {
-    return frontend::InputError{world.file, 0, "route " + std::to_string(options.route) +
-                                                    " does not exist (the world has " +
-                                                    std::to_string(world.routes.size()) + " routes, 0 to " +
-                                                    std::to_string(world.routes.size() - 1) + ")"};
+    return frontend::InputError{world.file, 0,
+                                "route " + std::to_string(options.route) + " does not exist (the world has " +
+                                    std::to_string(world.routes.size()) + " routes, 0 to " +
+                                    std::to_string(world.routes.size() - 1) + ")"};
   }
   std::mt19937_64 world_rng = MakeEngine(options.seed, RandomStream::kWorld);
   std::mt19937_64 lidar_rng = MakeEngine(options.seed, RandomStream::kLidar);
@@ -126,9 +124,9 @@ std::string SummaryText(const SimulationSummary& s) {
   std::ostringstream text;
   text.setf(std::ios::fixed);
   text.precision(1);
-  text << s.scans << " scans, " << s.odometry_messages << " odometry, " << s.context_frames
-       << " context frames (" << s.context_detections << " detections), " << s.duration_s << " s, "
-       << s.distance_m << " m, " << s.people << " people, " << s.landmarks << " landmarks";
+  text << s.scans << " scans, " << s.odometry_messages << " odometry, " << s.context_frames << " context frames ("
+       << s.context_detections << " detections), " << s.duration_s << " s, " << s.distance_m << " m, " << s.people
+       << " people, " << s.landmarks << " landmarks";
   return text.str();
 }
 

@@ -16,10 +16,10 @@ struct SimulatorOptions {
   // Robot time to simulate, seconds. Unset: drive the route once. Set: stop after this long,
   // driving the route back and forth when it ends earlier.
   std::optional<double> duration_s;
-  double step_s = 0.01;             // motion integration step (odometry noise is drawn per step)
-  double odometry_rate_hz = 20.0;   // ODOM messages per second
+  double step_s = 0.01;                  // motion integration step (odometry noise is drawn per step)
+  double odometry_rate_hz = 20.0;        // ODOM messages per second
   double max_duration_s = 4.0 * 3600.0;  // safety stop for a route that is never finished
-  bool context = true;              // write CONTEXT lines
+  bool context = true;                   // write CONTEXT lines
   std::string host = "contextslam-sim";
 };
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <charconv>
-#include <iterator>
 #include <cmath>
+#include <iterator>
 #include <unordered_map>
 
 #include "frontend/file_io.h"
@@ -50,18 +50,18 @@ frontend::Result<std::vector<Relation>> ParseRelations(std::string_view text, co
     for (int i = 0; i < 8; ++i) {
       while (p < stop && (*p == ' ' || *p == '\t')) ++p;
       if (p == stop) {
-        return frontend::InputError{name, line_number,
-                                    "relation line has " + std::to_string(i) +
-                                        " of 8 columns: timestamp1 timestamp2 x y z roll pitch yaw"};
+        return frontend::InputError{
+            name, line_number,
+            "relation line has " + std::to_string(i) + " of 8 columns: timestamp1 timestamp2 x y z roll pitch yaw"};
       }
       const auto [next, ec] = std::from_chars(p, stop, v[i]);
       if (ec != std::errc() || (next != stop && *next != ' ' && *next != '\t')) {
-        return frontend::InputError{name, line_number, std::string("relation column ") + kColumns[i] +
-                                                           " is not a number"};
+        return frontend::InputError{name, line_number,
+                                    std::string("relation column ") + kColumns[i] + " is not a number"};
       }
       if (!std::isfinite(v[i])) {
-        return frontend::InputError{name, line_number, std::string("relation column ") + kColumns[i] +
-                                                           " is not finite"};
+        return frontend::InputError{name, line_number,
+                                    std::string("relation column ") + kColumns[i] + " is not finite"};
       }
       p = next;
     }

@@ -42,7 +42,7 @@ long long MicrosecondKey(double timestamp_s);
 // The error of one matched relation: E = inverse(relation) ⊕ (inverse(X1) ⊕ X2), X1 and X2 the
 // trajectory's poses at the relation's two timestamps.
 struct RelationError {
-  std::size_t relation_index = 0;  // into the relations given
+  std::size_t relation_index = 0;    // into the relations given
   double translation_error_m = 0.0;  // |(E.x, E.y)|
   double rotation_error_deg = 0.0;   // |E.yaw| in degrees, yaw wrapped to (-180°, 180°]
 };

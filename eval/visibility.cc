@@ -6,8 +6,8 @@
 
 namespace contextslam::eval {
 
-bool InFieldOfView(const frontend::Pose2& sensor_pose, const Eigen::Vector2d& target_m,
-                   double max_range_m, double max_bearing_rad) {
+bool InFieldOfView(const frontend::Pose2& sensor_pose, const Eigen::Vector2d& target_m, double max_range_m,
+                   double max_bearing_rad) {
   const Eigen::Vector2d rel = target_m - sensor_pose.Translation();
   if (rel.norm() > max_range_m) return false;
   const double bearing = frontend::NormalizeAngle(std::atan2(rel.y(), rel.x()) - sensor_pose.theta_rad);

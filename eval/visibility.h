@@ -15,8 +15,8 @@ constexpr double kOcclusionToleranceM = 0.1;
 
 // Whether world point 'target_m' is within 'max_range_m' of the sensor at 'sensor_pose' (world
 // frame) and within 'max_bearing_rad' either side of its heading.
-bool InFieldOfView(const frontend::Pose2& sensor_pose, const Eigen::Vector2d& target_m,
-                   double max_range_m, double max_bearing_rad);
+bool InFieldOfView(const frontend::Pose2& sensor_pose, const Eigen::Vector2d& target_m, double max_range_m,
+                   double max_bearing_rad);
 
 // Whether the straight line from 'from_m' to 'target_m' reaches the target before any wall
 // (within kOcclusionToleranceM of it).

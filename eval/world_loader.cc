@@ -35,9 +35,7 @@ std::string Format(double v) {
   return s.str();
 }
 
-std::string PointText(const Eigen::Vector2d& p) {
-  return "(" + Format(p.x()) + ", " + Format(p.y()) + ")";
-}
+std::string PointText(const Eigen::Vector2d& p) { return "(" + Format(p.x()) + ", " + Format(p.y()) + ")"; }
 
 // Reads the keys of one YAML map, named 'where' in errors ("robot", "signs[2]"), and rejects
 // any key outside 'allowed'.
@@ -135,7 +133,8 @@ WallBitmap ReadBitmap(const YAML::Node& node, const std::string& image, const st
     Fail(node, "image '" + path.string() + "' does not exist or is not a file");
   }
   const auto pixels = frontend::ReadPgm(path.string());
-  if (!pixels) Fail(node, "image '" + path.string() + "' is not a readable bitmap (PGM expected): " + pixels.error().reason);
+  if (!pixels)
+    Fail(node, "image '" + path.string() + "' is not a readable bitmap (PGM expected): " + pixels.error().reason);
   WallBitmap walls;
   walls.width = pixels.value().width;
   walls.height = pixels.value().height;
@@ -152,14 +151,12 @@ WallBitmap ReadBitmap(const YAML::Node& node, const std::string& image, const st
 }
 
 // A free position: inside the bitmap and not in a wall.
-void CheckFree(const WallBitmap& walls, const YAML::Node& node, const std::string& name,
-               const Eigen::Vector2d& p) {
+void CheckFree(const WallBitmap& walls, const YAML::Node& node, const std::string& name, const Eigen::Vector2d& p) {
   if (!walls.IsInside(p)) Fail(node, "'" + name + "' " + PointText(p) + " is outside the bitmap");
   if (walls.IsWall(p)) Fail(node, "'" + name + "' " + PointText(p) + " is inside a wall");
 }
 
-void CheckInside(const WallBitmap& walls, const YAML::Node& node, const std::string& name,
-                 const Eigen::Vector2d& p) {
+void CheckInside(const WallBitmap& walls, const YAML::Node& node, const std::string& name, const Eigen::Vector2d& p) {
   if (!walls.IsInside(p)) Fail(node, "'" + name + "' " + PointText(p) + " is outside the bitmap");
 }
 
@@ -171,8 +168,8 @@ void CheckSegmentFree(const WallBitmap& walls, const YAML::Node& node, const std
   for (int i = 0; i <= steps; ++i) {
     const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(i) / steps);
     if (walls.IsWall(p)) {
-      Fail(node, "'" + name + "': the segment " + PointText(a) + " -> " + PointText(b) +
-                     " passes through a wall at " + PointText(p));
+      Fail(node, "'" + name + "': the segment " + PointText(a) + " -> " + PointText(b) + " passes through a wall at " +
+                     PointText(p));
     }
   }
 }
@@ -247,7 +244,8 @@ void ReadProducts(const YAML::Node& node, const WallBitmap& walls, World* world)
     p.category = r.Text("category");
     r.Node("tag");
     p.tag = r.Integer("tag", 0, 0);
-    if (!tags.insert(p.tag).second) Fail(r.Node("tag"), "'" + r.Name("tag") + "' " + std::to_string(p.tag) + " is used twice");
+    if (!tags.insert(p.tag).second)
+      Fail(r.Node("tag"), "'" + r.Name("tag") + "' " + std::to_string(p.tag) + " is used twice");
     p.position_m = {r.Number("x"), r.Number("y")};
     CheckInside(walls, node[i], r.Name("x, y"), p.position_m);
     world->products.push_back(p);
@@ -330,8 +328,8 @@ void ReadSensors(const YAML::Node& node, SensorSettings* s) {
 
 World ReadWorld(const YAML::Node& root, const std::string& base_dir) {
   const MapReader r(root, "",
-                    {"version", "image", "resolution", "origin", "robot", "routes", "landmarks",
-                     "random_landmarks", "signs", "products", "people", "random_people", "sensors"});
+                    {"version", "image", "resolution", "origin", "robot", "routes", "landmarks", "random_landmarks",
+                     "signs", "products", "people", "random_people", "sensors"});
   const YAML::Node version = r.Node("version");
   if (!version.IsScalar() || version.as<std::string>() != "1") {
     Fail(version, "'version' must be 1, got '" + (version.IsScalar() ? version.as<std::string>() : "?") + "'");
@@ -365,8 +363,7 @@ World ReadWorld(const YAML::Node& root, const std::string& base_dir) {
 
 }  // namespace
 
-frontend::Result<World> ParseWorld(const std::string& yaml_text, const std::string& name,
-                                   const std::string& base_dir) {
+frontend::Result<World> ParseWorld(const std::string& yaml_text, const std::string& name, const std::string& base_dir) {
   try {
     const YAML::Node root = YAML::Load(yaml_text);
     if (!root.IsMap()) return frontend::InputError{name, 0, "a world file must be a YAML map of keys"};

@@ -16,7 +16,6 @@ frontend::Result<World> LoadWorld(const std::string& path);
 
 // The same on YAML text already in memory: 'name' stands for the file in errors and 'base_dir'
 // is the folder the bitmap path is relative to.
-frontend::Result<World> ParseWorld(const std::string& yaml_text, const std::string& name,
-                                   const std::string& base_dir);
+frontend::Result<World> ParseWorld(const std::string& yaml_text, const std::string& name, const std::string& base_dir);
 
 }  // namespace contextslam::eval

@@ -24,7 +24,8 @@ std::vector<std::uint8_t> ReachableCells(const WallBitmap& walls, const Eigen::V
   while (!queue.empty()) {
     const Eigen::Vector2i c = queue.front();
     queue.pop_front();
-    for (const Eigen::Vector2i& d : {Eigen::Vector2i(1, 0), Eigen::Vector2i(-1, 0), Eigen::Vector2i(0, 1), Eigen::Vector2i(0, -1)}) {
+    for (const Eigen::Vector2i& d :
+         {Eigen::Vector2i(1, 0), Eigen::Vector2i(-1, 0), Eigen::Vector2i(0, 1), Eigen::Vector2i(0, -1)}) {
       const Eigen::Vector2i n = c + d;
       if (!walls.Contains(n.x(), n.y()) || walls.IsWallCell(n.x(), n.y())) continue;
       auto& r = reached[static_cast<std::size_t>(n.y()) * walls.width + n.x()];
@@ -105,7 +106,8 @@ Population PopulateWorld(const World& world, std::mt19937_64& rng) {
   std::vector<Eigen::Vector2i> open_cells;
   for (int iy = 0; iy < walls.height; ++iy) {
     for (int ix = 0; ix < walls.width; ++ix) {
-      if (clearance[static_cast<std::size_t>(iy) * walls.width + ix] >= kPersonClearanceM) open_cells.emplace_back(ix, iy);
+      if (clearance[static_cast<std::size_t>(iy) * walls.width + ix] >= kPersonClearanceM)
+        open_cells.emplace_back(ix, iy);
     }
   }
   if (open_cells.empty()) return population;

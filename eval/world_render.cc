@@ -10,8 +10,8 @@
 namespace contextslam::eval {
 namespace {
 
-const cv::Scalar kRouteColours[] = {{200, 60, 30}, {40, 160, 40}, {30, 30, 210}, {160, 40, 160},
-                                    {20, 140, 200}, {120, 120, 0}};  // BGR
+const cv::Scalar kRouteColours[] = {{200, 60, 30},  {40, 160, 40},  {30, 30, 210},
+                                    {160, 40, 160}, {20, 140, 200}, {120, 120, 0}};  // BGR
 const cv::Scalar kLandmarkColour(200, 90, 0);
 const cv::Scalar kSignColour(180, 0, 200);
 const cv::Scalar kProductColour(40, 150, 0);
@@ -51,7 +51,8 @@ void DrawPeople(const std::vector<PersonPath>& people, Canvas* c) {
       cv::circle(c->image, c->ToPixel(p.center_m), 2, kPersonColour, cv::FILLED);
     } else {
       for (std::size_t k = 1; k < p.waypoints_m.size(); ++k) {
-        cv::line(c->image, c->ToPixel(p.waypoints_m[k - 1]), c->ToPixel(p.waypoints_m[k]), kPersonColour, 2, cv::LINE_AA);
+        cv::line(c->image, c->ToPixel(p.waypoints_m[k - 1]), c->ToPixel(p.waypoints_m[k]), kPersonColour, 2,
+                 cv::LINE_AA);
       }
       for (const auto& w : p.waypoints_m) cv::circle(c->image, c->ToPixel(w), 4, kPersonColour, cv::FILLED);
       c->Text("walker", c->ToPixel(p.waypoints_m.front()) + cv::Point(5, -5), kPersonColour);
@@ -78,7 +79,8 @@ void DrawRoutes(const World& world, Canvas* c) {
     c->Text("route " + std::to_string(k), label, colour, 0.45);
   }
   const Eigen::Vector2d start = world.robot.start.Translation();
-  const Eigen::Vector2d tip = start + 0.6 * Eigen::Vector2d(std::cos(world.robot.start.theta_rad), std::sin(world.robot.start.theta_rad));
+  const Eigen::Vector2d tip =
+      start + 0.6 * Eigen::Vector2d(std::cos(world.robot.start.theta_rad), std::sin(world.robot.start.theta_rad));
   cv::arrowedLine(c->image, c->ToPixel(start), c->ToPixel(tip), cv::Scalar(0, 0, 0), 2, cv::LINE_AA, 0, 0.3);
   cv::circle(c->image, c->ToPixel(world.robot.home_m), 7, cv::Scalar(0, 160, 0), 2, cv::LINE_AA);
   c->Text("H", c->ToPixel(world.robot.home_m) + cv::Point(-4, 4), cv::Scalar(0, 120, 0), 0.4);
@@ -100,7 +102,8 @@ void DrawTexts(const World& world, const Population& population, Canvas* c) {
     // The sign board is 0.9 m wide, across its face normal.
     const Eigen::Vector2d centre = s.position_m.head<2>();
     const Eigen::Vector2d across(-std::sin(s.yaw_rad), std::cos(s.yaw_rad));
-    cv::line(c->image, c->ToPixel(centre - 0.45 * across), c->ToPixel(centre + 0.45 * across), kSignColour, 4, cv::LINE_AA);
+    cv::line(c->image, c->ToPixel(centre - 0.45 * across), c->ToPixel(centre + 0.45 * across), kSignColour, 4,
+             cv::LINE_AA);
     cv::Point at = c->ToPixel(centre) + cv::Point(6, -6 * static_cast<int>(s.texts.size()));
     for (const std::string& text : s.texts) {
       c->Text(text, at, kSignColour, 0.32);
@@ -129,7 +132,8 @@ std::string RenderWorldPng(const World& world, const Population& population) {
   DrawRoutes(world, &canvas);
   DrawTexts(world, population, &canvas);
   canvas.Text(world.name + "  (" + std::to_string(population.people.size()) + " people, " +
-                  std::to_string(population.landmarks.size()) + " texts, " + std::to_string(world.routes.size()) + " routes)",
+                  std::to_string(population.landmarks.size()) + " texts, " + std::to_string(world.routes.size()) +
+                  " routes)",
               cv::Point(8, 18), cv::Scalar(0, 0, 0), 0.5);
   return frontend::EncodePng(canvas.image.data, canvas.image.cols, canvas.image.rows, 3, canvas.image.step, true);
 }

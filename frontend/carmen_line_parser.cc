@@ -43,17 +43,15 @@ bool IsMessageName(std::string_view word) {
 // Reads the fields of one message in order, naming each field in its errors.
 class FieldCursor {
  public:
-  FieldCursor(const std::vector<std::string_view>& fields, std::string_view name)
-      : fields_(fields), name_(name) {}
+  FieldCursor(const std::vector<std::string_view>& fields, std::string_view name) : fields_(fields), name_(name) {}
 
   std::size_t Remaining() const { return fields_.size() - next_; }
 
   // Fails unless exactly 'count' fields are left: fewer is a truncated line.
   void ExpectRemaining(std::size_t count, std::string_view what) const {
     if (Remaining() < count) {
-      throw LineError(std::string(name_) + " line is truncated: " + std::to_string(count) +
-                      " more fields expected (" + std::string(what) + "), " +
-                      std::to_string(Remaining()) + " found");
+      throw LineError(std::string(name_) + " line is truncated: " + std::to_string(count) + " more fields expected (" +
+                      std::string(what) + "), " + std::to_string(Remaining()) + " found");
     }
     if (Remaining() > count) {
       throw LineError(std::string(name_) + " line has " + std::to_string(Remaining() - count) +
@@ -65,9 +63,8 @@ class FieldCursor {
   // Fails when fewer than 'count' fields are left.
   void ExpectAtLeast(std::size_t count, std::string_view what) const {
     if (Remaining() < count) {
-      throw LineError(std::string(name_) + " line is truncated: " + std::to_string(count) +
-                      " more fields expected (" + std::string(what) + "), " +
-                      std::to_string(Remaining()) + " found");
+      throw LineError(std::string(name_) + " line is truncated: " + std::to_string(count) + " more fields expected (" +
+                      std::string(what) + "), " + std::to_string(Remaining()) + " found");
     }
   }
 
@@ -81,12 +78,12 @@ class FieldCursor {
     double value = 0.0;
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (ec != std::errc() || end != token.data() + token.size()) {
-      throw LineError(std::string(name_) + " field " + std::to_string(next_) + " (" +
-                      std::string(what) + ") is not a number: '" + std::string(token) + "'");
+      throw LineError(std::string(name_) + " field " + std::to_string(next_) + " (" + std::string(what) +
+                      ") is not a number: '" + std::string(token) + "'");
     }
     if (!std::isfinite(value)) {
-      throw LineError(std::string(name_) + " field " + std::to_string(next_) + " (" +
-                      std::string(what) + ") is not finite: '" + std::string(token) + "'");
+      throw LineError(std::string(name_) + " field " + std::to_string(next_) + " (" + std::string(what) +
+                      ") is not finite: '" + std::string(token) + "'");
     }
     return value;
   }
@@ -96,8 +93,8 @@ class FieldCursor {
     long value = 0;
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (ec != std::errc() || end != token.data() + token.size()) {
-      throw LineError(std::string(name_) + " field " + std::to_string(next_) + " (" +
-                      std::string(what) + ") is not an integer: '" + std::string(token) + "'");
+      throw LineError(std::string(name_) + " field " + std::to_string(next_) + " (" + std::string(what) +
+                      ") is not an integer: '" + std::string(token) + "'");
     }
     return value;
   }
@@ -121,8 +118,8 @@ class FieldCursor {
       const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
       const bool numeric = ec == std::errc() && end == token.data() + token.size();
       if (!numeric || !std::isfinite(value) || value < 0.0) {
-        throw LineError(std::string(name_) + " reading " + std::to_string(i) + " is '" +
-                        std::string(token) + "': ranges must be finite, non-negative numbers");
+        throw LineError(std::string(name_) + " reading " + std::to_string(i) + " is '" + std::string(token) +
+                        "': ranges must be finite, non-negative numbers");
       }
       ranges[static_cast<std::size_t>(i)] = static_cast<float>(value);
       ++next_;
@@ -151,13 +148,11 @@ class FieldCursor {
   std::size_t next_ = 1;  // field 0 is the message name
 };
 
-void SetRangeLimits(LaserScan& scan, double message_max_range_m,
-                    const LaserReadingOptions& options) {
+void SetRangeLimits(LaserScan& scan, double message_max_range_m, const LaserReadingOptions& options) {
   scan.range_min_m = options.min_range_m;
   // A positive maximum in the message (ROBOTLASER1, RAWLASER) is the sensor's own limit.
-  scan.range_max_m = message_max_range_m > 0.0
-                         ? std::min(message_max_range_m, options.max_range_m)
-                         : options.max_range_m;
+  scan.range_max_m =
+      message_max_range_m > 0.0 ? std::min(message_max_range_m, options.max_range_m) : options.max_range_m;
 }
 
 CarmenOdometry ParseOdometry(FieldCursor& f) {
@@ -173,8 +168,7 @@ CarmenOdometry ParseOdometry(FieldCursor& f) {
 }
 
 // FLASER / RLASER num_readings [ranges] x y theta odom_x odom_y odom_theta stamp
-CarmenLaser ParseOldLaser(FieldCursor& f, LaserMessageType type,
-                          const LaserReadingOptions& options) {
+CarmenLaser ParseOldLaser(FieldCursor& f, LaserMessageType type, const LaserReadingOptions& options) {
   CarmenLaser m;
   m.type = type;
   const long n = f.Count("num_readings", kMaxReadings);
@@ -285,8 +279,7 @@ CarmenParam ParseParam(FieldCursor& f) {
 
 }  // namespace
 
-std::variant<ParsedLine, std::string> ParseCarmenLine(std::string_view line,
-                                                      const LaserReadingOptions& options) {
+std::variant<ParsedLine, std::string> ParseCarmenLine(std::string_view line, const LaserReadingOptions& options) {
   if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
   for (const char c : line) {
     const auto byte = static_cast<unsigned char>(c);
@@ -315,8 +308,7 @@ std::variant<ParsedLine, std::string> ParseCarmenLine(std::string_view line,
       parsed.message = ParseOldLaser(f, LaserMessageType::kRlaser, options);
     } else if (name == "ROBOTLASER1") {
       parsed.message = ParseRobotLaser(f, options);
-    } else if (name.size() == 9 && name.substr(0, 8) == "RAWLASER" && name[8] >= '1' &&
-               name[8] <= '4') {
+    } else if (name.size() == 9 && name.substr(0, 8) == "RAWLASER" && name[8] >= '1' && name[8] <= '4') {
       parsed.message = ParseRawLaser(f, name[8] - '0', options);
     } else if (name == "TRUEPOS") {
       parsed.message = ParseTruePose(f);

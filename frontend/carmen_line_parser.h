@@ -29,7 +29,6 @@ struct ParsedLine {
 // Parses 'line' (without its newline). Returns the reason as a string when the line is bad:
 // truncated, a wrong or absurd reading count, a non-numeric field, a NaN/inf/negative range,
 // a first word that is not a message name, or binary data.
-std::variant<ParsedLine, std::string> ParseCarmenLine(std::string_view line,
-                                                      const LaserReadingOptions& options);
+std::variant<ParsedLine, std::string> ParseCarmenLine(std::string_view line, const LaserReadingOptions& options);
 
 }  // namespace contextslam::frontend

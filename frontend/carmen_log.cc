@@ -13,10 +13,14 @@ std::string MessageName(const CarmenMessage& message) {
     std::string operator()(const CarmenContext&) const { return "CONTEXT"; }
     std::string operator()(const CarmenLaser& m) const {
       switch (m.type) {
-        case LaserMessageType::kFlaser: return "FLASER";
-        case LaserMessageType::kRlaser: return "RLASER";
-        case LaserMessageType::kRobotLaser1: return "ROBOTLASER1";
-        case LaserMessageType::kRawLaser: return "RAWLASER" + std::to_string(m.raw_laser_id);
+        case LaserMessageType::kFlaser:
+          return "FLASER";
+        case LaserMessageType::kRlaser:
+          return "RLASER";
+        case LaserMessageType::kRobotLaser1:
+          return "ROBOTLASER1";
+        case LaserMessageType::kRawLaser:
+          return "RAWLASER" + std::to_string(m.raw_laser_id);
       }
       return "FLASER";
     }

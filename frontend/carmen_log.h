@@ -19,16 +19,16 @@ namespace contextslam::frontend {
 
 // The three fields that end every timed CARMEN line.
 struct MessageStamp {
-  double timestamp_s = 0.0;        // ipc_timestamp: the time the data was taken
-  std::string host = "nohost";     // ipc_hostname
-  double logger_timestamp_s = 0.0; // when the logger wrote it
+  double timestamp_s = 0.0;         // ipc_timestamp: the time the data was taken
+  std::string host = "nohost";      // ipc_hostname
+  double logger_timestamp_s = 0.0;  // when the logger wrote it
 };
 
 enum class LaserMessageType {
-  kFlaser,      // FLASER: front laser, no beam angles (beam i at -90° + i·180°/N)
-  kRlaser,      // RLASER: rear laser, same layout, pointing backwards
-  kRobotLaser1, // ROBOTLASER1: angles, limits, laser pose and robot pose
-  kRawLaser,    // RAWLASER1..4: angles and limits, no pose (taken from ODOM by timestamp)
+  kFlaser,       // FLASER: front laser, no beam angles (beam i at -90° + i·180°/N)
+  kRlaser,       // RLASER: rear laser, same layout, pointing backwards
+  kRobotLaser1,  // ROBOTLASER1: angles, limits, laser pose and robot pose
+  kRawLaser,     // RAWLASER1..4: angles and limits, no pose (taken from ODOM by timestamp)
 };
 
 struct CarmenLaser {

@@ -40,15 +40,13 @@ std::string Seconds(double s) {
 // Gives every RAWLASER its robot pose, interpolated in time between the ODOM messages around it
 // (held at the first/last ODOM outside their span).
 std::optional<InputError> InterpolateRawLaserPoses(std::vector<CarmenMessage>& messages,
-                                                   const std::vector<std::size_t>& lines,
-                                                   const std::string& name) {
+                                                   const std::vector<std::size_t>& lines, const std::string& name) {
   std::vector<const Odometry*> odometry;
   for (const auto& m : messages) {
     if (const auto* o = std::get_if<CarmenOdometry>(&m)) odometry.push_back(&o->odometry);
   }
-  std::stable_sort(odometry.begin(), odometry.end(), [](const Odometry* a, const Odometry* b) {
-    return a->timestamp_s < b->timestamp_s;
-  });
+  std::stable_sort(odometry.begin(), odometry.end(),
+                   [](const Odometry* a, const Odometry* b) { return a->timestamp_s < b->timestamp_s; });
   for (std::size_t k = 0; k < messages.size(); ++k) {
     auto* laser = std::get_if<CarmenLaser>(&messages[k]);
     if (laser == nullptr || laser->type != LaserMessageType::kRawLaser) continue;
@@ -74,8 +72,7 @@ std::optional<InputError> InterpolateRawLaserPoses(std::vector<CarmenMessage>& m
 
 }  // namespace
 
-Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
-                                 const CarmenReadOptions& options) {
+Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name, const CarmenReadOptions& options) {
   if (text.empty()) return InputError{name, 0, "file is empty"};
   if (text.find('\0') != std::string_view::npos) {
     return InputError{name, 0, "file holds binary data, not a CARMEN text log"};
@@ -111,22 +108,28 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
     }
     ParsedLine& parsed = std::get<ParsedLine>(parsed_or_reason);
     switch (parsed.kind) {
-      case ParsedLine::Kind::kBlank: ++report.blank_lines; continue;
-      case ParsedLine::Kind::kComment: ++report.comment_lines; continue;
-      case ParsedLine::Kind::kUnusedType: ++report.skipped_types[parsed.name]; continue;
+      case ParsedLine::Kind::kBlank:
+        ++report.blank_lines;
+        continue;
+      case ParsedLine::Kind::kComment:
+        ++report.comment_lines;
+        continue;
+      case ParsedLine::Kind::kUnusedType:
+        ++report.skipped_types[parsed.name];
+        continue;
       case ParsedLine::Kind::kParam:
         ++report.message_counts[parsed.name];
         log.params.push_back(std::move(parsed.param));
         continue;
-      case ParsedLine::Kind::kMessage: break;
+      case ParsedLine::Kind::kMessage:
+        break;
     }
 
     const double time = MessageTime(parsed.message);
     if (!options.file_order && time < newest_time - options.reorder_window_s) {
       if (auto error = bad_line(line_number, "timestamp is " + Seconds(newest_time - time) +
                                                  " s older than an earlier line, beyond the " +
-                                                 Seconds(options.reorder_window_s) +
-                                                 " s reorder window")) {
+                                                 Seconds(options.reorder_window_s) + " s reorder window")) {
         return *error;
       }
       continue;
@@ -135,8 +138,8 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
     if (last != last_time_by_name.end() && time < last->second) {
       const double step = last->second - time;
       if (options.strict) {
-        if (auto error = bad_line(line_number, parsed.name + " timestamp goes back by " +
-                                                   Seconds(step) + " s (--strict)")) {
+        if (auto error =
+                bad_line(line_number, parsed.name + " timestamp goes back by " + Seconds(step) + " s (--strict)")) {
           return *error;
         }
         continue;
@@ -154,9 +157,9 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
   report.lines = reader.line_number();
 
   if (messages.empty()) {
-    return InputError{name, 0, report.bad_lines.empty()
-                                   ? "holds no ODOM, laser, TRUEPOS or CONTEXT message"
-                                   : "every message line is bad"};
+    return InputError{
+        name, 0,
+        report.bad_lines.empty() ? "holds no ODOM, laser, TRUEPOS or CONTEXT message" : "every message line is bad"};
   }
 
   if (auto error = InterpolateRawLaserPoses(messages, lines, name)) return *error;
@@ -165,9 +168,8 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
     // what a bounded reorder buffer would emit: time order, ties in file order.
     std::vector<std::size_t> order(messages.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return MessageTime(messages[a]) < MessageTime(messages[b]);
-    });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return MessageTime(messages[a]) < MessageTime(messages[b]); });
     for (std::size_t i = 0; i < order.size(); ++i) report.reordered_messages += order[i] != i;
     ApplyPermutation(order, messages);
   }

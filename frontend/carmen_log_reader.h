@@ -30,7 +30,6 @@ struct CarmenReadOptions {
 Result<CarmenLog> ReadCarmenLog(const std::string& path, const CarmenReadOptions& options);
 
 // The same on text already in memory; 'name' stands for the file in errors.
-Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
-                                 const CarmenReadOptions& options);
+Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name, const CarmenReadOptions& options);
 
 }  // namespace contextslam::frontend

@@ -75,8 +75,13 @@ std::string FormatLaser(const CarmenLaser& m) {
 struct MessageFormatter {
   std::string operator()(const CarmenLaser& m) const { return FormatLaser(m); }
   std::string operator()(const CarmenOdometry& m) const {
-    return LineBuilder("ODOM").Add(m.odometry.pose).Add(m.odometry.tv_mps).Add(m.odometry.rv_radps)
-        .Add(m.accel).Add(m.stamp).Take();
+    return LineBuilder("ODOM")
+        .Add(m.odometry.pose)
+        .Add(m.odometry.tv_mps)
+        .Add(m.odometry.rv_radps)
+        .Add(m.accel)
+        .Add(m.stamp)
+        .Take();
   }
   std::string operator()(const CarmenTruePose& m) const {
     return LineBuilder("TRUEPOS").Add(m.true_pose).Add(m.odom_pose).Add(m.stamp).Take();
@@ -93,9 +98,7 @@ struct MessageFormatter {
 
 }  // namespace
 
-std::string FormatCarmenMessage(const CarmenMessage& message) {
-  return std::visit(MessageFormatter{}, message);
-}
+std::string FormatCarmenMessage(const CarmenMessage& message) { return std::visit(MessageFormatter{}, message); }
 
 std::string FormatCarmenLog(const CarmenLog& log) {
   std::string text =

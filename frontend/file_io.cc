@@ -2,10 +2,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <algorithm>
 #include <filesystem>
 
 #include <zlib.h>
@@ -19,8 +19,7 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
 
 std::string TemporaryNameFor(const std::string& path) {
   const std::filesystem::path p(path);
-  return (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(getpid())))
-      .string();
+  return (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(getpid()))).string();
 }
 
 // The size the content will have once read: a gzip file's last four bytes hold its uncompressed
@@ -78,9 +77,8 @@ Result<bool> WriteFileAtomically(const std::string& path, const std::string& con
   if (EndsWith(path, ".gz")) {
     gzFile file = gzopen(temporary.c_str(), "wb6");
     if (file != nullptr) {
-      written = content.empty() ||
-                gzwrite(file, content.data(), static_cast<unsigned>(content.size())) ==
-                    static_cast<int>(content.size());
+      written = content.empty() || gzwrite(file, content.data(), static_cast<unsigned>(content.size())) ==
+                                       static_cast<int>(content.size());
       written = (gzclose(file) == Z_OK) && written;
     }
   } else {

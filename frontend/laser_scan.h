@@ -25,14 +25,10 @@ struct LaserScan {
   std::vector<float> static_weights;
 
   std::size_t size() const { return ranges_m.size(); }
-  double BeamAngle(std::size_t i) const {
-    return angle_min_rad + static_cast<double>(i) * angle_increment_rad;
-  }
+  double BeamAngle(std::size_t i) const { return angle_min_rad + static_cast<double>(i) * angle_increment_rad; }
   bool IsNoReturn(std::size_t i) const { return ranges_m[i] >= range_max_m; }
   bool IsValid(std::size_t i) const { return ranges_m[i] >= range_min_m; }
-  float StaticWeight(std::size_t i) const {
-    return static_weights.empty() ? 1.0f : static_weights[i];
-  }
+  float StaticWeight(std::size_t i) const { return static_weights.empty() ? 1.0f : static_weights[i]; }
 };
 
 }  // namespace contextslam::frontend

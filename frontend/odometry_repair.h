@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "frontend/pose2.h"
 #include "frontend/sensor_frame.h"
 
 namespace contextslam::frontend {
@@ -15,5 +16,19 @@ namespace contextslam::frontend {
 // kept) and the poses after it are re-chained from the increments. Frames before the first
 // mirrored increment keep their poses bit for bit. Returns the number of increments mirrored.
 std::size_t MirrorUnsignedReversing(std::vector<SensorFrame>* frames);
+
+// The same repair one frame at a time, for frames that arrive as they are recorded: Apply each
+// frame in order and it gets the odometry MirrorUnsignedReversing would have given it.
+class UnsignedReversingMirror {
+ public:
+  void Apply(SensorFrame* frame);
+  std::size_t mirrored() const { return mirrored_; }
+
+ private:
+  bool started_ = false;
+  Pose2 previous_raw_;       // the previous frame's odometry as recorded
+  Pose2 previous_repaired_;  // and as repaired
+  std::size_t mirrored_ = 0;
+};
 
 }  // namespace contextslam::frontend

@@ -54,8 +54,9 @@ Result<GreyImage> ReadPgm(const std::string& path) {
     const std::size_t bytes = count * (wide ? 2 : 1);
     if (data.size() < at + bytes) return InputError{path, 0, "PGM pixel data is truncated"};
     for (std::size_t i = 0; i < count; ++i) {
-      const long v = wide ? (static_cast<unsigned char>(data[at + 2 * i]) << 8) | static_cast<unsigned char>(data[at + 2 * i + 1])
-                          : static_cast<unsigned char>(data[at + i]);
+      const long v =
+          wide ? (static_cast<unsigned char>(data[at + 2 * i]) << 8) | static_cast<unsigned char>(data[at + 2 * i + 1])
+               : static_cast<unsigned char>(data[at + i]);
       image.pixels[i] = scale(v);
     }
   } else {

@@ -15,8 +15,7 @@ void AppendToString(png_structp png, png_bytep data, png_size_t length) {
 
 }  // namespace
 
-std::string EncodePng(const std::uint8_t* pixels, int width, int height, int channels, std::size_t stride,
-                      bool bgr) {
+std::string EncodePng(const std::uint8_t* pixels, int width, int height, int channels, std::size_t stride, bool bgr) {
   assert(channels == 1 || channels == 3);
   std::string out;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);

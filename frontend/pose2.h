@@ -28,8 +28,7 @@ struct Pose2 {
   // this ⊕ other: 'other' is expressed in this pose's frame.
   Pose2 Compose(const Pose2& other) const {
     const double c = std::cos(theta_rad), s = std::sin(theta_rad);
-    return {x_m + c * other.x_m - s * other.y_m, y_m + s * other.x_m + c * other.y_m,
-            theta_rad + other.theta_rad};
+    return {x_m + c * other.x_m - s * other.y_m, y_m + s * other.x_m + c * other.y_m, theta_rad + other.theta_rad};
   }
 
   // The pose that maps this frame back: Compose(Inverse()) is the identity.

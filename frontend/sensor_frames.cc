@@ -12,8 +12,7 @@ std::vector<SensorFrame> BuildFrames(Log& log, TakeScan&& take_scan) {
   const CarmenOdometry* last_odometry = nullptr;
   for (auto& message : log.messages) {
     if (const auto* context = std::get_if<CarmenContext>(&message)) {
-      pending_context.insert(pending_context.end(), context->observations.begin(),
-                             context->observations.end());
+      pending_context.insert(pending_context.end(), context->observations.begin(), context->observations.end());
     } else if (const auto* odometry = std::get_if<CarmenOdometry>(&message)) {
       last_odometry = odometry;
     } else if (auto* laser = std::get_if<CarmenLaser>(&message)) {

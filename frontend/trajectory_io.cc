@@ -14,8 +14,8 @@ std::string FormatTum(const std::vector<StampedPose>& trajectory) {
   char line[192];
   for (const StampedPose& p : trajectory) {
     const double half = 0.5 * p.pose.theta_rad;
-    std::snprintf(line, sizeof line, "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", p.timestamp_s, p.pose.x_m,
-                  p.pose.y_m, std::sin(half), std::cos(half));
+    std::snprintf(line, sizeof line, "%.6f %.6f %.6f 0 0 0 %.9f %.9f\n", p.timestamp_s, p.pose.x_m, p.pose.y_m,
+                  std::sin(half), std::cos(half));
     out += line;
   }
   return out;

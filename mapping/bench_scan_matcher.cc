@@ -28,9 +28,9 @@ constexpr std::size_t kMatchedScans = 50;
 
 struct Scene {
   OccupancyGrid grid;
-  std::vector<PreparedScan> scans;  // the kMatchedScans scans after the mapped ones
+  std::vector<PreparedScan> scans;                          // the kMatchedScans scans after the mapped ones
   std::vector<contextslam::frontend::LaserScan> raw_scans;  // the same, as read
-  std::vector<Pose2> poses;         // their odometry poses
+  std::vector<Pose2> poses;                                 // their odometry poses
 };
 
 const Scene& IntelScene() {

@@ -6,9 +6,7 @@
 
 namespace contextslam::mapping {
 
-RangeBearing ToRangeBearing(const Eigen::Vector3d& p) {
-  return {std::hypot(p.x(), p.y()), std::atan2(p.y(), p.x())};
-}
+RangeBearing ToRangeBearing(const Eigen::Vector3d& p) { return {std::hypot(p.x(), p.y()), std::atan2(p.y(), p.x())}; }
 
 RangeBearing PredictRangeBearing(const Eigen::Vector2d& landmark_m, const frontend::Pose2& pose) {
   const double dx = landmark_m.x() - pose.x_m, dy = landmark_m.y() - pose.y_m;
@@ -41,8 +39,7 @@ ContextLandmark ContextLandmark::Initialize(const std::string& text, const Range
 }
 
 void ContextLandmark::Innovation(const RangeBearing& measured, const frontend::Pose2& pose,
-                                 const ContextSensorNoise& noise, Eigen::Vector2d* y,
-                                 Eigen::Matrix2d* q) const {
+                                 const ContextSensorNoise& noise, Eigen::Vector2d* y, Eigen::Matrix2d* q) const {
   const RangeBearing predicted = PredictRangeBearing(mean_m, pose);
   *y = measured - predicted;
   (*y)(1) = frontend::NormalizeAngle((*y)(1));

@@ -41,12 +41,12 @@ struct ContextLandmark {
 
   // A landmark first seen as 'measured' from 'pose': the mean by inverting h, the covariance
   // R propagated through that inversion.
-  static ContextLandmark Initialize(const std::string& text, const RangeBearing& measured,
-                                    const frontend::Pose2& pose, const ContextSensorNoise& noise);
+  static ContextLandmark Initialize(const std::string& text, const RangeBearing& measured, const frontend::Pose2& pose,
+                                    const ContextSensorNoise& noise);
 
   // Innovation y (Eq. 15, bearing wrapped) and its covariance Q (Eq. 16) for 'measured'.
-  void Innovation(const RangeBearing& measured, const frontend::Pose2& pose,
-                  const ContextSensorNoise& noise, Eigen::Vector2d* y, Eigen::Matrix2d* q) const;
+  void Innovation(const RangeBearing& measured, const frontend::Pose2& pose, const ContextSensorNoise& noise,
+                  Eigen::Vector2d* y, Eigen::Matrix2d* q) const;
 
   // Squared Mahalanobis distance yᵀ Q⁻¹ y of 'measured' (the d_m of Eq. 11).
   double MahalanobisSquared(const RangeBearing& measured, const frontend::Pose2& pose,

@@ -3,8 +3,7 @@
 namespace contextslam::mapping {
 
 std::optional<std::size_t> ContextMap::Associate(const std::string& text, const RangeBearing& measured,
-                                                 const frontend::Pose2& pose,
-                                                 const ContextMapOptions& options) const {
+                                                 const frontend::Pose2& pose, const ContextMapOptions& options) const {
   std::optional<std::size_t> best;
   double best_distance = options.gate_mahalanobis_squared;
   for (std::size_t i = 0; i < landmarks_.size(); ++i) {
@@ -24,14 +23,14 @@ double ContextMap::LogLikelihood(const std::vector<frontend::ContextObservation>
   for (const auto& o : observations) {
     const RangeBearing measured = ToRangeBearing(o.position_m);
     const auto match = Associate(o.text, measured, pose, options);
-    sum += match ? landmarks_[*match].LogLikelihood(measured, pose, options.noise)
-                 : options.new_landmark_log_likelihood;
+    sum +=
+        match ? landmarks_[*match].LogLikelihood(measured, pose, options.noise) : options.new_landmark_log_likelihood;
   }
   return sum;
 }
 
-void ContextMap::Update(const std::vector<frontend::ContextObservation>& observations,
-                        const frontend::Pose2& pose, const ContextMapOptions& options) {
+void ContextMap::Update(const std::vector<frontend::ContextObservation>& observations, const frontend::Pose2& pose,
+                        const ContextMapOptions& options) {
   for (const auto& o : observations) {
     const RangeBearing measured = ToRangeBearing(o.position_m);
     if (const auto match = Associate(o.text, measured, pose, options)) {

@@ -29,8 +29,8 @@ class ContextMap {
 
   // log Pr(o_t | K, pose) of Eqs. 9–10: the sum over 'observations' (robot frame) of the
   // associated landmark's log-likelihood, or the new-landmark constant.
-  double LogLikelihood(const std::vector<frontend::ContextObservation>& observations,
-                       const frontend::Pose2& pose, const ContextMapOptions& options) const;
+  double LogLikelihood(const std::vector<frontend::ContextObservation>& observations, const frontend::Pose2& pose,
+                       const ContextMapOptions& options) const;
 
   // Updates the associated EKF of each observation or starts a new one.
   void Update(const std::vector<frontend::ContextObservation>& observations, const frontend::Pose2& pose,

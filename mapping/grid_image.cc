@@ -42,8 +42,7 @@ std::string FormatPgm(const GridImage& image) {
   return out;
 }
 
-std::string FormatMapYaml(const GridImage& image, const std::string& image_file,
-                          const GridImageOptions& options) {
+std::string FormatMapYaml(const GridImage& image, const std::string& image_file, const GridImageOptions& options) {
   char buffer[512];
   std::snprintf(buffer, sizeof buffer,
                 "image: %s\nresolution: %.6g\norigin: [%.6f, %.6f, 0.0]\nnegate: 0\n"

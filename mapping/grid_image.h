@@ -47,7 +47,6 @@ GridImage RenderGridImage(const OccupancyGrid& grid, const GridImageOptions& opt
 std::string FormatPgm(const GridImage& image);
 
 // map_server's YAML describing 'image' stored in 'image_file' (a path relative to the YAML).
-std::string FormatMapYaml(const GridImage& image, const std::string& image_file,
-                          const GridImageOptions& options);
+std::string FormatMapYaml(const GridImage& image, const std::string& image_file, const GridImageOptions& options);
 
 }  // namespace contextslam::mapping

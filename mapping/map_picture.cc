@@ -51,23 +51,27 @@ std::string RenderMapPng(const GridImage& image, const std::vector<PictureTrajec
   };
   // Sub-pixel anti-aliased lines: OpenCV takes fixed-point coordinates with 'shift' bits.
   constexpr int kShift = 3;
-  auto fixed = [](const cv::Point2d& p) { return cv::Point(cvRound(p.x * (1 << kShift)), cvRound(p.y * (1 << kShift))); };
+  auto fixed = [](const cv::Point2d& p) {
+    return cv::Point(cvRound(p.x * (1 << kShift)), cvRound(p.y * (1 << kShift)));
+  };
   const int thickness = std::max(1, scale / 2);
   int legend_x = 8;
   for (const auto& trajectory : trajectories) {
     const cv::Scalar colour = Bgr(trajectory.rgb);
     for (std::size_t i = 1; i < trajectory.poses.size(); ++i) {
-      cv::line(canvas, fixed(to_canvas(trajectory.poses[i - 1])), fixed(to_canvas(trajectory.poses[i])),
-               colour, thickness, cv::LINE_AA, kShift);
+      cv::line(canvas, fixed(to_canvas(trajectory.poses[i - 1])), fixed(to_canvas(trajectory.poses[i])), colour,
+               thickness, cv::LINE_AA, kShift);
     }
     if (!trajectory.poses.empty()) {
-      cv::circle(canvas, to_canvas(trajectory.poses.front()), 3 + thickness, cv::Scalar(40, 170, 40), cv::FILLED, cv::LINE_AA);
-      cv::circle(canvas, to_canvas(trajectory.poses.back()), 3 + thickness, cv::Scalar(40, 40, 220), cv::FILLED, cv::LINE_AA);
+      cv::circle(canvas, to_canvas(trajectory.poses.front()), 3 + thickness, cv::Scalar(40, 170, 40), cv::FILLED,
+                 cv::LINE_AA);
+      cv::circle(canvas, to_canvas(trajectory.poses.back()), 3 + thickness, cv::Scalar(40, 40, 220), cv::FILLED,
+                 cv::LINE_AA);
     }
     if (!trajectory.label.empty()) {
       cv::line(canvas, {legend_x, 20}, {legend_x + 20, 20}, colour, 3, cv::LINE_AA);
-      cv::putText(canvas, trajectory.label, {legend_x + 26, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.5,
-                  cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+      cv::putText(canvas, trajectory.label, {legend_x + 26, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
+                  cv::LINE_AA);
       legend_x += 40 + 9 * static_cast<int>(trajectory.label.size());
     }
   }
@@ -81,8 +85,9 @@ std::string RenderMapPng(const GridImage& image, const std::vector<PictureTrajec
   for (const PictureLandmark& landmark : landmarks) {
     const cv::Point2d c = to_canvas(frontend::Pose2(landmark.position_m.x(), landmark.position_m.y(), 0.0));
     const int r = 4 + thickness;
-    const std::vector<cv::Point> diamond = {cv::Point(cvRound(c.x), cvRound(c.y - r)), cv::Point(cvRound(c.x + r), cvRound(c.y)),
-                                            cv::Point(cvRound(c.x), cvRound(c.y + r)), cv::Point(cvRound(c.x - r), cvRound(c.y))};
+    const std::vector<cv::Point> diamond = {
+        cv::Point(cvRound(c.x), cvRound(c.y - r)), cv::Point(cvRound(c.x + r), cvRound(c.y)),
+        cv::Point(cvRound(c.x), cvRound(c.y + r)), cv::Point(cvRound(c.x - r), cvRound(c.y))};
     cv::fillConvexPoly(canvas, diamond, cv::Scalar(0, 140, 255), cv::LINE_AA);
     auto column = std::find_if(columns.begin(), columns.end(), [&](const LabelColumn& col) {
       return std::hypot(col.anchor.x - c.x, col.anchor.y - c.y) < 30.0;
@@ -93,13 +98,15 @@ std::string RenderMapPng(const GridImage& image, const std::vector<PictureTrajec
     cv::putText(canvas, landmark.text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255, 255, 255), 3, cv::LINE_AA);
     cv::putText(canvas, landmark.text, at, cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 90, 200), 1, cv::LINE_AA);
   }
-  cv::putText(canvas, title, {legend_x + 10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+  cv::putText(canvas, title, {legend_x + 10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(60, 60, 60), 1,
+              cv::LINE_AA);
 
   // Scale bar, bottom left.
   const double bar_m = ScaleBarLength(image.width * image.resolution_m);
   const int bar_px = static_cast<int>(std::lround(bar_m / image.resolution_m * scale));
   const cv::Point bar_start(10, canvas.rows - 12);
-  cv::rectangle(canvas, bar_start + cv::Point(-4, -20), bar_start + cv::Point(bar_px + 50, 6), cv::Scalar(255, 255, 255), cv::FILLED);
+  cv::rectangle(canvas, bar_start + cv::Point(-4, -20), bar_start + cv::Point(bar_px + 50, 6),
+                cv::Scalar(255, 255, 255), cv::FILLED);
   cv::line(canvas, bar_start, bar_start + cv::Point(bar_px, 0), cv::Scalar(0, 0, 0), 3);
   cv::putText(canvas, std::to_string(static_cast<int>(bar_m)) + " m", bar_start + cv::Point(bar_px + 6, 4),
               cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);

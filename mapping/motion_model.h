@@ -29,13 +29,11 @@ class MotionModel {
   Eigen::Vector3d NoiseStdDev(const frontend::Pose2& delta) const;
 
   // 'pose' ⊕ ('delta' + noise): a draw of where the robot went.
-  frontend::Pose2 Sample(const frontend::Pose2& pose, const frontend::Pose2& delta,
-                         std::mt19937_64& rng) const;
+  frontend::Pose2 Sample(const frontend::Pose2& pose, const frontend::Pose2& delta, std::mt19937_64& rng) const;
 
   // log Pr(x | pose, delta) up to a constant: the Gaussian motion prior of a candidate pose 'x'
   // (world frame), with the noise expressed in the frame of 'pose'.
-  double LogPrior(const frontend::Pose2& x, const frontend::Pose2& pose,
-                  const frontend::Pose2& delta) const;
+  double LogPrior(const frontend::Pose2& x, const frontend::Pose2& pose, const frontend::Pose2& delta) const;
 
  private:
   MotionModelOptions options_;

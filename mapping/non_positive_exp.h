@@ -25,8 +25,7 @@ class NonPositiveExp {
     if (!(scaled < kNodes - 1)) return std::exp(x);
     const int j = static_cast<int>(scaled + 0.5);  // the nearest node
     const double r = x + static_cast<double>(j) / kNodesPerUnit;
-    const double taylor =
-        1.0 + r * (1.0 + r * (1.0 / 2 + r * (1.0 / 6 + r * (1.0 / 24 + r * (1.0 / 120)))));
+    const double taylor = 1.0 + r * (1.0 + r * (1.0 / 2 + r * (1.0 / 6 + r * (1.0 / 24 + r * (1.0 / 120)))));
     return nodes_[j] * taylor;
   }
 

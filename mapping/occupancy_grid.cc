@@ -79,11 +79,9 @@ void OccupancyGrid::AddHit(const Eigen::Vector2d& hit) {
   const int ox = OffsetInTile(index.x), oy = OffsetInTile(index.y);
   GridCell& cell = tile.cells[oy * kTileSize + ox];
   cell.log_odds = std::clamp(cell.log_odds + static_cast<float>(options_.log_odds_hit),
-                             static_cast<float>(options_.log_odds_min),
-                             static_cast<float>(options_.log_odds_max));
+                             static_cast<float>(options_.log_odds_min), static_cast<float>(options_.log_odds_max));
   if (cell.hits < kMaxHitsInMean) ++cell.hits;
-  const Eigen::Vector2d offset =
-      (hit - CellCenter(index)) * (GridCell::kHitOffsetScale / options_.resolution_m);
+  const Eigen::Vector2d offset = (hit - CellCenter(index)) * (GridCell::kHitOffsetScale / options_.resolution_m);
   const float n = cell.hits;
   auto blend = [n](std::int8_t mean, double sample) {
     const double value = mean + (std::clamp(sample, -127.0, 127.0) - mean) / n;
@@ -103,8 +101,7 @@ CellBox OccupancyGrid::KnownBounds() const {
       for (int j = 0; j < kTileSize; ++j) {
         for (int i = 0; i < kTileSize; ++i) {
           if (tile->cells[j * kTileSize + i].log_odds == 0.0f) continue;
-          const CellIndex cell{(tile_min_x_ + col) * kTileSize + i,
-                               (tile_min_y_ + row) * kTileSize + j};
+          const CellIndex cell{(tile_min_x_ + col) * kTileSize + i, (tile_min_y_ + row) * kTileSize + j};
           if (box.empty) {
             box.min = box.max = cell;
             box.empty = false;

@@ -34,8 +34,12 @@ ScanMatcherOptions TrackingMatcherOptions(const RbpfOptions& options) {
 }  // namespace
 
 Rbpf::Rbpf(const RbpfOptions& options)
-    : options_(options), arena_(std::max(1, options.threads)), motion_model_(options.motion), matcher_(options.matcher),
-      tracking_matcher_(TrackingMatcherOptions(options)), tracking_map_(options.grid) {}
+    : options_(options),
+      arena_(std::max(1, options.threads)),
+      motion_model_(options.motion),
+      matcher_(options.matcher),
+      tracking_matcher_(TrackingMatcherOptions(options)),
+      tracking_map_(options.grid) {}
 
 void Rbpf::ResetTracking() {
   const Particle& best = BestParticle();
@@ -45,8 +49,7 @@ void Rbpf::ResetTracking() {
 }
 
 void Rbpf::TrackFrame(const frontend::SensorFrame& frame) {
-  const frontend::Pose2 predicted =
-      tracked_pose_.Compose(previous_frame_odometry_.Between(frame.odometry.pose));
+  const frontend::Pose2 predicted = tracked_pose_.Compose(previous_frame_odometry_.Between(frame.odometry.pose));
   tracked_pose_ = predicted;
   if (!options_.match_between_updates) return;
   const PreparedScan prepared = PrepareScan(frame.scan, options_.matcher);
@@ -66,8 +69,7 @@ void Rbpf::TrackFrame(const frontend::SensorFrame& frame) {
       match.score < options_.large_match_score_gain * tracking_matcher_.Score(tracking_map_, predicted, prepared)) {
     return;
   }
-  tracked_pose_ = options_.match_heading_only ? frontend::Pose2(predicted.x_m, predicted.y_m, match.pose.theta_rad)
-                                              : match.pose;
+  tracked_pose_ = match.pose;
   ++tracked_matches_;
 }
 
@@ -147,8 +149,8 @@ void Rbpf::UpdateParticle(Particle& particle, std::size_t particle_index, const 
     particle.context = std::move(updated);
   }
   InsertScan(particle.pose, scan, options_.insertion, &particle.grid);
-  particle.node = std::make_shared<TrajectoryNode>(
-      TrajectoryNode{particle.pose, frame_odometry_.size() - 1, particle.node});
+  particle.node =
+      std::make_shared<TrajectoryNode>(TrajectoryNode{particle.pose, frame_odometry_.size() - 1, particle.node});
 }
 
 void Rbpf::Update(const frontend::SensorFrame& frame) {

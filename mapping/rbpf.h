@@ -32,6 +32,7 @@
 
 namespace contextslam::mapping {
 
+// The measurements behind these defaults: docs/tuning.md.
 struct RbpfOptions {
   int particles = 30;
   bool use_context = true;
@@ -46,8 +47,7 @@ struct RbpfOptions {
   // Scan-matched odometry between updates (see above).
   bool match_between_updates = true;
   // A between-update match that moves the odometry prediction of its scan further than this is
-  // rejected as the matcher sliding off. On FR079 (5 Hz scans, turns of 0.28 rad between them)
-  // tighter gates (0.1 m, or 0.05 rad) lose the loop; on Intel they help some seeds.
+  // rejected as the matcher sliding off; tighter gates lose loops on logs of slow scans and fast turns.
   double max_match_shift_m = 0.3;
   double max_match_turn_rad = 0.2;
   // A correction beyond small_match_shift_m / small_match_turn_rad must also raise the match
@@ -56,19 +56,8 @@ struct RbpfOptions {
   double small_match_shift_m = 0.05;
   double small_match_turn_rad = 0.05;
   double large_match_score_gain = 1.1;
-  // Take only the heading from between-update matches; translation stays odometry's.
-  bool match_heading_only = false;
-  // The between-update matches' linear odometry reliability (see ScanMatcherOptions; 1/m²),
-  // in place of matcher's. Odometry from one scan to the next is good to about a centimetre,
-  // and along a corridor the score cannot place a scan, while the map it is matched against
-  // ends where the last update saw: scored beyond that frontier, a scan gains by sliding back
-  // onto the mapped walls, and as the next update's motion is these matches' sum, the slides
-  // add up (simulated mixed world: 1.1 m lost in 5 m of corridor with 10). With 100 a pose
-  // 5 cm from the prediction keeps 78 % of its score: the slide stops, a real correction of a
-  // centimetre or two still wins. Against 10: Intel relation error 0.0365 m for seeds 0–7 (was
-  // 0.0383), FR079 0.0542 (was 0.0546); simulated mixed / loops / grocery-store worlds, six
-  // seeds each, 0.22 / 0.43 / 0.055 m RMSE (were 1.34 / 0.54 / 0.053). 50 is better on loops,
-  // worse on the others; an angular one hurt Intel and FR079.
+  // The between-update matches' linear odometry reliability (ScanMatcherOptions; 1/m²): high, as
+  // a scan past the map's frontier would slide back onto mapped walls and the slides add up.
   double tracking_linear_odometry_reliability = 100.0;
   int threads = 1;
   std::uint64_t seed = 0;
@@ -110,6 +99,10 @@ class Rbpf {
   // Per frame fed: whether a filter update ran on it (the first frame counts as one).
   std::vector<bool> UpdateFrames() const;
   const ScanMatcher& matcher() const { return matcher_; }
+  // The pose of the last frame fed in the best particle's map: at an update the best particle's
+  // pose, between updates the scan-matched odometry since the last one.
+  const frontend::Pose2& CurrentPose() const { return tracked_pose_; }
+  std::size_t frames() const { return frame_odometry_.size(); }
   // How many between-update scans the scan-matched odometry accepted.
   std::size_t tracked_matches() const { return tracked_matches_; }
   // Wall time spent matching between-update scans (the rest of the filter's time is in updates()).

@@ -5,8 +5,8 @@
 
 namespace contextslam::mapping {
 
-void InsertScan(const frontend::Pose2& robot_pose, const frontend::LaserScan& scan,
-                const ScanInsertionOptions& options, OccupancyGrid* grid) {
+void InsertScan(const frontend::Pose2& robot_pose, const frontend::LaserScan& scan, const ScanInsertionOptions& options,
+                OccupancyGrid* grid) {
   const frontend::Pose2 laser_pose = robot_pose.Compose(scan.laser_offset);
   const CellIndex origin = grid->WorldToCell(laser_pose.Translation());
   const auto miss = static_cast<float>(grid->options().log_odds_miss);
@@ -15,8 +15,8 @@ void InsertScan(const frontend::Pose2& robot_pose, const frontend::LaserScan& sc
     const bool no_return = scan.IsNoReturn(i);
     const double range = scan.ranges_m[i];
     const bool obstacle = !no_return && range <= options.max_usable_range_m;
-    const double free_length = no_return ? options.no_return_clear_range_m
-                                         : std::min(range, options.max_usable_range_m);
+    const double free_length =
+        no_return ? options.no_return_clear_range_m : std::min(range, options.max_usable_range_m);
     const double angle = laser_pose.theta_rad + scan.BeamAngle(i);
     const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
     const Eigen::Vector2d end_point = laser_pose.Translation() + free_length * direction;

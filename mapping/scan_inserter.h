@@ -22,8 +22,8 @@ struct ScanInsertionOptions {
 // Integrates 'scan' taken at 'robot_pose' (world frame; the scan's laser_offset places the laser
 // on the robot) into 'grid' by ray casting: every cell a beam passes gets the miss log-odds, the
 // cell where it ends the hit log-odds. Cells are traced with Bresenham's line algorithm.
-void InsertScan(const frontend::Pose2& robot_pose, const frontend::LaserScan& scan,
-                const ScanInsertionOptions& options, OccupancyGrid* grid);
+void InsertScan(const frontend::Pose2& robot_pose, const frontend::LaserScan& scan, const ScanInsertionOptions& options,
+                OccupancyGrid* grid);
 
 // Calls 'visit(cell)' for every cell on the Bresenham line from 'from' to 'to', both included.
 template <typename Visitor>

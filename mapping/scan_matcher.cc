@@ -39,8 +39,8 @@ inline int FastFloor(double v) {
 }  // namespace
 
 template <typename Visitor>
-void ScanMatcher::ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& pose,
-                              const PreparedScan& scan, std::size_t stride, Visitor&& visit) const {
+void ScanMatcher::ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan,
+                              std::size_t stride, Visitor&& visit) const {
   // Everything below is in cell units (metres / resolution): cell (i, j) spans [i, i+1).
   const double inverse_resolution = 1.0 / grid.resolution();
   const double c = std::cos(pose.theta_rad) * inverse_resolution;
@@ -127,8 +127,7 @@ void ScanMatcher::ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& 
   }
 }
 
-double ScanMatcher::Score(const OccupancyGrid& grid, const frontend::Pose2& pose,
-                          const PreparedScan& scan) const {
+double ScanMatcher::Score(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan) const {
   return Score(grid, pose, scan, 1);
 }
 
@@ -154,17 +153,12 @@ double ScanMatcher::LogLikelihood(const OccupancyGrid& grid, const frontend::Pos
 
 ScanMatch ScanMatcher::Match(const OccupancyGrid& grid, const frontend::Pose2& initial, const PreparedScan& scan,
                              bool parallel_moves) const {
-  // Optionally coarse to fine: the first levels, whose steps are several cells, see every other
-  // beam; the fine levels see them all. Same levels and steps as one climb.
-  const int coarse = std::min(options_.coarse_refinements, options_.refinements);
   double linear = options_.linear_step_m;
   double angular = options_.angular_step_rad;
-  frontend::Pose2 pose = initial;
   double score = 0.0;
-  if (coarse > 0) pose = HillClimb(grid, initial, pose, scan, 2, coarse, parallel_moves, &linear, &angular, &score);
-  // The last climb sees every beam: its final score is the pose's full score (times its gain).
-  pose = HillClimb(grid, initial, pose, scan, 1, options_.refinements - coarse, parallel_moves, &linear, &angular,
-                   &score);
+  // The climb sees every beam: its final score is the pose's full score (times its gain).
+  const frontend::Pose2 pose =
+      HillClimb(grid, initial, initial, scan, 1, options_.refinements, parallel_moves, &linear, &angular, &score);
   return {pose, score, score > options_.min_score};
 }
 
@@ -178,8 +172,8 @@ double ScanMatcher::OdometryGain(const frontend::Pose2& pose, const frontend::Po
 
 frontend::Pose2 ScanMatcher::HillClimb(const OccupancyGrid& grid, const frontend::Pose2& start,
                                        const frontend::Pose2& initial, const PreparedScan& scan, std::size_t stride,
-                                       int refinements, bool parallel_moves, double* linear_step,
-                                       double* angular_step, double* final_score) const {
+                                       int refinements, bool parallel_moves, double* linear_step, double* angular_step,
+                                       double* final_score) const {
   frontend::Pose2 current = initial;
   double current_score = Score(grid, current, scan, stride) * OdometryGain(current, start);
   double& linear = *linear_step;

@@ -12,7 +12,7 @@ namespace contextslam::mapping {
 
 // Scan matching of GMapping (Grisetti et al. 2007; OpenSLAM gmapping's ScanMatcher), the x* of
 // the paper's Eq. 8: hill climbing on a score that compares each beam's end point with the mean
-// hit point of the occupied cells around it.
+// hit point of the occupied cells around it. The measurements behind the defaults: docs/tuning.md.
 struct ScanMatcherOptions {
   // Cells searched around each end point: (2k+1)² of them.
   int kernel_size = 1;
@@ -24,19 +24,11 @@ struct ScanMatcherOptions {
   double null_likelihood = -0.5;
   // A cell counts as occupied when a beam ended in it and its log-odds are above this.
   double occupied_log_odds = 0.0;
-  // First hill-climbing steps, halved after each pass that finds nothing better, until
-  // 'refinements' halvings found nothing. GMapping halves five times; four (to 3.1 mm and
-  // 3.1 mrad) suffice for the filter's matches: an update's match is only the centre of the
-  // Gaussian proposal, whose samples are 1 cm and 5 mrad apart and whose mean the likelihoods
-  // place, and a between-update pose only seeds the next update and the final refinement (which
-  // has its own count). Over 16 runs of Intel and FR079 the accuracy holds, and the updates
-  // take about a tenth less time.
+  // First hill-climbing steps, halved after each pass that finds nothing better, 'refinements'
+  // times. Four, not GMapping's five (to 3.1 mm): a match only centres the proposal's 1 cm grid.
   double linear_step_m = 0.05;
   double angular_step_rad = 0.05;
   int refinements = 4;
-  // Of those, how many of the first (coarse) levels use every other beam only: 2 makes the
-  // matcher about a third faster, but two of eight Intel seeds then lose the map.
-  int coarse_refinements = 0;
   // GMapping's odometry reliabilities: a candidate's score is multiplied by
   // exp(−linear · d² − angular · Δθ²), d (m) and Δθ (rad) its distance from the match's start,
   // so that where the scan cannot tell (along a corridor) the match stays near its start.
@@ -79,8 +71,7 @@ class ScanMatcher {
   double Score(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan) const;
 
   // log Pr(z | m, pose) of GMapping's observation model, up to a constant.
-  double LogLikelihood(const OccupancyGrid& grid, const frontend::Pose2& pose,
-                       const PreparedScan& scan) const;
+  double LogLikelihood(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan) const;
 
   // Hill climbing from 'initial' (world frame) to the pose of best score (times the odometry
   // gain, which is 1 at 'initial'; the score returned includes it). With 'parallel_moves'
@@ -106,8 +97,8 @@ class ScanMatcher {
   // Squared distance from each end point to the nearest occupied mean hit point, or a negative
   // value when none is within the kernel; 'visit(d2)' is called per beam.
   template <typename Visitor>
-  void ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan,
-                   std::size_t stride, Visitor&& visit) const;
+  void ForEachBeam(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan, std::size_t stride,
+                   Visitor&& visit) const;
 
   ScanMatcherOptions options_;
 };

@@ -26,8 +26,7 @@ std::size_t RefineScansOnFinalMap(const std::vector<frontend::SensorFrame>& fram
     const ScanMatch match = refining.Match(result->grid, pose, prepared);
     if (!match.ok) return;
     const frontend::Pose2 shift = pose.Between(match.pose);
-    if (std::hypot(shift.x_m, shift.y_m) > options.max_shift_m ||
-        std::abs(shift.theta_rad) > options.max_turn_rad) {
+    if (std::hypot(shift.x_m, shift.y_m) > options.max_shift_m || std::abs(shift.theta_rad) > options.max_turn_rad) {
       return;
     }
     pose = match.pose;

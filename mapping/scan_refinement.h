@@ -8,6 +8,7 @@
 
 namespace contextslam::mapping {
 
+// The measurements behind these defaults: docs/tuning.md.
 struct ScanRefinementOptions {
   bool enabled = true;
   // A refined pose further than this from its starting pose is not trusted (a wrong local
@@ -18,12 +19,8 @@ struct ScanRefinementOptions {
   // matcher's: it keeps a scan along a corridor near its start, as between updates (see
   // RbpfOptions::tracking_linear_odometry_reliability).
   double linear_odometry_reliability = 10.0;
-  // The matches' first steps and step halvings, in place of the matcher's. They end one halving
-  // finer than the filter's (at 1.6 mm and 1.6 mrad), as these poses are the output, not the
-  // centre of a proposal. They start at the filter's first steps: starting at a quarter of them
-  // (0.0125, 3 halvings) saves a fifth of the refinement's time but raised Intel's relation
-  // error by 5 % on each of eight seeds, as poses between updates can be centimetres off;
-  // starting at twice them (0.1, 6 halvings) gained 1 %.
+  // The matches' first steps and halvings, in place of the matcher's: the filter's first steps, as
+  // poses between updates can be centimetres off, and one halving finer, as these are the output.
   double linear_step_m = 0.05;
   double angular_step_rad = 0.05;
   int refinements = 5;

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages contextslam builds and tests with, only those that are missing.
 # Used by `make demo`, `make test` and CI; it installs nothing but Debian packages.
+# Extra package names given as arguments are installed too (CI: clang-format).
 set -euo pipefail
 
 packages=(
@@ -8,6 +9,7 @@ packages=(
   libeigen3-dev libceres-dev libsuitesparse-dev libopencv-dev libompl-dev
   zlib1g-dev libpng-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  "$@"
 )
 
 missing=()

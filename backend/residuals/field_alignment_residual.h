@@ -3,10 +3,10 @@
 #include <cmath>
 #include <vector>
 
-#include <Eigen/Core>
 #include <ceres/autodiff_cost_function.h>
 #include <ceres/cost_function.h>
 #include <ceres/cubic_interpolation.h>
+#include <Eigen/Core>
 
 namespace contextslam::backend {
 
@@ -26,8 +26,7 @@ struct FieldPlacement {
 // [0, 1] (a likelihood field under bicubic interpolation):
 //   r_i = (1 − F(R(yaw) p_i + t)) / √n,   n the number of points,
 // so rᵀr is the mean squared misfit whatever the beam count. Autodiff: the interpolator returns
-// F's derivatives with its value, so dual numbers cost no more than a Jacobian written out (Intel,
-// 13,000 scans: the same time, measured).
+// F's derivatives with its value, so dual numbers cost no more than a Jacobian written out.
 class FieldAlignmentResidual {
  public:
   FieldAlignmentResidual(const FieldInterpolator& field, const FieldPlacement& placement,

@@ -1,9 +1,9 @@
 #pragma once
 
-#include <Eigen/Cholesky>
-#include <Eigen/Core>
 #include <ceres/autodiff_cost_function.h>
 #include <ceres/cost_function.h>
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
 
 #include "backend/residuals/normalize_angle.h"
 

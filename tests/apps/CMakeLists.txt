@@ -1,10 +1,11 @@
-contextslam_add_test(apps_tests
+# Runs the contextslam program end to end (map, optimize, eval, bench): `slow`.
+contextslam_add_test(apps_e2e_tests
   SOURCES
     bench_command_test.cc
     eval_command_test.cc
     map_command_test.cc
-    map_config_test.cc
     optimize_command_test.cc
-  LIBS contextslam::cli nlohmann_json::nlohmann_json)
-target_compile_definitions(apps_tests PRIVATE CONTEXTSLAM_BINARY="$<TARGET_FILE:contextslam>")
-add_dependencies(apps_tests contextslam)
+  LIBS contextslam::cli nlohmann_json::nlohmann_json
+  LABELS slow)
+target_compile_definitions(apps_e2e_tests PRIVATE CONTEXTSLAM_BINARY="$<TARGET_FILE:contextslam>")
+add_dependencies(apps_e2e_tests contextslam)

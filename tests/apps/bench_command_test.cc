@@ -13,8 +13,8 @@ namespace contextslam::apps {
 namespace {
 
 using ::testing::HasSubstr;
-using ::testing::Not;
 using ::testing::MatchesRegex;
+using ::testing::Not;
 
 using testing::RunContextslam;
 using testing::RunResult;
@@ -58,7 +58,8 @@ TEST(BenchCommandTest, PassesTheParticleCountToTheFilter) {
   // Where the mapping time went: the filter's updates, the matching between them, the final
   // refinement of the scans in between.
   for (const char* part : {"filter updates", "between-update tracking", "final refinement"}) {
-    EXPECT_THAT(run.output, MatchesRegex(std::string("(.|\n)*    of which ") + part + " \\(s\\) +[0-9]+\\.[0-9]+\n(.|\n)*"))
+    EXPECT_THAT(run.output,
+                MatchesRegex(std::string("(.|\n)*    of which ") + part + " \\(s\\) +[0-9]+\\.[0-9]+\n(.|\n)*"))
         << part;
   }
 

@@ -48,7 +48,8 @@ TEST(MapCommandTest, MapsTheSampleLogIntoEveryOutput) {
   const std::string header = "P5\n# contextslam occupancy map\n" + std::to_string(report["map"]["width"].get<int>()) +
                              " " + std::to_string(report["map"]["height"].get<int>()) + "\n255\n";
   EXPECT_EQ(pgm.rfind(header, 0), 0u);
-  EXPECT_EQ(pgm.size(), header.size() + report["map"]["width"].get<std::size_t>() * report["map"]["height"].get<std::size_t>());
+  EXPECT_EQ(pgm.size(),
+            header.size() + report["map"]["width"].get<std::size_t>() * report["map"]["height"].get<std::size_t>());
   // Same input, same output.
   const std::string again = dir.File("again");
   ASSERT_EQ(RunContextslam("map " + kSample + " -o " + again).exit_code, 0);
@@ -75,8 +76,8 @@ TEST(MapCommandTest, FusedWritesTheGraphTheCrossCheckAndTheFilterResultBeside) {
   EXPECT_GT(backend["keyframes"].get<int>(), 10);
   EXPECT_GT(backend["landmarks"].get<int>(), 0);
   EXPECT_TRUE(backend["cross_check"]["verdict"] == "agree" || backend["cross_check"]["verdict"] == "disagree");
-  EXPECT_EQ(backend["closures"].size(), backend["scan_closures"].get<std::size_t>() +
-                                            backend["context_loop_closures"].get<std::size_t>());
+  EXPECT_EQ(backend["closures"].size(),
+            backend["scan_closures"].get<std::size_t>() + backend["context_loop_closures"].get<std::size_t>());
   // graph.g2o is the solved graph: it reads back with as many vertices as the report says, and
   // context.json holds its landmarks.
   const RunResult optimized = RunContextslam("optimize " + out + "/graph.g2o -o " + dir.File("again.g2o"));
@@ -119,7 +120,9 @@ TEST(MapCommandTest, SmoothRefinementPlacesTheStoreScansCloserToTheTruth) {
   const std::string store = std::string(CONTEXTSLAM_SOURCE_DIR) + "/data/samples/store-like.clf.gz";
   testing::TempDir dir;
   const std::string hill_config = dir.Write("hill.yaml", "refinement:\n  smooth: false\n");
-  ASSERT_EQ(RunContextslam("map " + store + " -o " + dir.File("hill") + " --method rbpf --config " + hill_config).exit_code, 0);
+  ASSERT_EQ(
+      RunContextslam("map " + store + " -o " + dir.File("hill") + " --method rbpf --config " + hill_config).exit_code,
+      0);
   const RunResult smooth = RunContextslam("map " + store + " -o " + dir.File("smooth") + " --method rbpf");
   ASSERT_EQ(smooth.exit_code, 0) << smooth.output;
   const auto report = nlohmann::json::parse(frontend::ReadWholeFile(dir.File("smooth") + "/report.json").value());
@@ -151,9 +154,9 @@ TEST(MapCommandTest, TheFusedMapIsMovedSoThatItsFirstScanLiesWhereTheRobotStarte
   const std::string store = std::string(CONTEXTSLAM_SOURCE_DIR) + "/data/samples/store-like.clf.gz";
   testing::TempDir dir;
   const std::string kept_config = dir.Write("kept.yaml", "fused_map:\n  anchor_to_start: false\n");
-  ASSERT_EQ(RunContextslam("map " + store + " -o " + dir.File("kept") + " --method fused --config " + kept_config)
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      RunContextslam("map " + store + " -o " + dir.File("kept") + " --method fused --config " + kept_config).exit_code,
+      0);
   const RunResult run = RunContextslam("map " + store + " -o " + dir.File("anchored") + " --method fused");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto report = nlohmann::json::parse(frontend::ReadWholeFile(dir.File("anchored") + "/report.json").value());
@@ -184,8 +187,7 @@ TEST(MapCommandTest, TheFusedMapIsMovedSoThatItsFirstScanLiesWhereTheRobotStarte
     const auto& a = kept["landmarks"][i];
     const auto& b = moved["landmarks"][i];
     EXPECT_EQ(a["text"], b["text"]);
-    const Eigen::Vector2d expected =
-        moved_by.TransformPoint({a["mean"][0].get<double>(), a["mean"][1].get<double>()});
+    const Eigen::Vector2d expected = moved_by.TransformPoint({a["mean"][0].get<double>(), a["mean"][1].get<double>()});
     EXPECT_NEAR(b["mean"][0].get<double>(), expected.x(), 1e-9) << a["text"];
     EXPECT_NEAR(b["mean"][1].get<double>(), expected.y(), 1e-9) << a["text"];
   }

@@ -12,6 +12,7 @@ contextslam_add_test(backend_tests
     graph_travel_test.cc
     keyframes_test.cc
     odometry_calibration_test.cc
+    online_fusion_test.cc
     point_in_pose_residual_test.cc
     pose_prior_residual_test.cc
     range_bearing_residual_test.cc

@@ -50,7 +50,7 @@ TEST(AngleManifoldTest, InvariantsHoldNearPlusPi) {
   const Manifold& manifold = *manifold_ptr;
   Vector x(1), delta(1), y(1);
   x << M_PI - 0.01;
-  delta << 0.3;   // x + delta crosses +pi
+  delta << 0.3;  // x + delta crosses +pi
   y << -M_PI + 0.02;
   EXPECT_THAT_MANIFOLD_INVARIANTS_HOLD(manifold, x, delta, y, 1e-9);
 }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include "backend/likelihood_field.h"
 #include "tests/backend/wall_scene.h"
@@ -85,8 +85,8 @@ TEST(CorrelativeMatcherTest, ScoresEveryCandidateAsAPlainSearchDoesToTheBit) {
   const std::vector<Eigen::Vector2d> points = PointsFrom(scene, truth);
   // Starts near the middle, and near the field's edge, where some points' candidates fall
   // outside it or in unknown cells.
-  for (const frontend::Pose2& start : {frontend::Pose2(1.4, 0.85, 0.37), frontend::Pose2(1.0, 1.2, 0.25),
-                                       frontend::Pose2(0.95, 0.8, 0.3)}) {
+  for (const frontend::Pose2& start :
+       {frontend::Pose2(1.4, 0.85, 0.37), frontend::Pose2(1.0, 1.2, 0.25), frontend::Pose2(0.95, 0.8, 0.3)}) {
     const CorrelativeMatch fast = SearchCorrelative(field, points, start, {});
     const CorrelativeMatch plain = PlainSearch(field, points, start, {});
     ASSERT_TRUE(plain.ok);

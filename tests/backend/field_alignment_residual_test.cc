@@ -62,7 +62,8 @@ TEST(FieldAlignmentResidualTest, GivesTheHandComputedValueOneCellOff) {
 
 TEST(FieldAlignmentResidualTest, JacobiansMatchCentralNumericDifferences) {
   // A smooth bump, so that the derivatives vary from point to point.
-  const SampledField field([](int r, int c) { return std::exp(-((r - 30.0) * (r - 30.0) + (c - 40.0) * (c - 40.0)) / 300.0); });
+  const SampledField field(
+      [](int r, int c) { return std::exp(-((r - 30.0) * (r - 30.0) + (c - 40.0) * (c - 40.0)) / 300.0); });
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> x(1.2, 2.8), y(1.0, 2.0), yaw(-M_PI, M_PI), near_pi(-0.05, 0.05),
       offset(-0.6, 0.6);
@@ -71,7 +72,8 @@ TEST(FieldAlignmentResidualTest, JacobiansMatchCentralNumericDifferences) {
   for (int i = 0; i < 8; ++i) {
     // Every point stays inside the samples (4 m × 3 m); half the headings are near ±π.
     const Eigen::Vector3d pose(x(rng), y(rng), i < 4 ? yaw(rng) : M_PI + near_pi(rng));
-    std::unique_ptr<ceres::CostFunction> autodiff(FieldAlignmentResidual::Create(field.interpolator, kPlacement, points));
+    std::unique_ptr<ceres::CostFunction> autodiff(
+        FieldAlignmentResidual::Create(field.interpolator, kPlacement, points));
     const ceres::NumericDiffCostFunction<FieldAlignmentResidual, ceres::CENTRAL, ceres::DYNAMIC, 3> numeric(
         new FieldAlignmentResidual(field.interpolator, kPlacement, points), ceres::TAKE_OWNERSHIP,
         static_cast<int>(points.size()));

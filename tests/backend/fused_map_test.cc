@@ -34,9 +34,9 @@ RoomRun CrossTheRoom() {
     run.truth.push_back(truth);
     const bool keyframe = i % 4 == 0 || i == 39;
     if (keyframe) run.keyframes.push_back(i);
-    run.start.push_back({0.1 * static_cast<double>(i),
-                         keyframe ? truth
-                                  : Pose2(truth.x_m + 0.02 * side, truth.y_m - 0.03 * side, truth.theta_rad + 0.01 * side)});
+    run.start.push_back(
+        {0.1 * static_cast<double>(i),
+         keyframe ? truth : Pose2(truth.x_m + 0.02 * side, truth.y_m - 0.03 * side, truth.theta_rad + 0.01 * side)});
   }
   return run;
 }
@@ -71,8 +71,8 @@ TEST(FusedMapTest, AlignsTheScansAndInsertsEachAtItsAlignedPose) {
   double start_error = 0.0, fused_error = 0.0;
   for (std::size_t i = 0; i < run.truth.size(); ++i) {
     start_error += std::hypot(run.start[i].pose.x_m - run.truth[i].x_m, run.start[i].pose.y_m - run.truth[i].y_m);
-    fused_error += std::hypot(fused.trajectory[i].pose.x_m - run.truth[i].x_m,
-                              fused.trajectory[i].pose.y_m - run.truth[i].y_m);
+    fused_error +=
+        std::hypot(fused.trajectory[i].pose.x_m - run.truth[i].x_m, fused.trajectory[i].pose.y_m - run.truth[i].y_m);
   }
   EXPECT_LT(fused_error, 0.6 * start_error);
   // The grid is every scan inserted, in frame order, at its final pose: the insertion that runs

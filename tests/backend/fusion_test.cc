@@ -42,7 +42,8 @@ TEST(InterpolateFromKeyframesTest, FramesBetweenKeyframesBlendTheTwoCorrections)
 
 TEST(FuseFilterResultTest, ATrajectoryOfTheWrongLengthIsAnError) {
   const std::vector<frontend::SensorFrame> frames(3);
-  const auto fused = FuseFilterResult(frames, Filter(), mapping::ScanMatcher{mapping::ScanMatcherOptions{}}, {}, {}, {});
+  const auto fused =
+      FuseFilterResult(frames, Filter(), mapping::ScanMatcher{mapping::ScanMatcherOptions{}}, {}, {}, {});
   ASSERT_FALSE(fused.ok());
   EXPECT_NE(fused.error().ToString().find("one pose per frame"), std::string::npos);
 }
@@ -76,8 +77,8 @@ TEST(FuseFilterResultTest, WithoutOdometryEdgesTheGraphKeepsTheFiltersMotion) {
   const StraightRun run = MakeStraightRun(101, 0.97);
   FusionOptions options = WithoutClosures();
   options.odometry_edges = false;
-  const auto fused = FuseFilterResult(run.frames, run.filter, mapping::ScanMatcher{mapping::ScanMatcherOptions{}}, {},
-                                      {}, options);
+  const auto fused =
+      FuseFilterResult(run.frames, run.filter, mapping::ScanMatcher{mapping::ScanMatcherOptions{}}, {}, {}, options);
   ASSERT_TRUE(fused.ok()) << fused.error().ToString();
   EXPECT_NEAR(fused.value().trajectory.back().pose.x_m, 9.7, 1e-6);
 }
@@ -85,8 +86,8 @@ TEST(FuseFilterResultTest, WithoutOdometryEdgesTheGraphKeepsTheFiltersMotion) {
 TEST(FuseFilterResultTest, OdometryEdgesPullAShrunkRunTowardsTheOdometryByTheirInformation) {
   const StraightRun run = MakeStraightRun(101, 0.97);
   const FusionOptions options = WithoutClosures();
-  const auto fused = FuseFilterResult(run.frames, run.filter, mapping::ScanMatcher{mapping::ScanMatcherOptions{}}, {},
-                                      {}, options);
+  const auto fused =
+      FuseFilterResult(run.frames, run.filter, mapping::ScanMatcher{mapping::ScanMatcherOptions{}}, {}, {}, options);
   ASSERT_TRUE(fused.ok()) << fused.error().ToString();
   const FusionResult& result = fused.value();
   // Two edges between each pair of consecutive keyframes: the filter's and the odometry's.
@@ -128,8 +129,8 @@ TEST(FuseFilterResultTest, AlongACorridorTheOdometryHoldsMoreOfTheMotion) {
   auto end_with_floor = [&](double floor) {
     FusionOptions options = WithoutClosures();
     options.degenerate_match_floor = floor;
-    const auto fused = FuseFilterResult(run.frames, run.filter, mapping::ScanMatcher{mapping::ScanMatcherOptions{}},
-                                        {}, {}, options);
+    const auto fused =
+        FuseFilterResult(run.frames, run.filter, mapping::ScanMatcher{mapping::ScanMatcherOptions{}}, {}, {}, options);
     EXPECT_TRUE(fused.ok()) << fused.error().ToString();
     return fused.ok() ? fused.value().graph.poses.back().x_m : 0.0;
   };

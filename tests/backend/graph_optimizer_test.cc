@@ -13,9 +13,11 @@ namespace {
 // perturbed by up to 0.3 m and 0.2 rad.
 PoseGraph SquareWithLandmark() {
   PoseGraph g;
-  g.poses = {{0, 0.0, 0.0, 0.0}, {1, 2.2, 0.1, M_PI / 2 + 0.1}, {2, 2.3, 1.8, -M_PI + 0.2}, {3, -0.2, 2.1, -M_PI / 2 - 0.1}};
+  g.poses = {
+      {0, 0.0, 0.0, 0.0}, {1, 2.2, 0.1, M_PI / 2 + 0.1}, {2, 2.3, 1.8, -M_PI + 0.2}, {3, -0.2, 2.1, -M_PI / 2 - 0.1}};
   g.landmarks = {{10, 1.3, 0.8}};
-  for (int i = 0; i < 4; ++i) g.pose_edges.push_back({i, (i + 1) % 4, 2.0, 0.0, M_PI / 2, 100.0 * Eigen::Matrix3d::Identity()});
+  for (int i = 0; i < 4; ++i)
+    g.pose_edges.push_back({i, (i + 1) % 4, 2.0, 0.0, M_PI / 2, 100.0 * Eigen::Matrix3d::Identity()});
   // The landmark (1, 1) in each pose's frame: (1, 1), (1, 1), (1, 1), (1, 1) by symmetry.
   for (int i = 0; i < 4; ++i) g.landmark_edges.push_back({i, 10, 1.0, 1.0, 50.0 * Eigen::Matrix2d::Identity()});
   return g;

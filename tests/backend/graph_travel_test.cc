@@ -7,7 +7,7 @@ namespace {
 
 TEST(GraphTravelTest, ALoopClosureShortensThePathToEverythingBeforeIt) {
   const std::vector<double> travel = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9};  // keyframes 1 m apart
-  LoopTies ties({{0, 3}, {3, 6}, {6, 9}}, travel.size());               // three submaps
+  LoopTies ties({{0, 3}, {3, 6}, {6, 9}}, travel.size());             // three submaps
   const std::vector<double> chain = ties.TravelFrom(travel, 9);
   ASSERT_EQ(chain.size(), 10u);
   EXPECT_DOUBLE_EQ(chain[9], 0.0);

@@ -35,7 +35,8 @@ TEST(PointInPoseResidualTest, IsZeroAtTheTrueConfiguration) {
 TEST(PointInPoseResidualTest, GivesTheHandComputedValueAfterAQuarterTurn) {
   // Pose at (1, 1) facing +y; landmark at (1, 3) is 2 m straight ahead: (2, 0) in the pose
   // frame. Measured (1, 1) → e = (1, -1); information diag(4, 9) → r = (2, -3).
-  const Eigen::VectorXd r = Evaluate({1.0, 1.0}, Eigen::Vector2d(4.0, 9.0).asDiagonal(), {1.0, 1.0, M_PI / 2}, {1.0, 3.0});
+  const Eigen::VectorXd r =
+      Evaluate({1.0, 1.0}, Eigen::Vector2d(4.0, 9.0).asDiagonal(), {1.0, 1.0, M_PI / 2}, {1.0, 3.0});
   EXPECT_NEAR(r(0), 2.0, 1e-12);
   EXPECT_NEAR(r(1), -3.0, 1e-12);
   // Facing -x (yaw pi), a landmark 1 m along +y is on the right: (0, -1).

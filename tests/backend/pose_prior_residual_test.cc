@@ -15,14 +15,15 @@ namespace {
 
 using testing::DegToRad;
 
-Eigen::VectorXd Evaluate(const Eigen::Vector3d& prior, const Eigen::Matrix3d& information, const Eigen::Vector3d& pose) {
+Eigen::VectorXd Evaluate(const Eigen::Vector3d& prior, const Eigen::Matrix3d& information,
+                         const Eigen::Vector3d& pose) {
   std::unique_ptr<ceres::CostFunction> cost(PosePriorResidual::Create(prior, information));
   return testing::Residuals(*cost, {pose.data()});
 }
 
 TEST(PosePriorResidualTest, IsZeroAtThePrior) {
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(1.0, -2.0, 0.3), Eigen::Vector3d(0.0, 4.0, M_PI),
-                                   Eigen::Vector3d(-1.0, 0.5, -M_PI + 1e-3)}) {
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(1.0, -2.0, 0.3), Eigen::Vector3d(0.0, 4.0, M_PI), Eigen::Vector3d(-1.0, 0.5, -M_PI + 1e-3)}) {
     const Eigen::VectorXd r = Evaluate(p, Eigen::Matrix3d::Identity(), p);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(r(i), 0.0, 1e-12);
   }
@@ -31,14 +32,16 @@ TEST(PosePriorResidualTest, IsZeroAtThePrior) {
 TEST(PosePriorResidualTest, GivesTheHandComputedValue) {
   // One metre along +x and +y and a quarter turn from a prior at the origin; information
   // diag(4, 1, 9) → (2, 1, 3 pi/2).
-  const Eigen::VectorXd r = Evaluate({0.0, 0.0, 0.0}, Eigen::Vector3d(4.0, 1.0, 9.0).asDiagonal(), {1.0, 1.0, M_PI / 2});
+  const Eigen::VectorXd r =
+      Evaluate({0.0, 0.0, 0.0}, Eigen::Vector3d(4.0, 1.0, 9.0).asDiagonal(), {1.0, 1.0, M_PI / 2});
   EXPECT_NEAR(r(0), 2.0, 1e-12);
   EXPECT_NEAR(r(1), 1.0, 1e-12);
   EXPECT_NEAR(r(2), 3.0 * M_PI / 2, 1e-12);
 }
 
 TEST(PosePriorResidualTest, WrapsTheYawErrorAcrossPi) {
-  const Eigen::VectorXd r = Evaluate({0.0, 0.0, DegToRad(179.0)}, Eigen::Matrix3d::Identity(), {0.0, 0.0, DegToRad(-179.0)});
+  const Eigen::VectorXd r =
+      Evaluate({0.0, 0.0, DegToRad(179.0)}, Eigen::Matrix3d::Identity(), {0.0, 0.0, DegToRad(-179.0)});
   EXPECT_NEAR(r(2), DegToRad(2.0), 1e-12);
 }
 

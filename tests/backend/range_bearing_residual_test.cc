@@ -41,7 +41,8 @@ TEST(RangeBearingResidualTest, GivesTheHandComputedValueAfterAQuarterTurn) {
   EXPECT_NEAR(r(0), -1.0, 1e-12);
   EXPECT_NEAR(r(1), -M_PI / 2, 1e-12);
   // Information diag(4, 9): e scaled by (2, 3).
-  const Eigen::VectorXd w = Evaluate(2.0, 0.0, Eigen::Vector2d(4.0, 9.0).asDiagonal(), {0.0, 0.0, M_PI / 2}, {1.0, 0.0});
+  const Eigen::VectorXd w =
+      Evaluate(2.0, 0.0, Eigen::Vector2d(4.0, 9.0).asDiagonal(), {0.0, 0.0, M_PI / 2}, {1.0, 0.0});
   EXPECT_NEAR(w(0), -2.0, 1e-12);
   EXPECT_NEAR(w(1), -3.0 * M_PI / 2, 1e-12);
 }
@@ -70,8 +71,7 @@ TEST(RangeBearingResidualTest, WhitensSoThatTheSquaredNormIsTheMahalanobisDistan
 
 TEST(RangeBearingResidualTest, JacobiansMatchCentralNumericDifferences) {
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> position(-5.0, 5.0), yaw(-M_PI, M_PI), near_pi(-0.05, 0.05),
-      noise(-0.1, 0.1);
+  std::uniform_real_distribution<double> position(-5.0, 5.0), yaw(-M_PI, M_PI), near_pi(-0.05, 0.05), noise(-0.1, 0.1);
   Eigen::Matrix2d information;
   information << 10.0, 3.0, 3.0, 4.0;
   for (int i = 0; i < 8; ++i) {

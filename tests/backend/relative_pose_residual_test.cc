@@ -45,20 +45,20 @@ TEST(RelativePoseResidualTest, IsZeroAtTheTrueConfiguration) {
 TEST(RelativePoseResidualTest, GivesTheHandComputedValueAfterQuarterTurns) {
   // a at (1, 0) facing +y; b 2 m further along +y, turned to face -x. In a's frame b is at
   // (2, 0) with heading +90°; measured (1, 0, 0) → e = (1, 0, pi/2).
-  const Eigen::VectorXd r1 = Evaluate({1.0, 0.0, 0.0}, Eigen::Matrix3d::Identity(), {1.0, 0.0, M_PI / 2},
-                                      {1.0, 2.0, M_PI});
+  const Eigen::VectorXd r1 =
+      Evaluate({1.0, 0.0, 0.0}, Eigen::Matrix3d::Identity(), {1.0, 0.0, M_PI / 2}, {1.0, 2.0, M_PI});
   EXPECT_NEAR(r1(0), 1.0, 1e-12);
   EXPECT_NEAR(r1(1), 0.0, 1e-12);
   EXPECT_NEAR(r1(2), M_PI / 2, 1e-12);
   // a at the origin facing +y; b at (-1, 0) is 1 m to a's left: (0, 1) in a's frame.
-  const Eigen::VectorXd r2 = Evaluate({0.0, 0.0, 0.0}, Eigen::Matrix3d::Identity(), {0.0, 0.0, M_PI / 2},
-                                      {-1.0, 0.0, M_PI / 2});
+  const Eigen::VectorXd r2 =
+      Evaluate({0.0, 0.0, 0.0}, Eigen::Matrix3d::Identity(), {0.0, 0.0, M_PI / 2}, {-1.0, 0.0, M_PI / 2});
   EXPECT_NEAR(r2(0), 0.0, 1e-12);
   EXPECT_NEAR(r2(1), 1.0, 1e-12);
   EXPECT_NEAR(r2(2), 0.0, 1e-12);
   // Information diag(4, 9, 1) scales each residual by its square root: (2, 3, pi/2).
-  const Eigen::VectorXd r3 = Evaluate({1.0, -1.0, 0.0}, Eigen::Vector3d(4.0, 9.0, 1.0).asDiagonal(),
-                                      {0.0, 0.0, 0.0}, {2.0, 0.0, M_PI / 2});
+  const Eigen::VectorXd r3 =
+      Evaluate({1.0, -1.0, 0.0}, Eigen::Vector3d(4.0, 9.0, 1.0).asDiagonal(), {0.0, 0.0, 0.0}, {2.0, 0.0, M_PI / 2});
   EXPECT_NEAR(r3(0), 2.0, 1e-12);
   EXPECT_NEAR(r3(1), 3.0, 1e-12);
   EXPECT_NEAR(r3(2), M_PI / 2, 1e-12);
@@ -66,8 +66,8 @@ TEST(RelativePoseResidualTest, GivesTheHandComputedValueAfterQuarterTurns) {
 
 TEST(RelativePoseResidualTest, WrapsTheYawErrorAcrossPi) {
   // 179° against -179° with a zero measurement: the yaw error is +2°, not -358°.
-  const Eigen::VectorXd r = Evaluate({0.0, 0.0, 0.0}, Eigen::Matrix3d::Identity(), {0.0, 0.0, DegToRad(179.0)},
-                                     {0.0, 0.0, DegToRad(-179.0)});
+  const Eigen::VectorXd r =
+      Evaluate({0.0, 0.0, 0.0}, Eigen::Matrix3d::Identity(), {0.0, 0.0, DegToRad(179.0)}, {0.0, 0.0, DegToRad(-179.0)});
   EXPECT_NEAR(r(2), DegToRad(2.0), 1e-12);
   // The other way round, measured +170°: 179° - (-179°) - 170° = 188° ≡ -172°.
   const Eigen::VectorXd r2 = Evaluate({0.0, 0.0, DegToRad(170.0)}, Eigen::Matrix3d::Identity(),
@@ -78,7 +78,7 @@ TEST(RelativePoseResidualTest, WrapsTheYawErrorAcrossPi) {
 TEST(RelativePoseResidualTest, WhitensSoThatTheSquaredNormIsTheMahalanobisDistance) {
   Eigen::Matrix3d information;
   information << 4.0, 1.0, 0.5,  //
-      1.0, 3.0, -0.7,             //
+      1.0, 3.0, -0.7,            //
       0.5, -0.7, 2.0;
   const frontend::Pose2 a(0.3, -1.2, 2.5), b(1.1, 0.4, -2.9);
   const Eigen::Vector3d z(0.2, 1.5, 0.9);

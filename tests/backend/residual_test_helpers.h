@@ -3,9 +3,9 @@
 #include <cmath>
 #include <vector>
 
-#include <Eigen/Core>
 #include <ceres/cost_function.h>
 #include <gtest/gtest.h>
+#include <Eigen/Core>
 
 namespace contextslam::backend::testing {
 

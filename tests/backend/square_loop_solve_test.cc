@@ -29,7 +29,7 @@ struct Edge {
   int from;
   int to;
   Eigen::Vector3d measured;
-  double information;     // times the identity
+  double information;  // times the identity
   bool is_loop_closure;
 };
 

@@ -58,7 +58,8 @@ TEST(WorldLoaderTest, ReadsEveryFieldOfAValidWorld) {
 }
 
 TEST(WorldLoaderTest, RejectsUnknownKeyByName) {
-  auto world = LoadTiny("unknown_key", Replace(testing::TinyWorldYaml(), "  speed: 0.5\n", "  speed: 0.5\n  colour: red\n"));
+  auto world =
+      LoadTiny("unknown_key", Replace(testing::TinyWorldYaml(), "  speed: 0.5\n", "  speed: 0.5\n  colour: red\n"));
   ASSERT_FALSE(world.ok());
   EXPECT_THAT(world.error().reason, HasSubstr("unknown key 'colour'"));
   EXPECT_THAT(world.error().reason, HasSubstr("robot"));
@@ -67,7 +68,8 @@ TEST(WorldLoaderTest, RejectsUnknownKeyByName) {
 }
 
 TEST(WorldLoaderTest, RejectsUnknownSensorKey) {
-  auto world = LoadTiny("unknown_sensor_key", Replace(testing::TinyWorldYaml(), "sigma: 0.01,", "sigma: 0.01, noise: 2,"));
+  auto world =
+      LoadTiny("unknown_sensor_key", Replace(testing::TinyWorldYaml(), "sigma: 0.01,", "sigma: 0.01, noise: 2,"));
   ASSERT_FALSE(world.ok());
   EXPECT_THAT(world.error().reason, HasSubstr("unknown key 'noise' in 'sensors.lidar'"));
 }
@@ -81,7 +83,8 @@ TEST(WorldLoaderTest, RejectsMissingImage) {
 }
 
 TEST(WorldLoaderTest, RejectsNegativeResolution) {
-  auto world = LoadTiny("negative_resolution", Replace(testing::TinyWorldYaml(), "resolution: 0.05", "resolution: -0.05"));
+  auto world =
+      LoadTiny("negative_resolution", Replace(testing::TinyWorldYaml(), "resolution: 0.05", "resolution: -0.05"));
   ASSERT_FALSE(world.ok());
   EXPECT_THAT(world.error().reason, HasSubstr("'resolution' must be positive"));
   EXPECT_EQ(world.error().line, 3u);
@@ -98,7 +101,8 @@ TEST(WorldLoaderTest, RejectsRoutePointInsideAWall) {
 TEST(WorldLoaderTest, RejectsRouteSegmentThroughAWall) {
   // Both ends are free, but the straight line from (4, 1) to (8, 1) crosses the inner wall.
   auto world = LoadTiny("route_through_wall",
-                        Replace(testing::TinyWorldYaml(), "[[4.0, 1.0], [4.0, 5.0], [8.0, 5.0], [8.0, 1.0]]", "[[4.0, 1.0], [8.0, 1.0]]"));
+                        Replace(testing::TinyWorldYaml(), "[[4.0, 1.0], [4.0, 5.0], [8.0, 5.0], [8.0, 1.0]]",
+                                "[[4.0, 1.0], [8.0, 1.0]]"));
   ASSERT_FALSE(world.ok());
   EXPECT_THAT(world.error().reason, HasSubstr("passes through a wall"));
 }
@@ -108,7 +112,8 @@ TEST(WorldLoaderTest, RejectsBadValuesWithTheirKey) {
       {{"version: 1", "version: 2"}, "'version' must be 1"},
       {{"beams: 271", "beams: 2.5"}, "'sensors.lidar.beams' must be an integer"},
       {{"false_rate: 0.0", "false_rate: 1.5"}, "'sensors.context.false_rate' is a probability"},
-      {{"alpha: [0.05, 0.01, 0.05, 0.01]", "alpha: [0.05, 0.01]"}, "'sensors.odometry.alpha' must be a list of 4 numbers"},
+      {{"alpha: [0.05, 0.01, 0.05, 0.01]", "alpha: [0.05, 0.01]"},
+       "'sensors.odometry.alpha' must be a list of 4 numbers"},
       {{"type: walker", "type: runner"}, "must be 'circle' or 'walker'"},
       {{"tag: 3", "tag: -1"}, "'products[0].tag' must be an integer"},
       {{"start: [1.0, 1.0, 0.0]", "start: [1.0, x, 0.0]"}, "'robot.start' must be a number"},
@@ -118,7 +123,8 @@ TEST(WorldLoaderTest, RejectsBadValuesWithTheirKey) {
   };
   int i = 0;
   for (const auto& [edit, reason] : cases) {
-    auto world = LoadTiny("bad_value_" + std::to_string(i++), Replace(testing::TinyWorldYaml(), edit.first, edit.second));
+    auto world =
+        LoadTiny("bad_value_" + std::to_string(i++), Replace(testing::TinyWorldYaml(), edit.first, edit.second));
     ASSERT_FALSE(world.ok()) << edit.second;
     EXPECT_THAT(world.error().reason, HasSubstr(reason)) << edit.second;
   }

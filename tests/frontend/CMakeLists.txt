@@ -7,7 +7,12 @@ contextslam_add_test(frontend_tests
     odometry_repair_test.cc
     percent_encoding_test.cc
     pose2_test.cc
-    real_carmen_logs_test.cc
     sensor_frames_test.cc
     trajectory_io_test.cc
   LIBS contextslam::frontend ZLIB::ZLIB)
+
+# Reads the whole real CARMEN logs of ../shared/data/carmen/ (skips without them): `slow`.
+contextslam_add_test(frontend_real_logs_tests
+  SOURCES real_carmen_logs_test.cc
+  LIBS contextslam::frontend ZLIB::ZLIB
+  LABELS slow)

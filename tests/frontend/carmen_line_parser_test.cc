@@ -99,8 +99,8 @@ TEST(CarmenLineParserTest, ReadsTruePoseContextAndParam) {
   EXPECT_DOUBLE_EQ(truth.true_pose.y_m, 2.0);
   EXPECT_DOUBLE_EQ(truth.odom_pose.x_m, 4.0);
 
-  const auto context = std::get<CarmenContext>(
-      Good("CONTEXT 2 PASTA%20%26%20RICE 1.5 -0.5 2.7 TEA 2 0 1 12.5 h 12.5").message);
+  const auto context =
+      std::get<CarmenContext>(Good("CONTEXT 2 PASTA%20%26%20RICE 1.5 -0.5 2.7 TEA 2 0 1 12.5 h 12.5").message);
   ASSERT_EQ(context.observations.size(), 2u);
   EXPECT_EQ(context.observations[0].text, "PASTA & RICE");
   EXPECT_DOUBLE_EQ(context.observations[0].position_m.y(), -0.5);

@@ -98,8 +98,8 @@ TEST(CarmenLogReaderTest, StopsAtTheFirstBadLineWithItsNumber) {
 TEST(CarmenLogReaderTest, SkipBadLinesCountsAndListsThem) {
   CarmenReadOptions options;
   options.skip_bad_lines = true;
-  const std::string text = Odom(0, 1) + "FLASER 2 1\n" + "garbage here\n" + Flaser(2) + "SONAR 1 2 3\n" +
-                           "SONAR 4\n" + "NEFF 12\n";
+  const std::string text =
+      Odom(0, 1) + "FLASER 2 1\n" + "garbage here\n" + Flaser(2) + "SONAR 1 2 3\n" + "SONAR 4\n" + "NEFF 12\n";
   auto log = ParseCarmenLog(text, "t.log", options);
   ASSERT_TRUE(log.ok());
   const CarmenReadReport& r = log.value().report;

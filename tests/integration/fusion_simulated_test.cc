@@ -21,8 +21,8 @@ namespace {
 
 struct DriftingRun {
   std::vector<frontend::SensorFrame> frames;
-  std::vector<frontend::Pose2> truth;              // per frame
-  std::vector<frontend::StampedPose> drifting;     // per frame
+  std::vector<frontend::Pose2> truth;           // per frame
+  std::vector<frontend::StampedPose> drifting;  // per frame
 };
 
 const DriftingRun& DriftRun() {
@@ -56,7 +56,8 @@ double RmseToTruth(const std::vector<frontend::StampedPose>& trajectory) {
   const DriftingRun& run = DriftRun();
   double sum = 0.0;
   for (std::size_t i = 0; i < trajectory.size(); ++i) {
-    sum += std::pow(trajectory[i].pose.x_m - run.truth[i].x_m, 2) + std::pow(trajectory[i].pose.y_m - run.truth[i].y_m, 2);
+    sum +=
+        std::pow(trajectory[i].pose.x_m - run.truth[i].x_m, 2) + std::pow(trajectory[i].pose.y_m - run.truth[i].y_m, 2);
   }
   return std::sqrt(sum / static_cast<double>(trajectory.size()));
 }

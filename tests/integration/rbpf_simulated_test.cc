@@ -150,15 +150,16 @@ TEST_F(RbpfStoreRunTest, EveryMappedTextLiesNearAPlaceWhereThatTextIs) {
   // Also landmarks made of a single detection (a duplicate started when a detection missed
   // the gate): pose error (≤ 0.1 m) plus three standard deviations of one detection
   // (3 × 0.075 m at 3 m) is 0.325 m; 0.35 m.
-  // This caught a misplaced WELCOME (0.36 m off, one detection) with the rbpf.cc of
-  // 2026-12-13 before 12:55: Rbpf places a detection with the odometry pose of the frame it
-  // arrived with, not at its own timestamp, which the simulator sets up to one scan period
-  // (0.1 s) earlier; turning at 1 rad/s, that rotates it by 0.1 rad (0.2–0.3 m at 2–3 m).
+  // It also checks that a detection is placed with the odometry pose at its own timestamp, not
+  // that of the frame it arrives with: the simulator stamps it up to one scan period (0.1 s)
+  // earlier, and turning at 1 rad/s the frame's pose would rotate it by 0.1 rad (0.2–0.3 m at
+  // 2–3 m), which with the pose error takes a one-detection landmark past 0.35 m.
   const auto true_texts = TrueTexts();
   for (const auto& landmark : filter_->BestParticle().context->landmarks()) {
     double nearest = std::numeric_limits<double>::infinity();
     const auto range = true_texts.equal_range(landmark.text);
-    for (auto it = range.first; it != range.second; ++it) nearest = std::min(nearest, (landmark.mean_m - it->second).norm());
+    for (auto it = range.first; it != range.second; ++it)
+      nearest = std::min(nearest, (landmark.mean_m - it->second).norm());
     EXPECT_LT(nearest, 0.35) << landmark.text << " mapped at " << landmark.mean_m.transpose() << " from "
                              << landmark.observations << " detection(s)";
   }

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <random>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 namespace contextslam::mapping {
 namespace {
@@ -121,8 +121,9 @@ TEST(ContextEkfTest, PredictionAndJacobianAgreeWithGeometryAndCentralDifferences
     // rounding ~1e-16/1e-6).
     const Eigen::Matrix2d analytic = MeasurementJacobian(landmark, pose);
     const Eigen::Matrix2d numeric = NumericJacobian(landmark, pose);
-    EXPECT_LT((analytic - numeric).cwiseAbs().maxCoeff(), 1e-7)
-        << "trial " << trial << "\nanalytic\n" << analytic << "\nnumeric\n" << numeric;
+    EXPECT_LT((analytic - numeric).cwiseAbs().maxCoeff(), 1e-7) << "trial " << trial << "\nanalytic\n"
+                                                                << analytic << "\nnumeric\n"
+                                                                << numeric;
   }
 }
 
@@ -166,8 +167,9 @@ TEST(ContextEkfTest, InitializeThenSameMeasurementKeepsMeanAndHalvesCovariance) 
 
   landmark.Update(measured, pose, noise);
   EXPECT_NEAR((landmark.mean_m - mean0).norm(), 0.0, 1e-9);
-  EXPECT_LT((landmark.covariance - 0.5 * sigma0).cwiseAbs().maxCoeff(), 1e-6)
-      << "before\n" << sigma0 << "\nafter\n" << landmark.covariance;
+  EXPECT_LT((landmark.covariance - 0.5 * sigma0).cwiseAbs().maxCoeff(), 1e-6) << "before\n"
+                                                                              << sigma0 << "\nafter\n"
+                                                                              << landmark.covariance;
   // Shrinks in every direction: Σ0 − Σ1 is positive definite.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> shrink(sigma0 - landmark.covariance);
   EXPECT_GT(shrink.eigenvalues().minCoeff(), 0.0);

@@ -5,8 +5,8 @@
 #include <random>
 #include <vector>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 namespace contextslam::mapping {
 namespace {
@@ -92,7 +92,8 @@ TEST(GaussianProposalTest, SamplesHaveTheProposalMeanAndCovariance) {
   // 5·√((Σii Σjj + Σij²)/n), the standard error of a sample covariance.
   GaussianProposal proposal;
   proposal.mean = Pose2(2.0, -1.0, 0.5);
-  proposal.covariance << 0.01 * 0.01, 0.5 * 0.01 * 0.02, 0.0, 0.5 * 0.01 * 0.02, 0.02 * 0.02, 0.0, 0.0, 0.0, 0.01 * 0.01;
+  proposal.covariance << 0.01 * 0.01, 0.5 * 0.01 * 0.02, 0.0, 0.5 * 0.01 * 0.02, 0.02 * 0.02, 0.0, 0.0, 0.0,
+      0.01 * 0.01;
   std::mt19937_64 rng(8);
   constexpr int kDraws = 40000;
   std::vector<Eigen::Vector3d> draws;

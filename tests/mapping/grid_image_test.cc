@@ -6,10 +6,10 @@ namespace contextslam::mapping {
 namespace {
 
 TEST(GridImageTest, ClassifiesCellsAndPlacesTheOriginAtTheBottomLeft) {
-  OccupancyGrid grid;  // 0.05 m
-  grid.AddLogOdds({2, 3}, 3.0f);    // p = 0.95: occupied
-  grid.AddLogOdds({4, 3}, -3.0f);   // p = 0.05: free
-  grid.AddLogOdds({2, 5}, 0.1f);    // p = 0.52: unknown
+  OccupancyGrid grid;              // 0.05 m
+  grid.AddLogOdds({2, 3}, 3.0f);   // p = 0.95: occupied
+  grid.AddLogOdds({4, 3}, -3.0f);  // p = 0.05: free
+  grid.AddLogOdds({2, 5}, 0.1f);   // p = 0.52: unknown
   GridImageOptions options;
   options.margin_cells = 1;
   const GridImage image = RenderGridImage(grid, options);

@@ -3,15 +3,15 @@
 #include <cmath>
 #include <random>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 namespace contextslam::mapping {
 namespace {
 
 using frontend::Pose2;
 
-const Pose2 kStart(1.0, 2.0, 0.3);    // heading ≠ 0, so a world-frame error would show
+const Pose2 kStart(1.0, 2.0, 0.3);  // heading ≠ 0, so a world-frame error would show
 const Pose2 kDelta(0.5, 0.1, 0.2);
 
 TEST(MotionModelTest, NoiseStdDevMatchesTheGMappingFormulaByHand) {

@@ -87,7 +87,6 @@ TEST(OccupancyGridTest, CopyThenGrowKeepsSharedTiles) {
   EXPECT_FLOAT_EQ(original.LogOdds({-5000, 4000}), 0.0f);
 }
 
-
 // The tile cursor of the ray-tracing writer: the same cells and values as plain AddLogOdds, across
 // tile borders, with growth in between, clamped, and with copy on write of shared tiles.
 TEST(OccupancyGridTest, TileCursorWritesWhatAddLogOddsWrites) {
@@ -138,9 +137,15 @@ TEST(OccupancyGridTest, HitBitsFollowHitsAndLogOddsThroughCopies) {
   for (int i = 0; i < 20000; ++i) {
     const Eigen::Vector2d p(coordinate(rng), coordinate(rng));
     switch (kind(rng)) {
-      case 0: grid.AddHit(p); break;
-      case 1: grid.AddLogOdds(grid.WorldToCell(p), 1.5f); break;  // positive, but not a hit
-      default: grid.AddLogOdds(grid.WorldToCell(p), -0.9f); break;
+      case 0:
+        grid.AddHit(p);
+        break;
+      case 1:
+        grid.AddLogOdds(grid.WorldToCell(p), 1.5f);
+        break;  // positive, but not a hit
+      default:
+        grid.AddLogOdds(grid.WorldToCell(p), -0.9f);
+        break;
     }
     if (i % 5000 == 0) copies.push_back(grid);  // later writes copy the shared tiles
   }

@@ -103,8 +103,10 @@ TEST_F(ScanMatcherTest, ScoreIsMaximalNearTheTruth) {
   }
   // The log-likelihood peaks there too.
   const double log_likelihood = matcher_.LogLikelihood(grid_, kTruth, scan_);
-  EXPECT_GT(log_likelihood, matcher_.LogLikelihood(grid_, Pose2(kTruth.x_m + 0.05, kTruth.y_m, kTruth.theta_rad), scan_));
-  EXPECT_GT(log_likelihood, matcher_.LogLikelihood(grid_, Pose2(kTruth.x_m, kTruth.y_m, kTruth.theta_rad + 0.05), scan_));
+  EXPECT_GT(log_likelihood,
+            matcher_.LogLikelihood(grid_, Pose2(kTruth.x_m + 0.05, kTruth.y_m, kTruth.theta_rad), scan_));
+  EXPECT_GT(log_likelihood,
+            matcher_.LogLikelihood(grid_, Pose2(kTruth.x_m, kTruth.y_m, kTruth.theta_rad + 0.05), scan_));
 }
 
 TEST_F(ScanMatcherTest, OdometryReliabilitiesHoldTheMatchNearItsStart) {

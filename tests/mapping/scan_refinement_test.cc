@@ -31,8 +31,7 @@ class ScanRefinementTest : public ::testing::Test {
   }
 
   const std::vector<Pose2> truths_ = {{2.8, 1.8, 0.2}, {1.5, 2.2, -0.4}, {4.0, 1.2, 1.1}, {3.3, 2.6, 2.5}};
-  const std::vector<Pose2> errors_ = {{0.04, -0.03, 0.03}, {-0.05, 0.02, -0.04}, {0.0, 0.05, 0.02},
-                                      {0.01, 0.0, 0.0}};
+  const std::vector<Pose2> errors_ = {{0.04, -0.03, 0.03}, {-0.05, 0.02, -0.04}, {0.0, 0.05, 0.02}, {0.01, 0.0, 0.0}};
   std::vector<frontend::SensorFrame> frames_;
   ScanMatcher matcher_;
   MappingResult result_;
@@ -60,7 +59,8 @@ TEST_F(ScanRefinementTest, EveryFrameMovesOntoTheMap) {
   for (std::size_t i = 0; i < 3; ++i) {
     const Pose2& pose = result_.trajectory[i].pose;
     EXPECT_LT(std::hypot(pose.x_m - truths_[i].x_m, pose.y_m - truths_[i].y_m),
-              std::hypot(errors_[i].x_m, errors_[i].y_m)) << i;
+              std::hypot(errors_[i].x_m, errors_[i].y_m))
+        << i;
   }
 }
 

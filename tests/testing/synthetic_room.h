@@ -31,8 +31,7 @@ struct Segment {
 // left) with three boxes, one of them against the bottom wall. No symmetry, so the scan fixes
 // the pose.
 inline std::vector<Segment> Room() {
-  const std::vector<Eigen::Vector2d> outline = {{0.0, 0.0}, {6.0, 0.0}, {6.0, 2.5},
-                                                {5.2, 4.0}, {1.5, 4.0}, {0.0, 3.2}};
+  const std::vector<Eigen::Vector2d> outline = {{0.0, 0.0}, {6.0, 0.0}, {6.0, 2.5}, {5.2, 4.0}, {1.5, 4.0}, {0.0, 3.2}};
   std::vector<Segment> walls;
   for (std::size_t i = 0; i < outline.size(); ++i) walls.push_back({outline[i], outline[(i + 1) % outline.size()]});
   auto box = [&](double x0, double y0, double x1, double y1) {
@@ -84,9 +83,10 @@ inline LaserScan SyntheticScan(const Pose2& pose, double sigma_m, std::uint64_t 
 // The map: scans from five poses spread over the room, inserted at their true poses.
 inline OccupancyGrid RoomMap() {
   OccupancyGrid grid;  // 0.05 m cells
-  const std::vector<Pose2> poses = {{0.8, 2.0, 0.0}, {2.5, 2.0, 0.3}, {4.5, 1.5, -0.5},
-                                    {3.0, 3.2, 1.0}, {5.0, 1.0, 2.0}};
-  for (std::size_t i = 0; i < poses.size(); ++i) InsertScan(poses[i], SyntheticScan(poses[i], 0.01, 100 + i), {}, &grid);
+  const std::vector<Pose2> poses = {
+      {0.8, 2.0, 0.0}, {2.5, 2.0, 0.3}, {4.5, 1.5, -0.5}, {3.0, 3.2, 1.0}, {5.0, 1.0, 2.0}};
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    InsertScan(poses[i], SyntheticScan(poses[i], 0.01, 100 + i), {}, &grid);
   return grid;
 }
 

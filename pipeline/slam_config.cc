@@ -1,11 +1,11 @@
-#include "apps/map_config.h"
+#include "pipeline/slam_config.h"
 
 #include <map>
 #include <optional>
 
 #include <yaml-cpp/yaml.h>
 
-namespace contextslam::apps {
+namespace contextslam::pipeline {
 namespace {
 
 // Calls visit(section, key, field) for every configuration field: the single list from which
@@ -41,7 +41,6 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("rbpf", "small_match_shift_m", c.rbpf.small_match_shift_m);
   visit("rbpf", "small_match_turn_rad", c.rbpf.small_match_turn_rad);
   visit("rbpf", "large_match_score_gain", c.rbpf.large_match_score_gain);
-  visit("rbpf", "match_heading_only", c.rbpf.match_heading_only);
   visit("rbpf", "tracking_linear_odometry_reliability", c.rbpf.tracking_linear_odometry_reliability);
   visit("motion", "srr", c.rbpf.motion.srr);
   visit("motion", "srt", c.rbpf.motion.srt);
@@ -55,7 +54,6 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("matcher", "linear_step_m", c.rbpf.matcher.linear_step_m);
   visit("matcher", "angular_step_rad", c.rbpf.matcher.angular_step_rad);
   visit("matcher", "refinements", c.rbpf.matcher.refinements);
-  visit("matcher", "coarse_refinements", c.rbpf.matcher.coarse_refinements);
   visit("matcher", "linear_odometry_reliability", c.rbpf.matcher.linear_odometry_reliability);
   visit("matcher", "angular_odometry_reliability", c.rbpf.matcher.angular_odometry_reliability);
   visit("matcher", "min_score", c.rbpf.matcher.min_score);
@@ -156,57 +154,95 @@ void VisitFields(Config& c, Visitor&& visit) {
 
 }  // namespace
 
-std::string ValidateMapConfig(const MapConfig& c) {
+std::string ValidateSlamConfig(const SlamConfig& c) {
   if (!(c.grid.resolution_m > 0.0)) return "grid.resolution_m must be positive";
   if (!(c.log.laser.max_range_m > c.log.laser.min_range_m)) return "log.max_range_m must exceed log.min_range_m";
   if (!(c.log.reorder_window_s >= 0.0)) return "log.reorder_window_s must not be negative";
   if (!(c.grid.log_odds_hit > 0.0)) return "grid.log_odds_hit must be positive";
   if (!(c.grid.log_odds_miss < 0.0)) return "grid.log_odds_miss must be negative";
-  if (!(c.grid.log_odds_min < 0.0 && c.grid.log_odds_max > 0.0)) return "grid.log_odds_min must be negative and grid.log_odds_max positive";
+  if (!(c.grid.log_odds_min < 0.0 && c.grid.log_odds_max > 0.0))
+    return "grid.log_odds_min must be negative and grid.log_odds_max positive";
   if (!(c.insertion.max_usable_range_m > 0.0)) return "insertion.max_usable_range_m must be positive";
   if (!(c.insertion.no_return_clear_range_m >= 0.0)) return "insertion.no_return_clear_range_m must not be negative";
-  if (!(c.map_image.free_threshold < c.map_image.occupied_threshold)) return "map_image.free_threshold must be below map_image.occupied_threshold";
+  if (!(c.map_image.free_threshold < c.map_image.occupied_threshold))
+    return "map_image.free_threshold must be below map_image.occupied_threshold";
   if (c.map_image.margin_cells < 0) return "map_image.margin_cells must not be negative";
   if (c.rbpf.particles < 1) return "rbpf.particles must be at least 1";
-  if (!(c.rbpf.linear_update_m >= 0.0 && c.rbpf.angular_update_rad >= 0.0)) return "rbpf.linear_update_m and rbpf.angular_update_rad must not be negative";
-  if (!(c.rbpf.resample_threshold >= 0.0 && c.rbpf.resample_threshold <= 1.0)) return "rbpf.resample_threshold must be in [0, 1]";
+  if (!(c.rbpf.linear_update_m >= 0.0 && c.rbpf.angular_update_rad >= 0.0))
+    return "rbpf.linear_update_m and rbpf.angular_update_rad must not be negative";
+  if (!(c.rbpf.resample_threshold >= 0.0 && c.rbpf.resample_threshold <= 1.0))
+    return "rbpf.resample_threshold must be in [0, 1]";
   if (!(c.rbpf.observation_gain > 0.0)) return "rbpf.observation_gain must be positive";
-  if (!(c.rbpf.motion.srr >= 0 && c.rbpf.motion.srt >= 0 && c.rbpf.motion.str >= 0 && c.rbpf.motion.stt >= 0)) return "motion noise parameters must not be negative";
+  if (!(c.rbpf.motion.srr >= 0 && c.rbpf.motion.srt >= 0 && c.rbpf.motion.str >= 0 && c.rbpf.motion.stt >= 0))
+    return "motion noise parameters must not be negative";
   if (c.rbpf.matcher.kernel_size < 0 || c.rbpf.matcher.kernel_size > 5) return "matcher.kernel_size must be in 0..5";
-  if (!(c.rbpf.matcher.score_sigma > 0.0 && c.rbpf.matcher.likelihood_sigma > 0.0)) return "matcher.score_sigma and matcher.likelihood_sigma must be positive";
-  if (!(c.rbpf.matcher.linear_step_m > 0.0 && c.rbpf.matcher.angular_step_rad > 0.0)) return "matcher steps must be positive";
-  if (!(c.refinement.linear_step_m > 0.0 && c.refinement.angular_step_rad > 0.0)) return "refinement steps must be positive";
-  if (c.rbpf.matcher.refinements < 0 || c.refinement.refinements < 0 || c.rbpf.matcher.min_beam_spacing_rad < 0.0) return "matcher.refinements, refinement.refinements and matcher.min_beam_spacing_rad must not be negative";
+  if (!(c.rbpf.matcher.score_sigma > 0.0 && c.rbpf.matcher.likelihood_sigma > 0.0))
+    return "matcher.score_sigma and matcher.likelihood_sigma must be positive";
+  if (!(c.rbpf.matcher.linear_step_m > 0.0 && c.rbpf.matcher.angular_step_rad > 0.0))
+    return "matcher steps must be positive";
+  if (!(c.refinement.linear_step_m > 0.0 && c.refinement.angular_step_rad > 0.0))
+    return "refinement steps must be positive";
+  if (c.rbpf.matcher.refinements < 0 || c.refinement.refinements < 0 || c.rbpf.matcher.min_beam_spacing_rad < 0.0)
+    return "matcher.refinements, refinement.refinements and matcher.min_beam_spacing_rad must not be negative";
   if (!(c.rbpf.matcher.linear_odometry_reliability >= 0.0 && c.rbpf.matcher.angular_odometry_reliability >= 0.0 &&
-        c.rbpf.tracking_linear_odometry_reliability >= 0.0 && c.refinement.linear_odometry_reliability >= 0.0)) return "odometry reliabilities must not be negative";
-  if (!(c.rbpf.proposal.linear_step_m > 0.0 && c.rbpf.proposal.angular_step_rad > 0.0 && c.rbpf.proposal.linear_range_m >= 0.0 && c.rbpf.proposal.angular_range_rad >= 0.0)) return "proposal ranges must not be negative and steps must be positive";
-  if (!(c.rbpf.context.noise.sigma_range_m > 0.0 && c.rbpf.context.noise.sigma_bearing_rad > 0.0)) return "context sigmas must be positive";
+        c.rbpf.tracking_linear_odometry_reliability >= 0.0 && c.refinement.linear_odometry_reliability >= 0.0))
+    return "odometry reliabilities must not be negative";
+  if (!(c.rbpf.proposal.linear_step_m > 0.0 && c.rbpf.proposal.angular_step_rad > 0.0 &&
+        c.rbpf.proposal.linear_range_m >= 0.0 && c.rbpf.proposal.angular_range_rad >= 0.0))
+    return "proposal ranges must not be negative and steps must be positive";
+  if (!(c.rbpf.context.noise.sigma_range_m > 0.0 && c.rbpf.context.noise.sigma_bearing_rad > 0.0))
+    return "context sigmas must be positive";
   if (!(c.rbpf.context.gate_mahalanobis_squared > 0.0)) return "context.gate_mahalanobis_squared must be positive";
   const backend::FusionOptions& b = c.backend;
-  if (!(b.keyframes.distance_m > 0.0 && b.keyframes.angle_rad > 0.0)) return "keyframes.distance_m and keyframes.angle_rad must be positive";
+  if (!(b.keyframes.distance_m > 0.0 && b.keyframes.angle_rad > 0.0))
+    return "keyframes.distance_m and keyframes.angle_rad must be positive";
   auto valid_noise = [](const backend::RelativeEdgeNoise& n) {
-    return n.sigma_xy_m > 0.0 && n.sigma_yaw_rad > 0.0 && n.sigma_xy_per_m >= 0.0 && n.sigma_yaw_per_rad >= 0.0 && n.sigma_yaw_per_m >= 0.0;
+    return n.sigma_xy_m > 0.0 && n.sigma_yaw_rad > 0.0 && n.sigma_xy_per_m >= 0.0 && n.sigma_yaw_per_rad >= 0.0 &&
+           n.sigma_yaw_per_m >= 0.0;
   };
-  if (!(b.degenerate_match_floor > 0.0 && b.degenerate_match_floor <= 1.0)) return "graph.degenerate_match_floor must lie in (0, 1]";
-  if (!valid_noise(b.relative)) return "graph.relative_sigma_* must be positive (the per-metre and per-radian parts may be 0)";
-  if (!valid_noise(b.odometry)) return "graph.odometry_sigma_* must be positive (the per-metre and per-radian parts may be 0)";
-  if (!(b.odometry_scale_min > 0.0 && b.odometry_scale_min <= b.odometry_scale_max)) return "graph.odometry_scale_min must be positive and not above odometry_scale_max";
-  if (b.resolve_every_keyframes < 0 || b.resolve_iterations < 0 || b.solver.max_iterations < 0) return "graph.resolve_every_keyframes and the iteration counts must not be negative";
-  if (c.robust_loss != "none" && c.robust_loss != "huber" && c.robust_loss != "cauchy") return "graph.robust_loss must be none, huber or cauchy, not '" + c.robust_loss + "'";
-  if (!(b.solver.robust_scale > 0.0 && b.outlier_chi2_pose > 0.0 && b.outlier_chi2_landmark > 0.0)) return "graph.robust_scale and the outlier thresholds must be positive";
+  if (!(b.degenerate_match_floor > 0.0 && b.degenerate_match_floor <= 1.0))
+    return "graph.degenerate_match_floor must lie in (0, 1]";
+  if (!valid_noise(b.relative))
+    return "graph.relative_sigma_* must be positive (the per-metre and per-radian parts may be 0)";
+  if (!valid_noise(b.odometry))
+    return "graph.odometry_sigma_* must be positive (the per-metre and per-radian parts may be 0)";
+  if (!(b.odometry_scale_min > 0.0 && b.odometry_scale_min <= b.odometry_scale_max))
+    return "graph.odometry_scale_min must be positive and not above odometry_scale_max";
+  if (b.resolve_every_keyframes < 0 || b.resolve_iterations < 0 || b.solver.max_iterations < 0)
+    return "graph.resolve_every_keyframes and the iteration counts must not be negative";
+  if (c.robust_loss != "none" && c.robust_loss != "huber" && c.robust_loss != "cauchy")
+    return "graph.robust_loss must be none, huber or cauchy, not '" + c.robust_loss + "'";
+  if (!(b.solver.robust_scale > 0.0 && b.outlier_chi2_pose > 0.0 && b.outlier_chi2_landmark > 0.0))
+    return "graph.robust_scale and the outlier thresholds must be positive";
   const backend::ScanLoopClosureOptions& s = b.scan_closures;
-  if (b.submaps.keyframes < 1 || s.keyframe_stride < 1 || s.max_submaps_per_query < 0) return "scan_closures.submap_keyframes and keyframe_stride must be at least 1, max_submaps_per_query not negative";
-  if (!(b.submaps.field_sigma_m > 0.0 && s.search.linear_step_m > 0.0 && s.search.angular_step_rad > 0.0 && s.sigma_xy_m > 0.0 && s.sigma_yaw_rad > 0.0)) return "scan_closures sigmas and steps must be positive";
-  if (!(s.search.window_m >= 0.0 && s.search.window_rad >= 0.0 && s.min_travel_m >= 0.0 && s.search_radius_m >= 0.0)) return "scan_closures windows, travel and radius must not be negative";
-  if (!(s.search.min_known_fraction > 0.0 && s.search.min_known_fraction <= 1.0)) return "scan_closures.min_known_fraction must be in (0, 1]";
-  if (!(s.drift_m_per_m >= 0.0 && s.drift_rad_per_m >= 0.0 && s.max_window_m >= 0.0 && s.max_window_rad >= 0.0 && s.widen_after_m >= 0.0)) return "scan_closures drifts, widen_after_m and maximum windows must not be negative";
-  if (s.wide_cells < 1 || s.wide_candidates < 1 || s.wide_keyframe_stride < 1) return "scan_closures.wide_cells, wide_candidates and wide_keyframe_stride must be at least 1";
-  if (!(b.context.gate_mahalanobis_squared > 0.0 && b.context.drift_per_m >= 0.0 && b.context.loop_min_distance_m >= 0.0 && b.detection_floor_m >= 0.0)) return "context_closures gate must be positive, drift, loop distance and detection floor not negative";
+  if (b.submaps.keyframes < 1 || s.keyframe_stride < 1 || s.max_submaps_per_query < 0)
+    return "scan_closures.submap_keyframes and keyframe_stride must be at least 1, max_submaps_per_query not negative";
+  if (!(b.submaps.field_sigma_m > 0.0 && s.search.linear_step_m > 0.0 && s.search.angular_step_rad > 0.0 &&
+        s.sigma_xy_m > 0.0 && s.sigma_yaw_rad > 0.0))
+    return "scan_closures sigmas and steps must be positive";
+  if (!(s.search.window_m >= 0.0 && s.search.window_rad >= 0.0 && s.min_travel_m >= 0.0 && s.search_radius_m >= 0.0))
+    return "scan_closures windows, travel and radius must not be negative";
+  if (!(s.search.min_known_fraction > 0.0 && s.search.min_known_fraction <= 1.0))
+    return "scan_closures.min_known_fraction must be in (0, 1]";
+  if (!(s.drift_m_per_m >= 0.0 && s.drift_rad_per_m >= 0.0 && s.max_window_m >= 0.0 && s.max_window_rad >= 0.0 &&
+        s.widen_after_m >= 0.0))
+    return "scan_closures drifts, widen_after_m and maximum windows must not be negative";
+  if (s.wide_cells < 1 || s.wide_candidates < 1 || s.wide_keyframe_stride < 1)
+    return "scan_closures.wide_cells, wide_candidates and wide_keyframe_stride must be at least 1";
+  if (!(b.context.gate_mahalanobis_squared > 0.0 && b.context.drift_per_m >= 0.0 &&
+        b.context.loop_min_distance_m >= 0.0 && b.detection_floor_m >= 0.0))
+    return "context_closures gate must be positive, drift, loop distance and detection floor not negative";
   const backend::FusedMapOptions& m = c.fused_map;
-  if (m.rounds < 0 || m.refinement.max_iterations < 0 || m.refinement.neighbour_starts < 0) return "fused_map.rounds, max_iterations and neighbour_starts must not be negative";
+  if (m.rounds < 0 || m.refinement.max_iterations < 0 || m.refinement.neighbour_starts < 0)
+    return "fused_map.rounds, max_iterations and neighbour_starts must not be negative";
   const backend::SmoothRefinementOptions& r = m.refinement;
-  if (!(r.recovery_below >= 0.0 && r.recovery_below <= 1.0 && r.recovery_margin >= 0.0 && r.recovery_search.window_m >= 0.0 && r.recovery_search.window_rad >= 0.0)) return "fused_map.recovery_below must lie in [0, 1], recovery_margin and the recovery windows must not be negative";
-  if (!(m.refinement.field_sigma_m > 0.0 && m.refinement.function_tolerance > 0.0 && m.refinement.translation_weight >= 0.0 && m.refinement.rotation_weight >= 0.0 && m.refinement.max_shift_m >= 0.0 && m.refinement.max_turn_rad >= 0.0)) return "fused_map.field_sigma_m and function_tolerance must be positive, its weights and limits not negative";
+  if (!(r.recovery_below >= 0.0 && r.recovery_below <= 1.0 && r.recovery_margin >= 0.0 &&
+        r.recovery_search.window_m >= 0.0 && r.recovery_search.window_rad >= 0.0))
+    return "fused_map.recovery_below must lie in [0, 1], recovery_margin and the recovery windows must not be negative";
+  if (!(m.refinement.field_sigma_m > 0.0 && m.refinement.function_tolerance > 0.0 &&
+        m.refinement.translation_weight >= 0.0 && m.refinement.rotation_weight >= 0.0 &&
+        m.refinement.max_shift_m >= 0.0 && m.refinement.max_turn_rad >= 0.0))
+    return "fused_map.field_sigma_m and function_tolerance must be positive, its weights and limits not negative";
   return "";
 }
 
@@ -216,7 +252,7 @@ backend::RobustLoss RobustLossNamed(const std::string& name) {
   return backend::RobustLoss::kCauchy;
 }
 
-frontend::Result<MapConfig> LoadMapConfig(const std::string& path, const MapConfig& defaults) {
+frontend::Result<SlamConfig> LoadSlamConfig(const std::string& path, const SlamConfig& defaults) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -225,7 +261,7 @@ frontend::Result<MapConfig> LoadMapConfig(const std::string& path, const MapConf
   } catch (const YAML::Exception& e) {
     return frontend::InputError{path, static_cast<std::size_t>(e.mark.line + 1), "not valid YAML: " + e.msg};
   }
-  MapConfig config = defaults;
+  SlamConfig config = defaults;
   if (root.IsNull()) return config;
   if (!root.IsMap()) return frontend::InputError{path, 1, "configuration must be a map of sections"};
 
@@ -263,18 +299,17 @@ frontend::Result<MapConfig> LoadMapConfig(const std::string& path, const MapConf
     } catch (const YAML::Exception&) {
       error = frontend::InputError{path, static_cast<std::size_t>(node.Mark().line + 1),
                                    "configuration key '" + std::string(section) + "." + key +
-                                       "' has a value of the wrong type: '" +
-                                       node.as<std::string>("?") + "'"};
+                                       "' has a value of the wrong type: '" + node.as<std::string>("?") + "'"};
     }
   });
   if (error) return *error;
-  if (const std::string invalid = ValidateMapConfig(config); !invalid.empty()) {
+  if (const std::string invalid = ValidateSlamConfig(config); !invalid.empty()) {
     return frontend::InputError{path, 0, invalid};
   }
   return config;
 }
 
-std::string MapConfigToYaml(const MapConfig& config) {
+std::string SlamConfigToYaml(const SlamConfig& config) {
   YAML::Emitter out;
   out << YAML::BeginMap;
   std::string open_section;
@@ -290,12 +325,10 @@ std::string MapConfigToYaml(const MapConfig& config) {
   return std::string(out.c_str()) + "\n";
 }
 
-nlohmann::json MapConfigToJson(const MapConfig& config) {
+nlohmann::json SlamConfigToJson(const SlamConfig& config) {
   nlohmann::json json = nlohmann::json::object();
-  VisitFields(config, [&](const char* section, const char* key, const auto& field) {
-    json[section][key] = field;
-  });
+  VisitFields(config, [&](const char* section, const char* key, const auto& field) { json[section][key] = field; });
   return json;
 }
 
-}  // namespace contextslam::apps
+}  // namespace contextslam::pipeline

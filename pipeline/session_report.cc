@@ -1,8 +1,8 @@
-#include "apps/map_report.h"
+#include "pipeline/session_report.h"
 
 #include <algorithm>
 
-namespace contextslam::apps {
+namespace contextslam::pipeline {
 namespace {
 
 // The q-quantile (0..1) of 'values' by the nearest-rank method.
@@ -55,14 +55,24 @@ nlohmann::json FilterReportJson(const std::vector<mapping::RbpfUpdateRecord>& up
             {"p95", Quantile(seconds, 0.95)}}}};
 }
 
+namespace {
+
+nlohmann::json CrossCheckJson(const backend::CrossCheck& check) {
+  return {{"mean_translation_m", check.mean_translation_m},       {"max_translation_m", check.max_translation_m},
+          {"mean_rotation_rad", check.mean_rotation_rad},         {"max_rotation_rad", check.max_rotation_rad},
+          {"disagreeing_keyframes", check.disagreeing_keyframes}, {"verdict", check.verdict}};
+}
+
+}  // namespace
+
 nlohmann::json BackendReportJson(const backend::FusionResult& fusion, double seconds) {
   nlohmann::json closures = nlohmann::json::array();
   std::size_t scan = 0, context = 0, outliers = 0;
   for (const backend::LoopClosure& c : fusion.closures) {
     (c.kind == "scan" ? scan : context) += 1;
     outliers += c.outlier ? 1 : 0;
-    nlohmann::json entry = {{"kind", c.kind}, {"from", c.from_id}, {"to", c.to_id}, {"score", c.score},
-                            {"chi2", c.chi2}, {"outlier", c.outlier}};
+    nlohmann::json entry = {{"kind", c.kind},   {"from", c.from_id}, {"to", c.to_id},
+                            {"score", c.score}, {"chi2", c.chi2},    {"outlier", c.outlier}};
     if (c.kind == "context") entry["text"] = c.text;
     closures.push_back(entry);
   }
@@ -79,31 +89,41 @@ nlohmann::json BackendReportJson(const backend::FusionResult& fusion, double sec
       {"closures", closures},
       {"resolves", fusion.resolves},
       {"odometry_noise_scale", fusion.odometry_noise_scale},
-      {"final_solve", {{"iterations", fusion.final_solve.iterations},
-                       {"initial_cost", fusion.final_solve.initial_cost},
-                       {"final_cost", fusion.final_solve.final_cost},
-                       {"seconds", fusion.final_solve.time_s}}},
-      {"cross_check", {{"mean_translation_m", check.mean_translation_m},
-                       {"max_translation_m", check.max_translation_m},
-                       {"mean_rotation_rad", check.mean_rotation_rad},
-                       {"max_rotation_rad", check.max_rotation_rad},
-                       {"disagreeing_keyframes", check.disagreeing_keyframes},
-                       {"verdict", check.verdict}}},
-      {"seconds", {{"submaps", fusion.submaps_s}, {"graph", fusion.graph_s}, {"final_solve", fusion.final_solve_s},
-                   {"total", seconds}}},
+      {"final_solve",
+       {{"iterations", fusion.final_solve.iterations},
+        {"initial_cost", fusion.final_solve.initial_cost},
+        {"final_cost", fusion.final_solve.final_cost},
+        {"seconds", fusion.final_solve.time_s}}},
+      {"cross_check", CrossCheckJson(check)},
+      {"seconds",
+       {{"submaps", fusion.submaps_s},
+        {"graph", fusion.graph_s},
+        {"final_solve", fusion.final_solve_s},
+        {"total", seconds}}},
   };
+}
+
+nlohmann::json OnlineReportJson(const backend::OnlineFusion& online) {
+  return {{"keyframes", online.keyframe_frames().size()},
+          {"landmarks", online.graph().landmarks.size()},
+          {"solves", online.solves()},
+          {"loop_closures", online.loop_closures()},
+          {"removed_outliers", online.removed_outliers()},
+          {"rebuilt_filter_edges", online.rebuilt_edges()},
+          {"cross_check", CrossCheckJson(online.cross_check())}};
 }
 
 nlohmann::json ContextMapJson(const std::vector<mapping::ContextLandmark>& landmarks) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& l : landmarks) {
-    list.push_back({{"text", l.text},
-                    {"mean", {l.mean_m.x(), l.mean_m.y()}},
-                    {"covariance", {{l.covariance(0, 0), l.covariance(0, 1)}, {l.covariance(1, 0), l.covariance(1, 1)}}},
-                    {"observations", l.observations},
-                    {"aisle", nullptr}});
+    list.push_back(
+        {{"text", l.text},
+         {"mean", {l.mean_m.x(), l.mean_m.y()}},
+         {"covariance", {{l.covariance(0, 0), l.covariance(0, 1)}, {l.covariance(1, 0), l.covariance(1, 1)}}},
+         {"observations", l.observations},
+         {"aisle", nullptr}});
   }
   return {{"frame", "map"}, {"landmarks", list}, {"aisles", nlohmann::json::array()}};
 }
 
-}  // namespace contextslam::apps
+}  // namespace contextslam::pipeline

@@ -11,14 +11,15 @@
 #include "mapping/grid_image.h"
 #include "mapping/occupancy_grid.h"
 #include "mapping/rbpf.h"
-#include "mapping/scan_refinement.h"
 #include "mapping/scan_inserter.h"
+#include "mapping/scan_refinement.h"
 
-namespace contextslam::apps {
+namespace contextslam::pipeline {
 
 // Every tunable of `contextslam map`, grouped by the class that uses it. The defaults are the
-// option structs' own; a YAML file given with --config overrides any of them.
-struct MapConfig {
+// option structs' own (measured in docs/tuning.md); a YAML file given with --config overrides any
+// of them.
+struct SlamConfig {
   frontend::CarmenReadOptions log;
   // Mirror odometry increments that move forward while the velocity says the robot backs up
   // (frontend/odometry_repair.h).
@@ -30,12 +31,8 @@ struct MapConfig {
   // seed and threads come from the command line.
   mapping::RbpfOptions rbpf;
   mapping::ScanRefinementOptions refinement;
-  // Place the scans on the filter's final map by the fused map's smooth alignment (its
-  // fused_map.* settings: a bicubic likelihood field, Levenberg-Marquardt from each pose)
-  // instead of the refinement's hill climbing, whose score is piecewise constant below a cell.
-  // Measured against hill climbing, seeds 0-7: Intel 0.022-0.026 m relation error for
-  // 0.035-0.038, FR079 0.040-0.042 m for 0.052-0.056; on Intel 2.4 s instead of 5.8 s.
-  // Off gives GMapping's scan placement, for studies that want it.
+  // Place the scans on the filter's final map by the fused map's smooth alignment (fused_map.*),
+  // not hill climbing, whose score is piecewise constant below a cell; off: GMapping's placement.
   bool smooth_refinement = true;
   // The backend of --method fused; its context noise is taken from rbpf.context.
   backend::FusionOptions backend;
@@ -43,19 +40,19 @@ struct MapConfig {
   std::string robust_loss = "cauchy";  // backend.solver.robust_loss: none, huber or cauchy
 };
 
-// backend::RobustLoss of a robust_loss name ('cauchy' for a name ValidateMapConfig rejects).
+// backend::RobustLoss of a robust_loss name ('cauchy' for a name ValidateSlamConfig rejects).
 backend::RobustLoss RobustLossNamed(const std::string& name);
 
 // Reads a YAML configuration over 'defaults'. Unknown sections or keys, wrong types and
 // out-of-range values are errors naming the file, line and key.
-frontend::Result<MapConfig> LoadMapConfig(const std::string& path, const MapConfig& defaults);
+frontend::Result<SlamConfig> LoadSlamConfig(const std::string& path, const SlamConfig& defaults);
 
 // Checks values that no configuration may hold (a zero resolution, a negative window ...).
 // Returns an empty string when 'config' is valid, else the reason.
-std::string ValidateMapConfig(const MapConfig& config);
+std::string ValidateSlamConfig(const SlamConfig& config);
 
-// The effective configuration as YAML (what --print-config prints, and what LoadMapConfig reads).
-std::string MapConfigToYaml(const MapConfig& config);
-nlohmann::json MapConfigToJson(const MapConfig& config);
+// The effective configuration as YAML (what --print-config prints, and what LoadSlamConfig reads).
+std::string SlamConfigToYaml(const SlamConfig& config);
+nlohmann::json SlamConfigToJson(const SlamConfig& config);
 
-}  // namespace contextslam::apps
+}  // namespace contextslam::pipeline

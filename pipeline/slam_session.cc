@@ -1,0 +1,181 @@
+#include "pipeline/slam_session.h"
+
+#include <algorithm>
+#include <cassert>
+#include <chrono>
+#include <limits>
+#include <utility>
+
+#include "backend/online_fusion.h"
+#include "frontend/odometry_repair.h"
+#include "mapping/dead_reckoning_mapper.h"
+#include "mapping/rbpf.h"
+#include "mapping/scan_inserter.h"
+#include "pipeline/final_stages.h"
+#include "pipeline/session_report.h"
+
+namespace contextslam::pipeline {
+namespace {
+
+// The best particle's pose at every filter update so far, oldest first.
+std::vector<frontend::StampedPose> UpdatePoses(const mapping::Particle& best,
+                                               const std::vector<frontend::SensorFrame>& frames) {
+  std::vector<frontend::StampedPose> poses;
+  for (const mapping::TrajectoryNode* n = best.node.get(); n != nullptr; n = n->parent.get()) {
+    poses.push_back({frames[n->frame_index].timestamp_s, n->pose});
+  }
+  std::reverse(poses.begin(), poses.end());
+  return poses;
+}
+
+mapping::RbpfOptions FilterOptions(const SessionOptions& options) {
+  mapping::RbpfOptions rbpf = options.config.rbpf;
+  rbpf.use_context = UsesContext(options.method);
+  rbpf.grid = options.config.grid;
+  rbpf.insertion = options.config.insertion;
+  rbpf.seed = options.seed;
+  rbpf.threads = options.threads;
+  return rbpf;
+}
+
+}  // namespace
+
+struct SlamSession::State {
+  std::vector<frontend::SensorFrame> frames;
+  frontend::UnsignedReversingMirror mirror;
+  std::optional<mapping::DeadReckoningMapper> dead_reckoning;  // kOdometry
+  std::unique_ptr<mapping::Rbpf> filter;                       // every other method
+  std::unique_ptr<backend::OnlineFusion> online;               // kFused
+  std::size_t filter_updates = 0;                              // filter->updates().size() after the last frame
+  std::optional<frontend::InputError> online_error;            // the first failed online solve
+  // The fused snapshot's grid: the keyframes' scans at their graph poses, redrawn after a solve.
+  std::optional<mapping::OccupancyGrid> fused_grid;
+  std::size_t fused_grid_revision = 0;
+  std::size_t fused_grid_keyframes = 0;
+  bool finished = false;
+};
+
+SlamSession::SlamSession(const SessionOptions& options) : options_(options), state_(std::make_unique<State>()) {
+  if (RunsFilter(options_.method)) {
+    state_->filter = std::make_unique<mapping::Rbpf>(FilterOptions(options_));
+    if (options_.method == Method::kFused) {
+      state_->online =
+          std::make_unique<backend::OnlineFusion>(BackendOptions(options_), state_->filter->matcher(),
+                                                  options_.config.grid, options_.config.insertion, &state_->frames);
+    }
+  } else {
+    state_->dead_reckoning.emplace(options_.config.grid, options_.config.insertion);
+  }
+}
+
+SlamSession::~SlamSession() = default;
+
+std::size_t SlamSession::frames() const { return state_->frames.size(); }
+
+void SlamSession::AddFrame(const frontend::SensorFrame& frame) {
+  State& s = *state_;
+  assert(!s.finished && "no frames after Finish()");
+  s.frames.push_back(frame);
+  if (options_.config.mirror_unsigned_reversing) s.mirror.Apply(&s.frames.back());
+  const frontend::SensorFrame& repaired = s.frames.back();
+  if (s.dead_reckoning) {
+    s.dead_reckoning->AddFrame(repaired);
+    return;
+  }
+  s.filter->ProcessFrame(repaired);
+  const bool updated = s.frames.size() == 1 || s.filter->updates().size() > s.filter_updates;
+  s.filter_updates = s.filter->updates().size();
+  if (!s.online || s.online_error) return;
+  std::vector<frontend::Pose2> update_poses;
+  if (updated) {
+    for (const frontend::StampedPose& p : UpdatePoses(s.filter->BestParticle(), s.frames))
+      update_poses.push_back(p.pose);
+  }
+  auto added = s.online->AddFrame(s.filter->CurrentPose(), updated ? &update_poses : nullptr);
+  if (!added) s.online_error = added.error();
+}
+
+frontend::Pose2 SlamSession::CurrentPose() const {
+  const State& s = *state_;
+  if (s.frames.empty()) return {};
+  if (s.dead_reckoning) return s.dead_reckoning->result().trajectory.back().pose;
+  return s.online ? s.online->CorrectedPose() : s.filter->CurrentPose();
+}
+
+SessionSnapshot SlamSession::Snapshot() {
+  State& s = *state_;
+  SessionSnapshot snapshot;
+  snapshot.frames = s.frames.size();
+  snapshot.grid = mapping::OccupancyGrid(options_.config.grid);
+  if (s.frames.empty()) return snapshot;
+  snapshot.timestamp_s = s.frames.back().timestamp_s;
+  if (s.dead_reckoning) {
+    const mapping::MappingResult& result = s.dead_reckoning->result();
+    snapshot.grid = result.grid;
+    snapshot.pose = CurrentPose();
+    snapshot.trajectory = result.trajectory;
+    return snapshot;
+  }
+  if (!s.online) {
+    const mapping::Particle& best = s.filter->BestParticle();
+    snapshot.grid = best.grid;
+    snapshot.pose = CurrentPose();
+    if (UsesContext(options_.method)) snapshot.landmarks = best.context->landmarks();
+    snapshot.trajectory = UpdatePoses(best, s.frames);
+  } else {
+    const backend::OnlineFusion& online = *s.online;
+    snapshot.fused = true;
+    snapshot.pose = CurrentPose();
+    snapshot.landmarks = online.Landmarks();
+    snapshot.trajectory = online.KeyframeTrajectory();
+    snapshot.graph_solves = online.solves();
+    snapshot.loop_closures = online.loop_closures();
+    snapshot.cross_check = online.cross_check();
+    if (!s.fused_grid || s.fused_grid_revision != online.revision()) {
+      s.fused_grid.emplace(options_.config.grid);
+      s.fused_grid_revision = online.revision();
+      s.fused_grid_keyframes = 0;
+    }
+    for (; s.fused_grid_keyframes < snapshot.trajectory.size(); ++s.fused_grid_keyframes) {
+      const std::size_t frame = online.keyframe_frames()[s.fused_grid_keyframes];
+      mapping::InsertScan(snapshot.trajectory[s.fused_grid_keyframes].pose, s.frames[frame].scan,
+                          options_.config.insertion, &*s.fused_grid);
+    }
+    snapshot.grid = *s.fused_grid;
+  }
+  if (snapshot.trajectory.empty() || snapshot.trajectory.back().timestamp_s != snapshot.timestamp_s) {
+    snapshot.trajectory.push_back({snapshot.timestamp_s, snapshot.pose});
+  }
+  return snapshot;
+}
+
+frontend::Result<SessionProduct> SlamSession::Finish() {
+  State& s = *state_;
+  assert(!s.finished && "Finish() once");
+  s.finished = true;
+  if (s.frames.empty()) return frontend::InputError{"session", 0, "no laser scan to map"};
+  if (s.online_error) return *s.online_error;
+  SessionProduct product;
+  product.frames = s.frames.size();
+  product.log_duration_s = s.frames.back().timestamp_s - s.frames.front().timestamp_s;
+  product.odometry_steps_mirrored = s.mirror.mirrored();
+  if (s.dead_reckoning) {
+    const mapping::MappingResult& result = s.dead_reckoning->result();
+    product.map = {result.grid, result.trajectory, {}, false};
+    return product;
+  }
+  const FilterStageResult filtered = PlaceFilterScans(s.frames, *s.filter, options_);
+  product.map = filtered.map;
+  product.filter_report = filtered.report;
+  if (!s.online) return product;
+  product.online_report = OnlineReportJson(*s.online);
+  auto fused = FuseAndRender(s.frames, filtered.map, s.filter->matcher(), options_);
+  if (!fused) return fused.error();
+  product.filter = std::move(product.map);
+  product.map = std::move(fused.value().map);
+  product.graph = std::move(fused.value().graph);
+  product.backend_report = std::move(fused.value().report);
+  return product;
+}
+
+}  // namespace contextslam::pipeline
