@@ -52,7 +52,7 @@ frontend::Result<pipeline::SlamConfig> EffectiveConfig(const MapCommandOptions& 
   if (options.reorder_window_s) config.log.reorder_window_s = *options.reorder_window_s;
   if (options.max_range_m) config.log.laser.max_range_m = *options.max_range_m;
   if (options.resolution_m) config.grid.resolution_m = *options.resolution_m;
-  if (const std::string invalid = pipeline::ValidateSlamConfig(config); !invalid.empty()) {
+  if (const std::string invalid = config.Validate(); !invalid.empty()) {
     return frontend::InputError{"command line", 0, invalid};
   }
   return config;
@@ -146,7 +146,8 @@ CLI::App* AddMapCommand(CLI::App& app, MapCommandOptions* o) {
   map->add_flag("--file-order", o->file_order, "Keep the file's message order (no time reordering)");
   map->add_flag("--strict", o->strict, "Treat any backward timestamp step as a bad line");
   map->add_option("--reorder-window", o->reorder_window_s, "Reorder window in seconds (log.reorder_window_s)");
-  map->add_option("--max-range", o->max_range_m, "Ranges at or beyond this are no-returns, metres (log.max_range_m)");
+  map->add_option("--max-range", o->max_range_m,
+                  "Ranges at or beyond this are no-returns, metres (log.laser.max_range_m)");
   map->add_option("--resolution", o->resolution_m, "Grid cell size in metres (grid.resolution_m)");
   return map;
 }

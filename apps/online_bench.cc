@@ -47,7 +47,10 @@ int RunOnlineBench(const BenchCommandOptions& options) {
   const std::optional<pipeline::Method> method = pipeline::ParseMethod(options.method);
   if (!method) return Fail("unknown method '" + options.method + "'");
   if (!(options.snapshot_hz > 0.0)) return Fail("--snapshot-hz must be positive");
-  pipeline::SessionOptions session_options{*method, options.threads, options.seed, {}};
+  pipeline::SessionOptions session_options;
+  session_options.method = *method;
+  session_options.threads = options.threads;
+  session_options.seed = options.seed;
   if (options.particles) session_options.config.rbpf.particles = *options.particles;
   frontend::CarmenReadReport report;
   auto frames = pipeline::ReadLogFrames(options.log_path, session_options.config.log, &report);

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 #include <iostream>
-#include <map>
+#include <optional>
 
 #include "backend/g2o_io.h"
 #include "backend/graph_optimizer.h"
@@ -21,12 +21,6 @@ std::string General(double value, int digits) {
   std::snprintf(text, sizeof text, "%.*g", digits, value);
   return text;
 }
-
-const std::map<std::string, backend::RobustLoss> kLosses = {
-    {"none", backend::RobustLoss::kNone},
-    {"huber", backend::RobustLoss::kHuber},
-    {"cauchy", backend::RobustLoss::kCauchy},
-};
 
 }  // namespace
 
@@ -48,18 +42,18 @@ CLI::App* AddOptimizeCommand(CLI::App& app, OptimizeCommandOptions* o) {
 }
 
 int RunOptimizeCommand(const OptimizeCommandOptions& options) {
-  const auto loss = kLosses.find(options.robust);
-  if (loss == kLosses.end()) return Fail("--robust must be none, huber or cauchy, not '" + options.robust + "'");
+  const std::optional<backend::RobustLoss> loss = backend::ParseRobustLoss(options.robust);
+  if (!loss) return Fail("--robust must be none, huber or cauchy, not '" + options.robust + "'");
   auto graph = backend::ReadG2o(options.graph_path);
   if (!graph) return Fail(graph.error().ToString());
 
-  if (loss->second != backend::RobustLoss::kNone) {  // g2o text has no robust flag: it is all or nothing here
+  if (*loss != backend::RobustLoss::kNone) {  // g2o text has no robust flag: it is all or nothing here
     for (auto& e : graph.value().pose_edges) e.robust = true;
     for (auto& e : graph.value().landmark_edges) e.robust = true;
   }
   backend::GraphOptimizerOptions optimizer_options;
   optimizer_options.max_iterations = options.max_iterations;
-  optimizer_options.robust_loss = loss->second;
+  optimizer_options.robust_loss = *loss;
   optimizer_options.robust_scale = options.robust_scale;
   const auto summary = backend::OptimizeGraph(optimizer_options, options.graph_path, &graph.value());
   if (!summary) return Fail(summary.error().ToString());

@@ -8,15 +8,18 @@ target_sources(contextslam_backend PRIVATE
   cross_check.cc
   edge_models.cc
   fusion.cc
+  fusion_options.cc
   g2o_io.cc
   graph_optimizer.cc
   graph_solver.cc
   graph_travel.cc
   keyframes.cc
   likelihood_field.cc
+  loop_closures.cc
   odometry_calibration.cc
   online_fusion.cc
   pose_graph.cc
+  scan_closure_search.cc
   scan_degeneracy.cc
   scan_loop_closure.cc
   smooth_scan_refinement.cc

@@ -44,4 +44,11 @@ Association ContextAssociator::Associate(const std::string& text, const Eigen::V
   return best;
 }
 
+std::string ContextAssociationOptions::Validate() const {
+  if (!(gate_mahalanobis_squared > 0.0)) return "gate_mahalanobis_squared must be positive";
+  if (!(drift_per_m >= 0.0)) return "drift_per_m must not be negative";
+  if (!(loop_min_distance_m >= 0.0)) return "loop_min_distance_m must not be negative";
+  return "";
+}
+
 }  // namespace contextslam::backend

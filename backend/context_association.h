@@ -22,6 +22,9 @@ struct ContextAssociationOptions {
   // A re-observation after travelling at least this far since the landmark was last seen is a
   // loop closure.
   double loop_min_distance_m = 10.0;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // A text landmark of the graph: its vertex in PoseGraph::landmarks and its history.

@@ -149,4 +149,13 @@ CorrelativeMatch SearchWide(const LikelihoodField& field, const LikelihoodField&
   return best;
 }
 
+std::string CorrelativeSearchOptions::Validate() const {
+  if (!(window_m >= 0.0)) return "window_m must not be negative";
+  if (!(window_rad >= 0.0)) return "window_rad must not be negative";
+  if (!(linear_step_m > 0.0)) return "linear_step_m must be positive";
+  if (!(angular_step_rad > 0.0)) return "angular_step_rad must be positive";
+  if (!(min_known_fraction > 0.0 && min_known_fraction <= 1.0)) return "min_known_fraction must be in (0, 1]";
+  return "";
+}
+
 }  // namespace contextslam::backend

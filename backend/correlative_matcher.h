@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -17,6 +18,9 @@ struct CorrelativeSearchOptions {
   double angular_step_rad = 0.01;
   // At least this fraction of the beams must end in known cells for a score to count.
   double min_known_fraction = 0.5;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 struct CorrelativeMatch {

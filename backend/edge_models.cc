@@ -42,4 +42,13 @@ frontend::Pose2 PoseAtTime(const std::vector<frontend::StampedPose>& trajectory,
   return frontend::Interpolate(before.pose, after.pose, (t - before.timestamp_s) / span);
 }
 
+std::string RelativeEdgeNoise::Validate() const {
+  if (!(sigma_xy_m > 0.0)) return "sigma_xy_m must be positive";
+  if (!(sigma_yaw_rad > 0.0)) return "sigma_yaw_rad must be positive";
+  if (!(sigma_xy_per_m >= 0.0)) return "sigma_xy_per_m must not be negative";
+  if (!(sigma_yaw_per_rad >= 0.0)) return "sigma_yaw_per_rad must not be negative";
+  if (!(sigma_yaw_per_m >= 0.0)) return "sigma_yaw_per_m must not be negative";
+  return "";
+}
+
 }  // namespace contextslam::backend

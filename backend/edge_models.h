@@ -4,6 +4,7 @@
 // covariance of a text detection. Shared by the offline graph and the online one.
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -22,6 +23,9 @@ struct RelativeEdgeNoise {
   double sigma_yaw_rad = 0.003;
   double sigma_yaw_per_rad = 0.02;
   double sigma_yaw_per_m = 0.0;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // The wheel odometry's edge noise, before the calibration to the log scales its translational

@@ -145,4 +145,10 @@ mapping::MappingResult BuildFusedMap(const std::vector<frontend::SensorFrame>& f
   return result;
 }
 
+std::string FusedMapOptions::Validate() const {
+  if (std::string invalid = refinement.Validate(); !invalid.empty()) return "refinement." + invalid;
+  if (rounds < 0) return "rounds must not be negative";
+  return "";
+}
+
 }  // namespace contextslam::backend

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "backend/smooth_scan_refinement.h"
@@ -20,6 +21,9 @@ struct FusedMapOptions {
   // Move the fused map rigidly so that its aligned first scan lies at 'start' (where the filter
   // started): re-placing every scan drifts the map's frame. Without alignment: left as it is.
   bool anchor_to_start = true;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // What BuildFusedMap did besides the map.

@@ -17,6 +17,7 @@
 #include "backend/graph_solver.h"
 #include "backend/graph_travel.h"
 #include "backend/odometry_calibration.h"
+#include "backend/scan_closure_search.h"
 #include "backend/scan_degeneracy.h"
 
 namespace contextslam::backend {
@@ -67,7 +68,7 @@ class GraphBuilder {
         associator_(options.context),
         next_landmark_id_(static_cast<int>(keyframes_.size())),
         loop_ties_(SubmapKeyframes(submaps_), keyframes_.size()),
-        arena_(std::max(1, options.threads)) {}
+        prematcher_(options.scan_closures, matcher, options.threads) {}
 
   void AddKeyframe(std::size_t k) {
     const frontend::Pose2 filter_pose = filter_[keyframes_[k]].pose;
@@ -75,7 +76,7 @@ class GraphBuilder {
     const int stride = std::max(1, options_.scan_closures.keyframe_stride);
     const bool query_closures = options_.scan_closures.enabled && k % static_cast<std::size_t>(stride) == 0;
     // A query keyframe's scan was prepared with its query.
-    const Query* prepared = PreparedQuery(k);
+    const ClosureQuery* prepared = prematcher_.Get(k);
     Eigen::Matrix2d spread = 0.5 * Eigen::Matrix2d::Identity();
     if (weigh_by_surfaces) {
       spread = SurfaceNormalSpread(
@@ -114,17 +115,13 @@ class GraphBuilder {
     if (query_closures) AddScanClosures(k);
   }
 
-  // Matches the scan-closure queries of keyframes [first, last] ahead of time, all in parallel.
-  // Until the graph is next solved, a keyframe's pose is its predecessor's composed with the
-  // filter's motion, so those queries are known now, and AddKeyframe takes their results as it
-  // would have computed them, keyframe by keyframe (on two threads, a query's one to three
-  // submaps left a thread idle). Drop them when a solve moves the poses.
+  // Matches the scan-closure queries of keyframes [first, last] ahead of time (ClosurePrematcher):
+  // until the graph is next solved, a keyframe's pose is its predecessor's composed with the
+  // filter's motion, and AddKeyframe takes their results as it would have computed them.
   void PrepareQueries(std::size_t first, std::size_t last) {
-    DropPreparedQueries();
+    prematcher_.Drop();
     const ScanLoopClosureOptions& o = options_.scan_closures;
     if (!o.enabled || first > last) return;
-    prepared_first_ = first;
-    prepared_.resize(last - first + 1);
     std::vector<frontend::Pose2> predicted;  // keyframes first … last
     auto pose_of = [&](std::size_t j) {
       return j < graph_.poses.size() ? ToPose(graph_.poses[j]) : predicted[j - first];
@@ -133,55 +130,26 @@ class GraphBuilder {
       const frontend::Pose2 filter_pose = filter_[keyframes_[k]].pose;
       predicted.push_back(k == 0 ? filter_pose
                                  : pose_of(k - 1).Compose(filter_[keyframes_[k - 1]].pose.Between(filter_pose)));
-      if (k % static_cast<std::size_t>(std::max(1, o.keyframe_stride)) != 0) continue;
-      Query& query = prepared_[k - first];
-      query.ready = true;
+    }
+    const bool grows = o.drift_m_per_m > 0.0 || o.drift_rad_per_m > 0.0;
+    auto query_of = [&](std::size_t k) {
+      ClosureQuery query;
       query.scan = mapping::PrepareScan(frames_[keyframes_[k]].scan, matcher_.options());
-      query.pose = predicted.back();
-      query.candidates = ClosureCandidates(k, query.pose, pose_of);
-    }
-    // The pooled fields the wide searches read are built first, each once.
-    std::vector<std::size_t> to_pool;
-    for (const Query& query : prepared_) {
-      for (const Candidate& c : query.candidates) {
-        const CorrelativeSearchOptions window = WindowAfterTravel(o, c.drift_travel);
-        const bool wide = window.window_m > o.search.window_m || window.window_rad > o.search.window_rad;
-        if (wide && submaps_[c.submap].pooled_field.empty()) to_pool.push_back(c.submap);
-      }
-    }
-    std::sort(to_pool.begin(), to_pool.end());
-    to_pool.erase(std::unique(to_pool.begin(), to_pool.end()), to_pool.end());
-    std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (query, candidate)
-    for (std::size_t q = 0; q < prepared_.size(); ++q) {
-      prepared_[q].matches.resize(prepared_[q].candidates.size());
-      for (std::size_t i = 0; i < prepared_[q].candidates.size(); ++i) jobs.emplace_back(q, i);
-    }
-    arena_.execute([&] {
-      tbb::parallel_for(std::size_t{0}, to_pool.size(), [&](std::size_t i) {
-        submaps_[to_pool[i]].pooled_field = submaps_[to_pool[i]].field.MaxPooled(o.wide_cells);
-      });
-      tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
-        Query& query = prepared_[jobs[j].first];
-        const Candidate& c = query.candidates[jobs[j].second];
-        Submap& submap = submaps_[c.submap];
-        const frontend::Pose2 anchor = pose_of(submap.first_keyframe);
-        query.matches[jobs[j].second] =
-            MatchScanToSubmap(submap, query.scan, anchor.Between(query.pose), c.drift_travel, matcher_, o);
-      });
-    });
+      query.pose = predicted[k - first];
+      const std::vector<double> along = MayWiden(k, o) && grows && o.drift_through_closures
+                                            ? loop_ties_.TravelFrom(travel_, k)
+                                            : std::vector<double>{};
+      query.candidates = FindClosureCandidates(submaps_, k, query.pose, travel_, along, o, pose_of);
+      return query;
+    };
+    prematcher_.Prepare(first, last, query_of, pose_of, &submaps_);
   }
 
-  void DropPreparedQueries() { prepared_.clear(); }
+  void DropPreparedQueries() { prematcher_.Drop(); }
 
   // Marks the loop edges whose final χ² the robust loss let go.
   void RecordClosureErrors() {
-    const std::vector<double> chi2 = EdgeChiSquared(graph_);
-    for (std::size_t i = 0; i < result_->closures.size(); ++i) {
-      LoopClosure& closure = result_->closures[i];
-      const bool scan = closure.kind == "scan";
-      closure.chi2 = chi2[scan ? closure_edges_[i] : graph_.pose_edges.size() + closure_edges_[i]];
-      closure.outlier = closure.chi2 > (scan ? options_.outlier_chi2_pose : options_.outlier_chi2_landmark);
-    }
+    MarkOutliers(graph_, options_.outlier_chi2_pose, options_.outlier_chi2_landmark, &result_->closures);
   }
 
   const std::vector<LandmarkTrack>& tracks() const { return associator_.tracks(); }
@@ -213,80 +181,20 @@ class GraphBuilder {
       graph_.landmark_edges.push_back(edge);
       ++result_->context_edges;
       if (a.loop_closure) {
-        result_->closures.push_back({"context", edge.pose_id, landmark_id, o.text, a.mahalanobis_squared});
-        closure_edges_.push_back(graph_.landmark_edges.size() - 1);
+        result_->closures.push_back({LoopClosureKind::kContext, edge.pose_id, landmark_id, o.text,
+                                     a.mahalanobis_squared, graph_.landmark_edges.size() - 1});
       }
     }
-  }
-
-  // A scan-closure candidate: a submap, and the path its search window grows with.
-  struct Candidate {
-    std::size_t submap = 0;
-    double drift_travel = 0.0;
-  };
-  // A keyframe's query, matched ahead of time by PrepareQueries.
-  struct Query {
-    bool ready = false;
-    mapping::PreparedScan scan;
-    frontend::Pose2 pose;
-    std::vector<Candidate> candidates;
-    std::vector<std::optional<ScanClosure>> matches;  // per candidate
-  };
-
-  const Query* PreparedQuery(std::size_t k) const {
-    if (k < prepared_first_ || k - prepared_first_ >= prepared_.size()) return nullptr;
-    const Query& query = prepared_[k - prepared_first_];
-    return query.ready ? &query : nullptr;
-  }
-
-  // The submaps that keyframe k at pose 'query' is matched against, nearest first; 'pose_of(j)'
-  // is keyframe j's pose in the graph.
-  template <typename PoseOf>
-  std::vector<Candidate> ClosureCandidates(std::size_t k, const frontend::Pose2& query, PoseOf&& pose_of) const {
-    const ScanLoopClosureOptions& o = options_.scan_closures;
-    // Widened searches cost more: only every wide_keyframe_stride keyframes.
-    const bool may_widen = k % static_cast<std::size_t>(std::max(1, o.wide_keyframe_stride)) == 0;
-    const bool grows = o.drift_m_per_m > 0.0 || o.drift_rad_per_m > 0.0;
-    const std::vector<double> along =
-        may_widen && grows && o.drift_through_closures ? loop_ties_.TravelFrom(travel_, k) : std::vector<double>{};
-    std::vector<std::pair<double, Candidate>> near;  // (distance, candidate)
-    for (std::size_t s = 0; s < submaps_.size(); ++s) {
-      const Submap& submap = submaps_[s];
-      const double travel = travel_[k] - travel_[submap.last_keyframe];
-      if (submap.last_keyframe >= k || travel < o.min_travel_m) continue;
-      double drift_travel = 0.0;
-      if (may_widen) {
-        drift_travel = travel;
-        for (std::size_t j = submap.first_keyframe; j <= submap.last_keyframe && !along.empty(); ++j) {
-          drift_travel = std::min(drift_travel, along[j]);
-        }
-        if (drift_travel < o.widen_after_m) drift_travel = 0.0;
-      }
-      const double radius = o.search_radius_m + WindowAfterTravel(o, drift_travel).window_m - o.search.window_m;
-      double nearest = std::numeric_limits<double>::infinity();
-      for (std::size_t j = submap.first_keyframe; j <= submap.last_keyframe; ++j) {
-        const frontend::Pose2 p = pose_of(j);
-        nearest = std::min(nearest, std::hypot(p.x_m - query.x_m, p.y_m - query.y_m));
-      }
-      if (nearest <= radius) near.push_back({nearest, {s, drift_travel}});
-    }
-    std::stable_sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    if (near.size() > static_cast<std::size_t>(std::max(0, o.max_submaps_per_query))) {
-      near.resize(static_cast<std::size_t>(std::max(0, o.max_submaps_per_query)));
-    }
-    std::vector<Candidate> candidates;
-    for (const auto& [distance, c] : near) candidates.push_back(c);
-    return candidates;
   }
 
   // Adds the closures PrepareQueries found for keyframe k.
   void AddScanClosures(std::size_t k) {
     const ScanLoopClosureOptions& o = options_.scan_closures;
-    const Query* prepared = PreparedQuery(k);
+    const ClosureQuery* prepared = prematcher_.Get(k);
     assert(prepared != nullptr && "PrepareQueries covers every keyframe before it is added");
     assert(prepared->pose.x_m == graph_.poses[k].x_m && prepared->pose.y_m == graph_.poses[k].y_m &&
            prepared->pose.theta_rad == graph_.poses[k].yaw_rad && "no solve since the query was prepared");
-    const std::vector<Candidate>& candidates = prepared->candidates;
+    const std::vector<ClosureCandidate>& candidates = prepared->candidates;
     const std::vector<std::optional<ScanClosure>>& matches = prepared->matches;
     if (candidates.empty()) return;
     result_->scan_closure_attempts += candidates.size();
@@ -302,8 +210,8 @@ class GraphBuilder {
           static_cast<int>(submap.first_keyframe), static_cast<int>(k), z.x_m, z.y_m, z.theta_rad, information};
       edge.robust = true;
       graph_.pose_edges.push_back(edge);
-      result_->closures.push_back({"scan", edge.from_id, edge.to_id, "", matches[i]->score});
-      closure_edges_.push_back(graph_.pose_edges.size() - 1);
+      result_->closures.push_back(
+          {LoopClosureKind::kScan, edge.from_id, edge.to_id, "", matches[i]->score, graph_.pose_edges.size() - 1});
       if (matches[i]->widened) {
         // Solve at once only when the closure moves the estimate: one that agrees with it
         // changes nothing the next queries start from.
@@ -327,13 +235,10 @@ class GraphBuilder {
   std::vector<double> travel_;
   ContextAssociator associator_;
   int next_landmark_id_;
-  std::vector<std::size_t> closure_edges_;  // per result_->closures: its index in its edge list
   bool resolve_wanted_ = false;
-  LoopTies loop_ties_;              // the scan closures so far, for the travel along the graph
-  std::size_t prepared_first_ = 0;  // the keyframe of prepared_[0]
-  std::vector<Query> prepared_;     // queries of keyframes prepared_first_ on, see PrepareQueries
+  LoopTies loop_ties_;            // the scan closures so far, for the travel along the graph
+  ClosurePrematcher prematcher_;  // queries of the keyframes up to the next solve
   Eigen::Matrix2d previous_spread_ = 0.5 * Eigen::Matrix2d::Identity();  // the last keyframe's SurfaceNormalSpread
-  tbb::task_arena arena_;
 };
 
 }  // namespace

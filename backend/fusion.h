@@ -16,6 +16,7 @@
 #include "backend/edge_models.h"
 #include "backend/graph_optimizer.h"
 #include "backend/keyframes.h"
+#include "backend/loop_closures.h"
 #include "backend/pose_graph.h"
 #include "backend/scan_loop_closure.h"
 #include "backend/submaps.h"
@@ -60,6 +61,9 @@ struct FusionOptions {
   // far apart: re-solved after this many of them (resolve_iterations), and at once after a loop
   // closure that moves it (with up to solver.max_iterations: the loop may move far).
   int online_resolve_every_keyframes = 10;
+  // Odometry edges in the online graph too. Off: there the filter's chain is the better motion,
+  // and averaging the odometry in drifts the latest pose (docs/pipeline.md has the figures).
+  bool online_odometry_edges = false;
   // The loss on loop-closure edges (context and scan); the relative-pose edges have none.
   GraphOptimizerOptions solver = [] {
     GraphOptimizerOptions o;
@@ -74,17 +78,7 @@ struct FusionOptions {
   CrossCheckOptions cross_check;
   // Submaps and the scan matches of one query run in parallel; the result does not depend on it.
   int threads = 1;
-};
-
-// A loop-closure edge of the final graph.
-struct LoopClosure {
-  std::string kind;    // "scan" or "context"
-  int from_id = 0;     // pose vertex (a submap's anchor, or the observing keyframe)
-  int to_id = 0;       // pose vertex (the matched keyframe) or landmark vertex
-  std::string text;    // context only
-  double score = 0.0;  // scan: the match score; context: the gate's Mahalanobis distance²
-  double chi2 = 0.0;   // at the final solution
-  bool outlier = false;
+  std::string Validate() const;  // empty when valid, else "<field> <reason>" (backend/fusion_options.cc)
 };
 
 struct FusionResult {

@@ -38,6 +38,31 @@ double ChiSquared(const Functor& functor, const double* a, const double* b) {
 
 }  // namespace
 
+const char* RobustLossName(RobustLoss loss) {
+  switch (loss) {
+    case RobustLoss::kNone:
+      return "none";
+    case RobustLoss::kHuber:
+      return "huber";
+    case RobustLoss::kCauchy:
+      return "cauchy";
+  }
+  return "none";
+}
+
+std::optional<RobustLoss> ParseRobustLoss(const std::string& name) {
+  for (const RobustLoss loss : {RobustLoss::kNone, RobustLoss::kHuber, RobustLoss::kCauchy}) {
+    if (name == RobustLossName(loss)) return loss;
+  }
+  return std::nullopt;
+}
+
+std::string GraphOptimizerOptions::Validate() const {
+  if (max_iterations < 0) return "max_iterations must not be negative";
+  if (!(robust_scale > 0.0)) return "robust_scale must be positive";
+  return "";
+}
+
 std::vector<double> EdgeChiSquared(const PoseGraph& graph) {
   std::map<int, Eigen::Vector3d> poses;
   std::map<int, Eigen::Vector2d> landmarks;

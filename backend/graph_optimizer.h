@@ -1,6 +1,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,12 +16,20 @@ namespace contextslam::backend {
 // none ρ(s) = s; Huber ρ(s) = s for s <= a², 2a√s - a² beyond; Cauchy ρ(s) = a² log(1 + s/a²).
 enum class RobustLoss { kNone, kHuber, kCauchy };
 
+// "none", "huber" or "cauchy".
+const char* RobustLossName(RobustLoss loss);
+// The loss of one of those names; nullopt for any other.
+std::optional<RobustLoss> ParseRobustLoss(const std::string& name);
+
 struct GraphOptimizerOptions {
   int max_iterations = 100;  // Levenberg-Marquardt iterations at most
   RobustLoss robust_loss = RobustLoss::kNone;
   double robust_scale = 1.0;  // 'a' above, in whitened units (standard deviations)
   // Also estimate each landmark's marginal covariance at the solution (ceres::Covariance).
   bool landmark_covariances = false;
+
+  // Empty when valid, else "<field> <reason>".
+  std::string Validate() const;
 };
 
 // What a solve did. Costs are Ceres' ½ Σ ρ(rᵀr).

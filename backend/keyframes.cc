@@ -20,4 +20,10 @@ std::vector<std::size_t> SelectKeyframes(const std::vector<frontend::StampedPose
   return keyframes;
 }
 
+std::string KeyframeOptions::Validate() const {
+  if (!(distance_m > 0.0)) return "distance_m must be positive";
+  if (!(angle_rad > 0.0)) return "angle_rad must be positive";
+  return "";
+}
+
 }  // namespace contextslam::backend

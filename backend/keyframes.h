@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "frontend/sensor_frame.h"
@@ -15,6 +16,9 @@ struct KeyframeOptions {
   // Frames carrying context observations are keyframes too, so that every detection hangs on a
   // graph node a scan period away at most.
   bool at_context = true;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // Indices into 'trajectory' (one pose per frame of 'frames') of the keyframes: the first frame,

@@ -11,6 +11,7 @@
 
 #include "backend/edge_models.h"
 #include "backend/odometry_calibration.h"
+#include "backend/scan_closure_search.h"
 #include "backend/scan_loop_closure.h"
 
 namespace contextslam::backend {
@@ -45,7 +46,9 @@ OnlineFusion::OnlineFusion(const FusionOptions& options, const mapping::ScanMatc
       insertion_options_(insertion_options),
       frames_(*frames),
       solver_(solver ? std::move(solver) : std::make_unique<CeresGraphSolver>("online graph")),
-      associator_(options.context) {}
+      associator_(options.context) {
+  options_.odometry_edges = options.online_odometry_edges;
+}
 
 OnlineFusion::~OnlineFusion() = default;
 
@@ -82,8 +85,18 @@ void OnlineFusion::FollowBestParticle(const std::vector<frontend::Pose2>& update
     any = any || moved[k];
   }
   if (!any) return;
+  // Each moved keyframe keeps the graph's correction of it (graph ∘ filter⁻¹) and takes the new
+  // particle's pose under it: without loop closures the graph is then the new particle's chain
+  // at once, not only after the next solve.
+  PoseGraph& graph = solver_->graph();
   for (std::size_t k = 1; k < keyframe_filter_poses_.size(); ++k) {
-    if (moved[k]) keyframe_filter_poses_[k] = update_poses[k];
+    if (!moved[k]) continue;
+    const frontend::Pose2 correction = ToPose(graph.poses[k]).Compose(keyframe_filter_poses_[k].Inverse());
+    const frontend::Pose2 moved_pose = correction.Compose(update_poses[k]);
+    graph.poses[k].x_m = moved_pose.x_m;
+    graph.poses[k].y_m = moved_pose.y_m;
+    graph.poses[k].yaw_rad = moved_pose.theta_rad;
+    keyframe_filter_poses_[k] = update_poses[k];
   }
   for (std::size_t k = 1; k < keyframe_filter_poses_.size(); ++k) {
     if (!moved[k] && !moved[k - 1]) continue;
@@ -196,32 +209,19 @@ void OnlineFusion::AddScanClosures(std::size_t k) {
   const ScanLoopClosureOptions& o = options_.scan_closures;
   const PoseGraph& graph = solver_->graph();
   const frontend::Pose2 query = ToPose(graph.poses[k]);
-  const bool may_widen = k % static_cast<std::size_t>(std::max(1, o.wide_keyframe_stride)) == 0;
-  std::vector<std::pair<double, std::pair<std::size_t, double>>> near;  // (distance, (submap, drift travel))
-  for (std::size_t s = 0; s < submaps_.size(); ++s) {
-    const Submap& submap = submaps_[s];
-    const double travel = travel_[k] - travel_[submap.last_keyframe];
-    if (submap.last_keyframe >= k || travel < o.min_travel_m) continue;
-    const double drift_travel = may_widen && travel >= o.widen_after_m ? travel : 0.0;
-    const double radius = o.search_radius_m + WindowAfterTravel(o, drift_travel).window_m - o.search.window_m;
-    double nearest = std::numeric_limits<double>::infinity();
-    for (std::size_t j = submap.first_keyframe; j <= submap.last_keyframe; ++j) {
-      nearest = std::min(nearest, std::hypot(graph.poses[j].x_m - query.x_m, graph.poses[j].y_m - query.y_m));
-    }
-    if (nearest <= radius) near.push_back({nearest, {s, drift_travel}});
-  }
-  if (near.empty()) return;
-  std::stable_sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  near.resize(std::min(near.size(), static_cast<std::size_t>(std::max(0, o.max_submaps_per_query))));
+  // Drift is counted along the path: the online graph keeps no loop ties.
+  const std::vector<ClosureCandidate> candidates =
+      FindClosureCandidates(submaps_, k, query, travel_, {}, o, [&](std::size_t j) { return ToPose(graph.poses[j]); });
+  if (candidates.empty()) return;
   const mapping::PreparedScan scan = mapping::PrepareScan(frames_[keyframe_frames_[k]].scan, matcher_.options());
   const Eigen::Matrix3d information =
       Eigen::Vector3d(1.0 / (o.sigma_xy_m * o.sigma_xy_m), 1.0 / (o.sigma_xy_m * o.sigma_xy_m),
                       1.0 / (o.sigma_yaw_rad * o.sigma_yaw_rad))
           .asDiagonal();
-  for (const auto& [distance, candidate] : near) {
-    Submap& submap = submaps_[candidate.first];
+  for (const ClosureCandidate& candidate : candidates) {
+    Submap& submap = submaps_[candidate.submap];
     const frontend::Pose2 anchor = ToPose(graph.poses[submap.first_keyframe]);
-    const auto match = MatchScanToSubmap(submap, scan, anchor.Between(query), candidate.second, matcher_, o);
+    const auto match = MatchScanToSubmap(submap, scan, anchor.Between(query), candidate.drift_travel, matcher_, o);
     if (!match) continue;
     const frontend::Pose2& z = match->pose_in_anchor;
     Se2Edge edge{static_cast<int>(submap.first_keyframe), static_cast<int>(k), z.x_m, z.y_m, z.theta_rad, information};

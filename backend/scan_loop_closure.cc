@@ -43,4 +43,23 @@ std::optional<ScanClosure> MatchScanToSubmap(Submap& submap, const mapping::Prep
   return ScanClosure{fine.pose, coarse.score, widened};
 }
 
+std::string ScanLoopClosureOptions::Validate() const {
+  if (!(min_travel_m >= 0.0)) return "min_travel_m must not be negative";
+  if (!(search_radius_m >= 0.0)) return "search_radius_m must not be negative";
+  if (keyframe_stride < 1) return "keyframe_stride must be at least 1";
+  if (max_submaps_per_query < 0) return "max_submaps_per_query must not be negative";
+  if (std::string invalid = search.Validate(); !invalid.empty()) return "search." + invalid;
+  if (!(drift_m_per_m >= 0.0)) return "drift_m_per_m must not be negative";
+  if (!(drift_rad_per_m >= 0.0)) return "drift_rad_per_m must not be negative";
+  if (!(max_window_m >= 0.0)) return "max_window_m must not be negative";
+  if (!(max_window_rad >= 0.0)) return "max_window_rad must not be negative";
+  if (wide_cells < 1) return "wide_cells must be at least 1";
+  if (wide_candidates < 1) return "wide_candidates must be at least 1";
+  if (wide_keyframe_stride < 1) return "wide_keyframe_stride must be at least 1";
+  if (!(widen_after_m >= 0.0)) return "widen_after_m must not be negative";
+  if (!(sigma_xy_m > 0.0)) return "sigma_xy_m must be positive";
+  if (!(sigma_yaw_rad > 0.0)) return "sigma_yaw_rad must be positive";
+  return "";
+}
+
 }  // namespace contextslam::backend

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "backend/correlative_matcher.h"
@@ -49,6 +50,9 @@ struct ScanLoopClosureOptions {
   // Noise of an accepted closure (its information is the inverse square).
   double sigma_xy_m = 0.05;
   double sigma_yaw_rad = 0.01;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // A scan matched against a submap: its pose in the submap's anchor frame.

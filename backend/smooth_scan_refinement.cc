@@ -201,4 +201,19 @@ std::size_t RefineScansOnMap(const std::vector<frontend::SensorFrame>& frames, c
   return static_cast<std::size_t>(std::count(refined.begin(), refined.end(), 1));
 }
 
+std::string SmoothRefinementOptions::Validate() const {
+  if (!(field_sigma_m > 0.0)) return "field_sigma_m must be positive";
+  if (!(translation_weight >= 0.0)) return "translation_weight must not be negative";
+  if (!(rotation_weight >= 0.0)) return "rotation_weight must not be negative";
+  if (max_iterations < 0) return "max_iterations must not be negative";
+  if (!(function_tolerance > 0.0)) return "function_tolerance must be positive";
+  if (!(max_shift_m >= 0.0)) return "max_shift_m must not be negative";
+  if (!(max_turn_rad >= 0.0)) return "max_turn_rad must not be negative";
+  if (neighbour_starts < 0) return "neighbour_starts must not be negative";
+  if (!(recovery_below >= 0.0 && recovery_below <= 1.0)) return "recovery_below must lie in [0, 1]";
+  if (!(recovery_margin >= 0.0)) return "recovery_margin must not be negative";
+  if (std::string invalid = recovery_search.Validate(); !invalid.empty()) return "recovery_search." + invalid;
+  return "";
+}
+
 }  // namespace contextslam::backend

@@ -2,6 +2,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "backend/correlative_matcher.h"
@@ -43,9 +44,19 @@ struct SmoothRefinementOptions {
   // two cells, for time; the alignment from the best of them closes the last cell.
   double recovery_below = 0.85;
   double recovery_margin = 0.02;
-  CorrelativeSearchOptions recovery_search{0.2, 0.05, 0.1, 0.01};
+  CorrelativeSearchOptions recovery_search = [] {
+    CorrelativeSearchOptions o;
+    o.window_m = 0.2;
+    o.window_rad = 0.05;
+    o.linear_step_m = 0.1;
+    o.angular_step_rad = 0.01;
+    return o;
+  }();
   // Frames are refined independently, in parallel; the result does not depend on this.
   int threads = 1;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // Aligns single scans to one grid, as RefineScansOnMap does (which see). Align may be called

@@ -42,4 +42,10 @@ std::vector<Submap> BuildSubmaps(const std::vector<frontend::SensorFrame>& frame
   return submaps;
 }
 
+std::string SubmapOptions::Validate() const {
+  if (keyframes < 1) return "keyframes must be at least 1";
+  if (!(field_sigma_m > 0.0)) return "field_sigma_m must be positive";
+  return "";
+}
+
 }  // namespace contextslam::backend

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "backend/likelihood_field.h"
@@ -23,6 +24,9 @@ struct SubmapOptions {
   bool keyframe_scans_only = false;
   // Submaps are built independently, in parallel; the result does not depend on this.
   int threads = 1;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // A local occupancy grid of a run of consecutive keyframes, in the frame of its first keyframe

@@ -327,4 +327,9 @@ std::variant<ParsedLine, std::string> ParseCarmenLine(std::string_view line, con
   return parsed;
 }
 
+std::string LaserReadingOptions::Validate() const {
+  if (!(max_range_m > min_range_m)) return "max_range_m must exceed min_range_m";
+  return "";
+}
+
 }  // namespace contextslam::frontend

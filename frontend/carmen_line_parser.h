@@ -15,6 +15,9 @@ struct LaserReadingOptions {
   double max_range_m = 40.0;
   // Ranges below this carry no information (some lasers report 0 for a failed reading).
   double min_range_m = 0.0;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // One line of a CARMEN log, classified.

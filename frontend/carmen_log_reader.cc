@@ -182,4 +182,10 @@ Result<CarmenLog> ReadCarmenLog(const std::string& path, const CarmenReadOptions
   return ParseCarmenLog(text.value(), path, options);
 }
 
+std::string CarmenReadOptions::Validate() const {
+  if (std::string invalid = laser.Validate(); !invalid.empty()) return "laser." + invalid;
+  if (!(reorder_window_s >= 0.0)) return "reorder_window_s must not be negative";
+  return "";
+}
+
 }  // namespace contextslam::frontend

@@ -22,6 +22,9 @@ struct CarmenReadOptions {
   bool strict = false;
   // Skip bad lines (counted and listed in the report) instead of failing on the first.
   bool skip_bad_lines = false;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // Reads a CARMEN log (plain or .gz). Fails with file, line and reason on the first bad line

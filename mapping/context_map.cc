@@ -41,4 +41,11 @@ void ContextMap::Update(const std::vector<frontend::ContextObservation>& observa
   }
 }
 
+std::string ContextMapOptions::Validate() const {
+  if (!(noise.sigma_range_m > 0.0)) return "noise.sigma_range_m must be positive";
+  if (!(noise.sigma_bearing_rad > 0.0)) return "noise.sigma_bearing_rad must be positive";
+  if (!(gate_mahalanobis_squared > 0.0)) return "gate_mahalanobis_squared must be positive";
+  return "";
+}
+
 }  // namespace contextslam::mapping

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "frontend/context_observation.h"
@@ -15,6 +16,9 @@ struct ContextMapOptions {
   // log density of a detection that starts a new landmark (per m·rad): about uniform over the
   // camera's field (3 m × 2 rad).
   double new_landmark_log_likelihood = -1.8;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // A particle's set of text landmarks K (Section 3.4): EKFs that may share a text.

@@ -62,4 +62,12 @@ frontend::Pose2 SampleGaussianProposal(const GaussianProposal& proposal, std::mt
   return {proposal.mean.x_m + d.x(), proposal.mean.y_m + d.y(), proposal.mean.theta_rad + d.z()};
 }
 
+std::string GaussianProposalOptions::Validate() const {
+  if (!(linear_range_m >= 0.0)) return "linear_range_m must not be negative";
+  if (!(linear_step_m > 0.0)) return "linear_step_m must be positive";
+  if (!(angular_range_rad >= 0.0)) return "angular_range_rad must not be negative";
+  if (!(angular_step_rad > 0.0)) return "angular_step_rad must be positive";
+  return "";
+}
+
 }  // namespace contextslam::mapping

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <random>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -18,6 +19,9 @@ struct GaussianProposalOptions {
   double linear_step_m = 0.01;
   double angular_range_rad = 0.005;  // δ in heading
   double angular_step_rad = 0.005;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 struct GaussianProposal {

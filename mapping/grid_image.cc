@@ -52,4 +52,10 @@ std::string FormatMapYaml(const GridImage& image, const std::string& image_file,
   return buffer;
 }
 
+std::string GridImageOptions::Validate() const {
+  if (!(free_threshold < occupied_threshold)) return "free_threshold must be below occupied_threshold";
+  if (margin_cells < 0) return "margin_cells must not be negative";
+  return "";
+}
+
 }  // namespace contextslam::mapping

@@ -38,6 +38,9 @@ struct GridImageOptions {
   double free_threshold = 0.196;
   // Unknown cells kept around the known part of the map.
   int margin_cells = 10;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // The known part of 'grid' (plus a margin) classified into occupied / free / unknown.

@@ -41,4 +41,12 @@ double MotionModel::LogPrior(const frontend::Pose2& x, const frontend::Pose2& po
   return -0.5 * (ex * ex + ey * ey + et * et);
 }
 
+std::string MotionModelOptions::Validate() const {
+  if (!(srr >= 0)) return "srr must not be negative";
+  if (!(srt >= 0)) return "srt must not be negative";
+  if (!(str >= 0)) return "str must not be negative";
+  if (!(stt >= 0)) return "stt must not be negative";
+  return "";
+}
+
 }  // namespace contextslam::mapping

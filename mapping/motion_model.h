@@ -1,6 +1,7 @@
 #pragma once
 
 #include <random>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -17,6 +18,9 @@ struct MotionModelOptions {
   double srt = 0.2;
   double str = 0.1;
   double stt = 0.2;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // Noise model of an odometry increment 'delta' (the motion in the previous robot frame).

@@ -130,4 +130,13 @@ bool OccupancyGrid::SharesTileWith(const OccupancyGrid& other, const CellIndex& 
   return tiles_[mine] != nullptr && tiles_[mine] == other.tiles_[theirs];
 }
 
+std::string OccupancyGridOptions::Validate() const {
+  if (!(resolution_m > 0.0)) return "resolution_m must be positive";
+  if (!(log_odds_hit > 0.0)) return "log_odds_hit must be positive";
+  if (!(log_odds_miss < 0.0)) return "log_odds_miss must be negative";
+  if (!(log_odds_min < 0.0)) return "log_odds_min must be negative";
+  if (!(log_odds_max > 0.0)) return "log_odds_max must be positive";
+  return "";
+}
+
 }  // namespace contextslam::mapping

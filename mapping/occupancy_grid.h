@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -51,6 +52,9 @@ struct OccupancyGridOptions {
   // Clamp, so that a cell seen often can still change when the world does (p ≈ 0.007 .. 0.993).
   double log_odds_min = -5.0;
   double log_odds_max = 5.0;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // A 2D occupancy grid in log-odds (0 = unknown) that grows as needed and is built for a particle

@@ -25,6 +25,12 @@ std::mt19937_64 StreamFor(std::uint64_t seed, std::size_t update, std::size_t pa
   return std::mt19937_64(Mix(Mix(seed) ^ Mix(update * 0x100000001B3ull + particle)));
 }
 
+// 'options' with the matcher dropping the beams that insertion drops.
+RbpfOptions WithInsertionStaticWeight(RbpfOptions options) {
+  options.matcher.min_static_weight = options.insertion.min_static_weight;
+  return options;
+}
+
 ScanMatcherOptions TrackingMatcherOptions(const RbpfOptions& options) {
   ScanMatcherOptions tracking = options.matcher;
   tracking.linear_odometry_reliability = options.tracking_linear_odometry_reliability;
@@ -34,12 +40,12 @@ ScanMatcherOptions TrackingMatcherOptions(const RbpfOptions& options) {
 }  // namespace
 
 Rbpf::Rbpf(const RbpfOptions& options)
-    : options_(options),
-      arena_(std::max(1, options.threads)),
-      motion_model_(options.motion),
-      matcher_(options.matcher),
-      tracking_matcher_(TrackingMatcherOptions(options)),
-      tracking_map_(options.grid) {}
+    : options_(WithInsertionStaticWeight(options)),
+      arena_(std::max(1, options_.threads)),
+      motion_model_(options_.motion),
+      matcher_(options_.matcher),
+      tracking_matcher_(TrackingMatcherOptions(options_)),
+      tracking_map_(options_.grid) {}
 
 void Rbpf::ResetTracking() {
   const Particle& best = BestParticle();
@@ -268,6 +274,23 @@ MappingResult Rbpf::Result() const {
     }
   }
   return result;
+}
+
+std::string RbpfOptions::Validate() const {
+  if (particles < 1) return "particles must be at least 1";
+  if (!(linear_update_m >= 0.0)) return "linear_update_m must not be negative";
+  if (!(angular_update_rad >= 0.0)) return "angular_update_rad must not be negative";
+  if (!(resample_threshold >= 0.0 && resample_threshold <= 1.0)) return "resample_threshold must be in [0, 1]";
+  if (!(observation_gain > 0.0)) return "observation_gain must be positive";
+  if (!(tracking_linear_odometry_reliability >= 0.0))
+    return "tracking_linear_odometry_reliability must not be negative";
+  if (std::string invalid = motion.Validate(); !invalid.empty()) return "motion." + invalid;
+  if (std::string invalid = matcher.Validate(); !invalid.empty()) return "matcher." + invalid;
+  if (std::string invalid = proposal.Validate(); !invalid.empty()) return "proposal." + invalid;
+  if (std::string invalid = context.Validate(); !invalid.empty()) return "context." + invalid;
+  if (std::string invalid = grid.Validate(); !invalid.empty()) return "grid." + invalid;
+  if (std::string invalid = insertion.Validate(); !invalid.empty()) return "insertion." + invalid;
+  return "";
 }
 
 }  // namespace contextslam::mapping

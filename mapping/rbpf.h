@@ -18,6 +18,7 @@
 // With use_context = false, step 3 and 4 ignore text: a GMapping-equivalent filter.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <tbb/task_arena.h>
@@ -67,6 +68,9 @@ struct RbpfOptions {
   ContextMapOptions context;
   OccupancyGridOptions grid;
   ScanInsertionOptions insertion;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // What one filter update did, for report.json.

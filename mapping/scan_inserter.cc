@@ -33,4 +33,10 @@ void InsertScan(const frontend::Pose2& robot_pose, const frontend::LaserScan& sc
   }
 }
 
+std::string ScanInsertionOptions::Validate() const {
+  if (!(max_usable_range_m > 0.0)) return "max_usable_range_m must be positive";
+  if (!(no_return_clear_range_m >= 0.0)) return "no_return_clear_range_m must not be negative";
+  return "";
+}
+
 }  // namespace contextslam::mapping

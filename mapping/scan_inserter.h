@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdlib>
+#include <string>
 
 #include "frontend/laser_scan.h"
 #include "frontend/pose2.h"
@@ -17,6 +18,9 @@ struct ScanInsertionOptions {
   double no_return_clear_range_m = 5.0;
   // Beams whose static weight is below this (they hit a moving person) are not integrated.
   double min_static_weight = 0.5;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // Integrates 'scan' taken at 'robot_pose' (world frame; the scan's laser_offset places the laser

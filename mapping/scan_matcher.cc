@@ -18,7 +18,7 @@ PreparedScan PrepareScan(const frontend::LaserScan& scan, const ScanMatcherOptio
       spacing > 0.0 ? std::max(1.0, std::ceil(options.min_beam_spacing_rad / spacing - 1e-9)) : 1.0);
   for (std::size_t i = 0; i < scan.size(); i += stride) {
     if (!scan.IsValid(i) || scan.IsNoReturn(i) || scan.ranges_m[i] > options.max_range_m) continue;
-    if (scan.StaticWeight(i) < 0.5f) continue;
+    if (scan.StaticWeight(i) < options.min_static_weight) continue;
     const double angle = scan.laser_offset.theta_rad + scan.BeamAngle(i);
     const Eigen::Vector2d direction(std::cos(angle), std::sin(angle));
     prepared.directions.push_back(direction);
@@ -228,6 +228,19 @@ frontend::Pose2 ScanMatcher::HillClimb(const OccupancyGrid& grid, const frontend
   } while (current_score > best_score || refinement < refinements);
   *final_score = current_score;
   return current;
+}
+
+std::string ScanMatcherOptions::Validate() const {
+  if (kernel_size < 0 || kernel_size > 5) return "kernel_size must be in 0..5";
+  if (!(score_sigma > 0.0)) return "score_sigma must be positive";
+  if (!(likelihood_sigma > 0.0)) return "likelihood_sigma must be positive";
+  if (!(linear_step_m > 0.0)) return "linear_step_m must be positive";
+  if (!(angular_step_rad > 0.0)) return "angular_step_rad must be positive";
+  if (refinements < 0) return "refinements must not be negative";
+  if (min_beam_spacing_rad < 0.0) return "min_beam_spacing_rad must not be negative";
+  if (!(linear_odometry_reliability >= 0.0)) return "linear_odometry_reliability must not be negative";
+  if (!(angular_odometry_reliability >= 0.0)) return "angular_odometry_reliability must not be negative";
+  return "";
 }
 
 }  // namespace contextslam::mapping

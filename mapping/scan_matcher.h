@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -7,6 +8,7 @@
 #include "frontend/laser_scan.h"
 #include "frontend/pose2.h"
 #include "mapping/occupancy_grid.h"
+#include "mapping/scan_inserter.h"
 
 namespace contextslam::mapping {
 
@@ -44,6 +46,13 @@ struct ScanMatcherOptions {
   double min_beam_spacing_rad = 0.0174;
   // Beams longer than this are not matched (their end point is too uncertain).
   double max_range_m = 30.0;
+  // Beams whose static weight is below this (they hit a moving person) are not matched. Not a
+  // setting of its own: Rbpf (and pipeline::LoadSlamConfig) copy ScanInsertionOptions::min_static_weight
+  // here, so that the beams matched are the beams inserted.
+  double min_static_weight = ScanInsertionOptions{}.min_static_weight;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // A scan's usable beam end points, in the robot frame, prepared once for many candidate poses.

@@ -41,4 +41,12 @@ std::size_t RefineScansOnFinalMap(const std::vector<frontend::SensorFrame>& fram
   return static_cast<std::size_t>(std::count(refined.begin(), refined.end(), 1));
 }
 
+std::string ScanRefinementOptions::Validate() const {
+  if (!(linear_step_m > 0.0)) return "linear_step_m must be positive";
+  if (!(angular_step_rad > 0.0)) return "angular_step_rad must be positive";
+  if (refinements < 0) return "refinements must not be negative";
+  if (!(linear_odometry_reliability >= 0.0)) return "linear_odometry_reliability must not be negative";
+  return "";
+}
+
 }  // namespace contextslam::mapping

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "frontend/sensor_frame.h"
@@ -26,6 +27,9 @@ struct ScanRefinementOptions {
   int refinements = 5;
   // Frames are refined independently, so in parallel; the result does not depend on this.
   int threads = 1;
+
+  // Empty when valid, else "<field> <reason>" (the field's path within this struct).
+  std::string Validate() const;
 };
 
 // Places every scan on the filter's final map: each frame's pose in 'result' is the start of a

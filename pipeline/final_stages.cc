@@ -33,7 +33,6 @@ std::vector<mapping::ContextLandmark> MovedLandmarks(std::vector<mapping::Contex
 backend::FusionOptions BackendOptions(const SessionOptions& options) {
   backend::FusionOptions fusion = options.config.backend;
   fusion.context_noise = options.config.rbpf.context.noise;
-  fusion.solver.robust_loss = RobustLossNamed(options.config.robust_loss);
   fusion.threads = options.threads;
   return fusion;
 }
@@ -46,9 +45,10 @@ FilterStageResult PlaceFilterScans(const std::vector<frontend::SensorFrame>& fra
   std::size_t refined = 0;
   if (config.smooth_refinement && config.refinement.enabled) {
     backend::SmoothRefinementOptions smooth = config.fused_map.refinement;
-    smooth.enabled = true;  // fused_map.align_scans is the fused map's switch, not the filter's
+    smooth.enabled = true;  // fused_map.refinement.enabled is the fused map's switch, not the filter's
     smooth.threads = options.threads;
-    refined = backend::RefineScansOnMap(frames, result.grid, config.rbpf.matcher, smooth, &result.trajectory);
+    // The filter's matcher options: they drop the beams its insertion drops.
+    refined = backend::RefineScansOnMap(frames, result.grid, filter.matcher().options(), smooth, &result.trajectory);
   } else {
     mapping::ScanRefinementOptions refinement = config.refinement;
     refinement.threads = options.threads;

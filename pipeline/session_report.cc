@@ -69,11 +69,15 @@ nlohmann::json BackendReportJson(const backend::FusionResult& fusion, double sec
   nlohmann::json closures = nlohmann::json::array();
   std::size_t scan = 0, context = 0, outliers = 0;
   for (const backend::LoopClosure& c : fusion.closures) {
-    (c.kind == "scan" ? scan : context) += 1;
+    (c.kind == backend::LoopClosureKind::kScan ? scan : context) += 1;
     outliers += c.outlier ? 1 : 0;
-    nlohmann::json entry = {{"kind", c.kind},   {"from", c.from_id}, {"to", c.to_id},
-                            {"score", c.score}, {"chi2", c.chi2},    {"outlier", c.outlier}};
-    if (c.kind == "context") entry["text"] = c.text;
+    nlohmann::json entry = {{"kind", backend::LoopClosureKindName(c.kind)},
+                            {"from", c.from_id},
+                            {"to", c.to_id},
+                            {"score", c.score},
+                            {"chi2", c.chi2},
+                            {"outlier", c.outlier}};
+    if (c.kind == backend::LoopClosureKind::kContext) entry["text"] = c.text;
     closures.push_back(entry);
   }
   const backend::CrossCheck& check = fusion.cross_check;

@@ -18,7 +18,8 @@ namespace contextslam::pipeline {
 
 // Every tunable of `contextslam map`, grouped by the class that uses it. The defaults are the
 // option structs' own (measured in docs/tuning.md); a YAML file given with --config overrides any
-// of them.
+// of them. The YAML nests like these members: `backend: {solver: {max_iterations: 100}}` sets
+// backend.solver.max_iterations.
 struct SlamConfig {
   frontend::CarmenReadOptions log;
   // Mirror odometry increments that move forward while the velocity says the robot backs up
@@ -28,31 +29,33 @@ struct SlamConfig {
   mapping::ScanInsertionOptions insertion;
   mapping::GridImageOptions map_image;
   // The filter's own grid and insertion options are taken from 'grid' and 'insertion' above;
-  // seed and threads come from the command line.
+  // seed and threads come from the command line, use_context from the method; the matcher's
+  // min_static_weight is insertion.min_static_weight (LoadSlamConfig and Rbpf copy it).
   mapping::RbpfOptions rbpf;
   mapping::ScanRefinementOptions refinement;
   // Place the scans on the filter's final map by the fused map's smooth alignment (fused_map.*),
   // not hill climbing, whose score is piecewise constant below a cell; off: GMapping's placement.
   bool smooth_refinement = true;
-  // The backend of --method fused; its context noise is taken from rbpf.context.
+  // The backend of --method fused; its context noise is taken from rbpf.context, its threads
+  // from the command line.
   backend::FusionOptions backend;
   backend::FusedMapOptions fused_map;
-  std::string robust_loss = "cauchy";  // backend.solver.robust_loss: none, huber or cauchy
+
+  // Checks values that no configuration may hold (a zero resolution, a negative window ...), by
+  // the option structs' own Validate(). Empty when valid, else "<dotted key> <reason>", e.g.
+  // "rbpf.matcher.kernel_size must be in 0..5".
+  std::string Validate() const;
 };
 
-// backend::RobustLoss of a robust_loss name ('cauchy' for a name ValidateSlamConfig rejects).
-backend::RobustLoss RobustLossNamed(const std::string& name);
-
-// Reads a YAML configuration over 'defaults'. Unknown sections or keys, wrong types and
-// out-of-range values are errors naming the file, line and key.
+// Reads a YAML configuration over 'defaults'. Unknown sections or keys, a section that is not a
+// map, wrong types, unknown enum names (backend.solver.robust_loss: none, huber or cauchy) and
+// invalid values (SlamConfig::Validate) are errors naming the file, the line and the full dotted key.
 frontend::Result<SlamConfig> LoadSlamConfig(const std::string& path, const SlamConfig& defaults);
 
-// Checks values that no configuration may hold (a zero resolution, a negative window ...).
-// Returns an empty string when 'config' is valid, else the reason.
-std::string ValidateSlamConfig(const SlamConfig& config);
-
-// The effective configuration as YAML (what --print-config prints, and what LoadSlamConfig reads).
+// The effective configuration as nested YAML (what --print-config prints, and what LoadSlamConfig
+// reads), numbers in their shortest form that reads back to the same value.
 std::string SlamConfigToYaml(const SlamConfig& config);
+// The same, nested the same way, for report.json.
 nlohmann::json SlamConfigToJson(const SlamConfig& config);
 
 }  // namespace contextslam::pipeline

@@ -119,17 +119,17 @@ TEST(MapCommandTest, SmoothRefinementPlacesTheStoreScansCloserToTheTruth) {
   // smooth placement (the default) against 0.0431 m, a margin the sample's fixed seed keeps.
   const std::string store = std::string(CONTEXTSLAM_SOURCE_DIR) + "/data/samples/store-like.clf.gz";
   testing::TempDir dir;
-  const std::string hill_config = dir.Write("hill.yaml", "refinement:\n  smooth: false\n");
+  const std::string hill_config = dir.Write("hill.yaml", "smooth_refinement: false\n");
   ASSERT_EQ(
       RunContextslam("map " + store + " -o " + dir.File("hill") + " --method rbpf --config " + hill_config).exit_code,
       0);
   const RunResult smooth = RunContextslam("map " + store + " -o " + dir.File("smooth") + " --method rbpf");
   ASSERT_EQ(smooth.exit_code, 0) << smooth.output;
   const auto report = nlohmann::json::parse(frontend::ReadWholeFile(dir.File("smooth") + "/report.json").value());
-  EXPECT_TRUE(report["config"]["refinement"]["smooth"].get<bool>());
+  EXPECT_TRUE(report["config"]["smooth_refinement"].get<bool>());
   EXPECT_GT(report["filter"]["refined_scans"].get<int>(), 1000);  // of 1,674 scans
   const auto hill_report = nlohmann::json::parse(frontend::ReadWholeFile(dir.File("hill") + "/report.json").value());
-  EXPECT_FALSE(hill_report["config"]["refinement"]["smooth"].get<bool>());
+  EXPECT_FALSE(hill_report["config"]["smooth_refinement"].get<bool>());
   const double hill_rmse = RmseToTruth(dir.File("hill") + "/trajectory.tum", store);
   const double smooth_rmse = RmseToTruth(dir.File("smooth") + "/trajectory.tum", store);
   ASSERT_GT(hill_rmse, 0.0);
@@ -141,7 +141,7 @@ TEST(MapCommandTest, TheFusedMapsSwitchLeavesTheFiltersPlacementOn) {
   // The smooth placement reads the fused map's alignment settings, but not its switch.
   const std::string store = std::string(CONTEXTSLAM_SOURCE_DIR) + "/data/samples/store-like.clf.gz";
   testing::TempDir dir;
-  const std::string config = dir.Write("c.yaml", "fused_map:\n  align_scans: false\n");
+  const std::string config = dir.Write("c.yaml", "fused_map:\n  refinement:\n    enabled: false\n");
   const RunResult run = RunContextslam("map " + store + " -o " + dir.File("out") + " --method rbpf --config " + config);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto report = nlohmann::json::parse(frontend::ReadWholeFile(dir.File("out") + "/report.json").value());
@@ -222,7 +222,7 @@ TEST(MapCommandTest, ReversingOdometryIntegratedFromTheUnsignedSpeedIsMirrored) 
                                     "FLASER 2 1 1 0.1 0 0 0.1 0 0 1.2 h 1.2\n"
                                     "ODOM 0.2 0 0 -0.5 0 0 1.4 h 1.4\n"
                                     "FLASER 2 1 1 0.2 0 0 0.2 0 0 1.4 h 1.4\n");
-  const std::string off = dir.Write("off.yaml", "log:\n  mirror_unsigned_reversing: false\n");
+  const std::string off = dir.Write("off.yaml", "mirror_unsigned_reversing: false\n");
   for (const bool mirror : {true, false}) {
     const std::string out = dir.File(mirror ? "mirrored" : "raw");
     const RunResult run = RunContextslam("map " + log + " -o " + out + " --method odometry" +

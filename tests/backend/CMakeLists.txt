@@ -9,8 +9,10 @@ contextslam_add_test(backend_tests
     fusion_test.cc
     g2o_io_test.cc
     graph_optimizer_test.cc
+    graph_solver_test.cc
     graph_travel_test.cc
     keyframes_test.cc
+    loop_closures_test.cc
     odometry_calibration_test.cc
     online_fusion_test.cc
     point_in_pose_residual_test.cc
@@ -18,6 +20,7 @@ contextslam_add_test(backend_tests
     range_bearing_residual_test.cc
     relative_pose_residual_test.cc
     smooth_scan_refinement_test.cc
+    scan_closure_search_test.cc
     scan_degeneracy_test.cc
     scan_loop_closure_test.cc
     submaps_test.cc

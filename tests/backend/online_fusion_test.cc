@@ -95,11 +95,9 @@ TEST_F(OnlineFusionTest, FollowsTheBestParticleWhenItChanges) {
   updates_.push_back(next);
   ASSERT_TRUE(fusion.AddFrame(next, &updates_));
   EXPECT_EQ(fusion.rebuilt_edges(), 9u) << "every edge between the ten keyframes so far touches a moved one";
-  // The odometry edges still say the old chain; the new filter edges pull the new keyframe
-  // toward the new particle's pose (between the two).
-  const double to_new = Distance(fusion.CorrectedPose(), next);
-  const double to_old = Distance(fusion.CorrectedPose(), filters_[20]);
-  EXPECT_LT(to_new, to_old);
+  // Without a loop closure the graph is the new particle's chain at once.
+  EXPECT_LT(Distance(fusion.CorrectedPose(), next), 1e-9);
+  EXPECT_GT(Distance(next, filters_[20]), 0.3) << "the new chain is elsewhere";
 }
 
 // A solver that fails every solve, as Ceres does when its solution is not usable.

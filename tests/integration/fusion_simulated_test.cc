@@ -123,7 +123,7 @@ TEST(FusionSimulatedTest, WideSearchesOnTwoThreadsBuildTheGraphOfOneThread) {
 TEST(FusionSimulatedTest, ReReadSignsPullTheDriftBack) {
   const backend::FusionResult fused = Fuse(false, true);
   std::size_t context_closures = 0;
-  for (const auto& c : fused.closures) context_closures += c.kind == "context" ? 1 : 0;
+  for (const auto& c : fused.closures) context_closures += c.kind == backend::LoopClosureKind::kContext ? 1 : 0;
   EXPECT_GT(context_closures, 0u);
   // Measured 0.16 m of 0.25: signs are few (three, six texts each, plus two single texts) and
   // read at 0.05 m / 0.05 rad, so they correct less than scans do.
@@ -181,7 +181,7 @@ TEST(FusionSimulatedTest, AFalseReReadingEndsAsAnOutlierAndDoesNotPullTheMapApar
   bool planted_found = false, planted_is_outlier = false;
   for (const auto& c : fused.value().closures) {
     const std::size_t keyframe_frame = fused.value().keyframe_frames[static_cast<std::size_t>(c.from_id)];
-    if (c.kind != "context" || keyframe_frame != frame) continue;
+    if (c.kind != backend::LoopClosureKind::kContext || keyframe_frame != frame) continue;
     planted_found = true;
     planted_is_outlier = c.outlier;
   }

@@ -183,5 +183,21 @@ TEST_F(ScanMatcherTest, ScoringTheMovesInParallelChangesNothing) {
   }
 }
 
+TEST(PrepareScanTest, DropsTheBeamsBelowTheStaticWeightThatInsertionDrops) {
+  LaserScan scan;
+  scan.ranges_m = {1.0f, 1.0f, 1.0f};
+  scan.angle_increment_rad = 0.1;
+  scan.range_max_m = 10.0;
+  scan.static_weights = {1.0f, 0.4f, 0.1f};  // the last two beams hit a moving person, in part
+  ScanMatcherOptions options;
+  options.min_beam_spacing_rad = 0.0;
+  EXPECT_DOUBLE_EQ(options.min_static_weight, ScanInsertionOptions{}.min_static_weight);
+  EXPECT_EQ(PrepareScan(scan, options).beams, 1u);  // the default 0.5
+  options.min_static_weight = 0.3;
+  EXPECT_EQ(PrepareScan(scan, options).beams, 2u);
+  options.min_static_weight = 0.0;
+  EXPECT_EQ(PrepareScan(scan, options).beams, 3u);
+}
+
 }  // namespace
 }  // namespace contextslam::mapping

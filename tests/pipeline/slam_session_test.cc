@@ -1,0 +1,164 @@
+// The session on the bundled store-like sample (a simulated store with signs, people and
+// TRUEPOS ground truth): fed frame by frame it gives what the offline stages give, and its
+// snapshots follow the run.
+#include "pipeline/slam_session.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "backend/fused_map.h"
+#include "backend/fusion.h"
+#include "backend/smooth_scan_refinement.h"
+#include "frontend/carmen_log_reader.h"
+#include "frontend/odometry_repair.h"
+#include "frontend/sensor_frames.h"
+#include "mapping/grid_image.h"
+#include "mapping/rbpf.h"
+#include "pipeline/log_frames.h"
+
+namespace contextslam::pipeline {
+namespace {
+
+const std::string kSample = std::string(CONTEXTSLAM_SOURCE_DIR) + "/data/samples/store-like.clf.gz";
+
+std::vector<frontend::SensorFrame> SampleFrames() {
+  frontend::CarmenReadReport report;
+  auto frames = ReadLogFrames(kSample, frontend::CarmenReadOptions{}, &report);
+  EXPECT_TRUE(frames) << frames.error().ToString();
+  return frames ? frames.value() : std::vector<frontend::SensorFrame>{};
+}
+
+std::string Pgm(const mapping::OccupancyGrid& grid) {
+  return mapping::FormatPgm(mapping::RenderGridImage(grid, mapping::GridImageOptions{}));
+}
+
+void ExpectSameTrajectory(const std::vector<frontend::StampedPose>& a, const std::vector<frontend::StampedPose>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].timestamp_s, b[i].timestamp_s) << "frame " << i;
+    ASSERT_EQ(a[i].pose.x_m, b[i].pose.x_m) << "frame " << i;
+    ASSERT_EQ(a[i].pose.y_m, b[i].pose.y_m) << "frame " << i;
+    ASSERT_EQ(a[i].pose.theta_rad, b[i].pose.theta_rad) << "frame " << i;
+  }
+}
+
+// The offline path written out stage by stage from the libraries below the pipeline: the repaired
+// frames through the filter, its scans placed by the smooth alignment, the backend over them and
+// the fused map.
+struct Offline {
+  mapping::MappingResult filter;
+  backend::FusionResult fusion;
+  mapping::MappingResult fused;
+};
+
+Offline RunOffline(std::vector<frontend::SensorFrame> frames, const SessionOptions& options) {
+  const SlamConfig& config = options.config;
+  frontend::MirrorUnsignedReversing(&frames);
+  mapping::RbpfOptions rbpf = config.rbpf;
+  rbpf.grid = config.grid;
+  rbpf.insertion = config.insertion;
+  rbpf.seed = options.seed;
+  mapping::Rbpf filter(rbpf);
+  for (const auto& frame : frames) filter.ProcessFrame(frame);
+  Offline offline;
+  offline.filter = filter.Result();
+  backend::SmoothRefinementOptions smooth = config.fused_map.refinement;
+  backend::RefineScansOnMap(frames, offline.filter.grid, config.rbpf.matcher, smooth, &offline.filter.trajectory);
+  backend::FusionOptions fusion = config.backend;
+  fusion.context_noise = config.rbpf.context.noise;
+  auto fused = backend::FuseFilterResult(frames, offline.filter.trajectory, filter.matcher(), config.grid,
+                                         config.insertion, fusion);
+  EXPECT_TRUE(fused) << fused.error().ToString();
+  offline.fusion = fused.value();
+  backend::FusedMapReport report;
+  offline.fused = backend::BuildFusedMap(frames, offline.fusion.trajectory, offline.fusion.keyframe_frames, config.grid,
+                                         config.insertion, config.rbpf.matcher, config.fused_map,
+                                         frames.front().odometry.pose, &report);
+  return offline;
+}
+
+TEST(SlamSessionTest, FedFrameByFrameWithSnapshotsItGivesTheOfflineResult) {
+  const std::vector<frontend::SensorFrame> frames = SampleFrames();
+  ASSERT_GT(frames.size(), 1000u);
+  SessionOptions options;
+  options.method = Method::kFused;
+  SlamSession session(options);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    session.AddFrame(frames[i]);
+    if (i % 20 == 0) session.Snapshot();  // snapshots must not change the run
+  }
+  auto product = session.Finish();
+  ASSERT_TRUE(product) << product.error().ToString();
+  const Offline offline = RunOffline(frames, options);
+
+  ASSERT_TRUE(product.value().filter.has_value());
+  ExpectSameTrajectory(product.value().filter->trajectory, offline.filter.trajectory);
+  EXPECT_EQ(Pgm(product.value().filter->grid), Pgm(offline.filter.grid));
+  ExpectSameTrajectory(product.value().map.trajectory, offline.fused.trajectory);
+  EXPECT_EQ(Pgm(product.value().map.grid), Pgm(offline.fused.grid));
+  ASSERT_EQ(product.value().map.landmarks.size(), offline.fusion.landmarks.size());
+  ASSERT_TRUE(product.value().graph.has_value());
+  EXPECT_EQ(product.value().graph->poses.size(), offline.fusion.graph.poses.size());
+  EXPECT_FALSE(product.value().online_report.is_null());
+}
+
+TEST(SlamSessionTest, SnapshotsFollowTheRunAndTheFusedOneIsTheGraphs) {
+  const std::vector<frontend::SensorFrame> frames = SampleFrames();
+  SessionOptions options;
+  options.method = Method::kFused;
+  SlamSession session(options);
+  EXPECT_EQ(session.Snapshot().frames, 0u);
+  std::size_t corrected = 0;  // snapshots after the graph closed a loop and solved
+  std::size_t free = 0, snapshots = 0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    session.AddFrame(frames[i]);
+    if (i % 50 != 49) continue;
+    const SessionSnapshot s = session.Snapshot();
+    ASSERT_EQ(s.frames, i + 1);
+    ASSERT_EQ(s.timestamp_s, frames[i].timestamp_s);
+    ASSERT_TRUE(s.fused);
+    EXPECT_EQ(s.pose.x_m, session.CurrentPose().x_m);
+    ASSERT_FALSE(s.trajectory.empty());
+    EXPECT_EQ(s.trajectory.back().pose.x_m, s.pose.x_m) << "the last frame ends the trajectory";
+    // The grid holds the keyframes' scans at their graph poses: the robot stands in free space.
+    free += s.grid.LogOdds(s.grid.WorldToCell(s.pose.Translation())) < 0.0f ? 1 : 0;
+    ++snapshots;
+    if (s.loop_closures > 0 && s.graph_solves > 0) ++corrected;
+  }
+  EXPECT_GT(corrected, 0u) << "the sample's signs and aisles close loops online";
+  EXPECT_GE(free, snapshots * 9 / 10) << "pose and grid of a snapshot are in one frame";
+  const SessionSnapshot last = session.Snapshot();
+  EXPECT_FALSE(last.landmarks.empty()) << "the sample's signs are landmarks of the online graph";
+}
+
+TEST(SlamSessionTest, EveryMethodsSnapshotIsItsOwnEstimate) {
+  const std::vector<frontend::SensorFrame> frames = SampleFrames();
+  const std::size_t half = frames.size() / 2;
+  for (const Method method : {Method::kOdometry, Method::kRbpf, Method::kContextSlam}) {
+    SessionOptions options;
+    options.method = method;
+    SlamSession session(options);
+    for (std::size_t i = 0; i < half; ++i) session.AddFrame(frames[i]);
+    const SessionSnapshot s = session.Snapshot();
+    EXPECT_FALSE(s.fused);
+    EXPECT_EQ(s.frames, half);
+    if (method == Method::kOdometry) {
+      EXPECT_EQ(s.pose.x_m, frames[half - 1].odometry.pose.x_m);
+      EXPECT_EQ(s.trajectory.size(), half);
+    }
+    EXPECT_EQ(s.landmarks.empty(), method != Method::kContextSlam) << MethodName(method);
+  }
+}
+
+TEST(SlamSessionTest, FinishWithoutFramesIsAnError) {
+  SlamSession session(SessionOptions{});
+  auto product = session.Finish();
+  ASSERT_FALSE(product);
+  EXPECT_NE(product.error().ToString().find("no laser scan"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace contextslam::pipeline
