@@ -6,6 +6,10 @@
 
 namespace contextslam::backend {
 
+const char* CrossCheckVerdictName(CrossCheckVerdict verdict) {
+  return verdict == CrossCheckVerdict::kAgree ? "agree" : "disagree";
+}
+
 CrossCheck CompareTrajectories(const std::vector<frontend::Pose2>& filter, const std::vector<frontend::Pose2>& graph,
                                const CrossCheckOptions& options) {
   assert(filter.size() == graph.size());
@@ -25,7 +29,7 @@ CrossCheck CompareTrajectories(const std::vector<frontend::Pose2>& filter, const
     check.mean_translation_m /= static_cast<double>(filter.size());
     check.mean_rotation_rad /= static_cast<double>(filter.size());
   }
-  check.verdict = check.disagreeing_keyframes.empty() ? "agree" : "disagree";
+  check.verdict = check.disagreeing_keyframes.empty() ? CrossCheckVerdict::kAgree : CrossCheckVerdict::kDisagree;
   return check;
 }
 

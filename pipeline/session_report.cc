@@ -58,9 +58,12 @@ nlohmann::json FilterReportJson(const std::vector<mapping::RbpfUpdateRecord>& up
 namespace {
 
 nlohmann::json CrossCheckJson(const backend::CrossCheck& check) {
-  return {{"mean_translation_m", check.mean_translation_m},       {"max_translation_m", check.max_translation_m},
-          {"mean_rotation_rad", check.mean_rotation_rad},         {"max_rotation_rad", check.max_rotation_rad},
-          {"disagreeing_keyframes", check.disagreeing_keyframes}, {"verdict", check.verdict}};
+  return {{"mean_translation_m", check.mean_translation_m},
+          {"max_translation_m", check.max_translation_m},
+          {"mean_rotation_rad", check.mean_rotation_rad},
+          {"max_rotation_rad", check.max_rotation_rad},
+          {"disagreeing_keyframes", check.disagreeing_keyframes},
+          {"verdict", backend::CrossCheckVerdictName(check.verdict)}};
 }
 
 }  // namespace

@@ -18,8 +18,9 @@ namespace {
 // the report are all made. Fields of one section are listed together. Not listed: what the session
 // sets itself (rbpf.use_context, seed, threads, grid, insertion; backend.context_noise, threads;
 // the refinements' threads; the matcher's min_static_weight, which is insertion's).
+// The fields of the log, the odometry repair, the grid, its insertion and its picture.
 template <typename Config, typename Visitor>
-void VisitFields(Config& c, Visitor&& visit) {
+void VisitInputFields(Config& c, Visitor& visit) {
   visit("log.laser.max_range_m", c.log.laser.max_range_m);
   visit("log.laser.min_range_m", c.log.laser.min_range_m);
   visit("log.reorder_window_s", c.log.reorder_window_s);
@@ -38,6 +39,11 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("map_image.occupied_threshold", c.map_image.occupied_threshold);
   visit("map_image.free_threshold", c.map_image.free_threshold);
   visit("map_image.margin_cells", c.map_image.margin_cells);
+}
+
+// The fields of the particle filter and the final placement of its scans.
+template <typename Config, typename Visitor>
+void VisitFilterFields(Config& c, Visitor& visit) {
   visit("rbpf.particles", c.rbpf.particles);
   visit("rbpf.linear_update_m", c.rbpf.linear_update_m);
   visit("rbpf.angular_update_rad", c.rbpf.angular_update_rad);
@@ -83,6 +89,11 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("refinement.angular_step_rad", c.refinement.angular_step_rad);
   visit("refinement.refinements", c.refinement.refinements);
   visit("smooth_refinement", c.smooth_refinement);
+}
+
+// The fields of the pose-graph backend, offline and online.
+template <typename Config, typename Visitor>
+void VisitBackendFields(Config& c, Visitor& visit) {
   visit("backend.keyframes.distance_m", c.backend.keyframes.distance_m);
   visit("backend.keyframes.angle_rad", c.backend.keyframes.angle_rad);
   visit("backend.keyframes.at_context", c.backend.keyframes.at_context);
@@ -145,6 +156,11 @@ void VisitFields(Config& c, Visitor&& visit) {
   visit("backend.outlier_chi2_landmark", c.backend.outlier_chi2_landmark);
   visit("backend.cross_check.max_translation_m", c.backend.cross_check.max_translation_m);
   visit("backend.cross_check.max_rotation_rad", c.backend.cross_check.max_rotation_rad);
+}
+
+// The fields of the fused map.
+template <typename Config, typename Visitor>
+void VisitFusedMapFields(Config& c, Visitor& visit) {
   visit("fused_map.refinement.enabled", c.fused_map.refinement.enabled);
   visit("fused_map.refinement.field_sigma_m", c.fused_map.refinement.field_sigma_m);
   visit("fused_map.refinement.occupied_log_odds", c.fused_map.refinement.occupied_log_odds);
@@ -167,6 +183,14 @@ void VisitFields(Config& c, Visitor&& visit) {
         c.fused_map.refinement.recovery_search.min_known_fraction);
   visit("fused_map.rounds", c.fused_map.rounds);
   visit("fused_map.anchor_to_start", c.fused_map.anchor_to_start);
+}
+
+template <typename Config, typename Visitor>
+void VisitFields(Config& c, Visitor&& visit) {
+  VisitInputFields(c, visit);
+  VisitFilterFields(c, visit);
+  VisitBackendFields(c, visit);
+  VisitFusedMapFields(c, visit);
 }
 
 std::vector<std::string> SplitPath(const std::string& path) {

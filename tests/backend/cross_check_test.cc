@@ -14,8 +14,9 @@ TEST(CrossCheckTest, MeansMaximaAndTheKeyframesBeyondTheThresholds) {
   // 3.1 and -3.1 rad are 2π - 6.2 ≈ 0.083 rad apart across ±π, not 6.2.
   EXPECT_NEAR(check.max_rotation_rad, 2 * M_PI - 6.2, 1e-9);
   EXPECT_EQ(check.disagreeing_keyframes, (std::vector<std::size_t>{1, 2}));
-  EXPECT_EQ(check.verdict, "disagree");
-  EXPECT_EQ(CompareTrajectories(filter, filter, {}).verdict, "agree");
+  EXPECT_EQ(check.verdict, CrossCheckVerdict::kDisagree);
+  EXPECT_EQ(CompareTrajectories(filter, filter, {}).verdict, CrossCheckVerdict::kAgree);
+  EXPECT_STREQ(CrossCheckVerdictName(CrossCheckVerdict::kDisagree), "disagree");
 }
 
 }  // namespace

@@ -80,7 +80,7 @@ TEST_F(OnlineFusionTest, ARereadSignCorrectsTheLatestPoseAtOnce) {
   // The sign is read from 1.4 m with a 0.1 m floor on its noise: the end comes back to within a
   // few of those floors, against the filter's metre.
   EXPECT_LT(corrected_error, 0.25 * filter_error) << "filter " << filter_error << " m, graph " << corrected_error;
-  EXPECT_EQ(fusion.cross_check().verdict, "disagree");
+  EXPECT_EQ(fusion.cross_check().verdict, CrossCheckVerdict::kDisagree);
   ASSERT_EQ(fusion.Landmarks().size(), 1u);
   EXPECT_EQ(fusion.Landmarks()[0].observations, 2);
 }

@@ -144,7 +144,7 @@ TEST(FusionSimulatedTest, BothKindsTogetherAndTheCrossCheckSeesTheDriftingInputD
   std::size_t outliers = 0;
   for (const auto& c : fused.closures) outliers += c.outlier ? 1 : 0;
   EXPECT_LT(outliers * 10, fused.closures.size());
-  EXPECT_EQ(fused.cross_check.verdict, "disagree");
+  EXPECT_EQ(fused.cross_check.verdict, backend::CrossCheckVerdict::kDisagree);
   EXPECT_GT(fused.cross_check.max_translation_m, 0.25);
   EXPECT_EQ(fused.graph.poses.size(), fused.keyframe_frames.size());
 }

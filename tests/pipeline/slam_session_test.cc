@@ -52,6 +52,7 @@ struct Offline {
   mapping::MappingResult filter;
   backend::FusionResult fusion;
   mapping::MappingResult fused;
+  frontend::Pose2 moved_by;  // the fused map's rigid move to the start
 };
 
 Offline RunOffline(std::vector<frontend::SensorFrame> frames, const SessionOptions& options) {
@@ -77,6 +78,7 @@ Offline RunOffline(std::vector<frontend::SensorFrame> frames, const SessionOptio
   offline.fused = backend::BuildFusedMap(frames, offline.fusion.trajectory, offline.fusion.keyframe_frames, config.grid,
                                          config.insertion, config.rbpf.matcher, config.fused_map,
                                          frames.front().odometry.pose, &report);
+  offline.moved_by = report.moved_by;
   return offline;
 }
 
@@ -101,7 +103,14 @@ TEST(SlamSessionTest, FedFrameByFrameWithSnapshotsItGivesTheOfflineResult) {
   EXPECT_EQ(Pgm(product.value().map.grid), Pgm(offline.fused.grid));
   ASSERT_EQ(product.value().map.landmarks.size(), offline.fusion.landmarks.size());
   ASSERT_TRUE(product.value().graph.has_value());
-  EXPECT_EQ(product.value().graph->poses.size(), offline.fusion.graph.poses.size());
+  // The graph is in the map's frame: the backend's graph moved as the fused map was.
+  const backend::PoseGraph moved = backend::MovedGraph(offline.fusion.graph, offline.moved_by);
+  ASSERT_EQ(product.value().graph->poses.size(), moved.poses.size());
+  EXPECT_GT(std::hypot(offline.moved_by.x_m, offline.moved_by.y_m) + std::abs(offline.moved_by.theta_rad), 0.0);
+  for (std::size_t k = 0; k < moved.poses.size(); ++k) {
+    ASSERT_EQ(product.value().graph->poses[k].x_m, moved.poses[k].x_m) << "keyframe " << k;
+    ASSERT_EQ(product.value().graph->poses[k].yaw_rad, moved.poses[k].yaw_rad) << "keyframe " << k;
+  }
   EXPECT_FALSE(product.value().online_report.is_null());
 }
 
