@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -176,11 +177,10 @@ int RunMapCommand(const MapCommandOptions& options) {
     ProgressBar bar("mapping");
     const std::size_t total = frames.value().size();
     for (std::size_t i = 0; i < total; ++i) {
-      session.AddFrame(frames.value()[i]);
+      session.AddFrame(std::move(frames.value()[i]));
       bar.Update(i + 1, total);
     }
   }
-  frames.value() = {};  // the session holds its own copy
   auto product = session.Finish();
   if (!product) return Fail(product.error().ToString());
   const double mapping_s = SecondsSince(mapping_start);

@@ -72,10 +72,12 @@ SlamSession::~SlamSession() = default;
 
 std::size_t SlamSession::frames() const { return state_->frames.size(); }
 
-void SlamSession::AddFrame(const frontend::SensorFrame& frame) {
+void SlamSession::AddFrame(const frontend::SensorFrame& frame) { AddFrame(frontend::SensorFrame(frame)); }
+
+void SlamSession::AddFrame(frontend::SensorFrame&& frame) {
   State& s = *state_;
   assert(!s.finished && "no frames after Finish()");
-  s.frames.push_back(frame);
+  s.frames.push_back(std::move(frame));
   if (options_.config.mirror_unsigned_reversing) s.mirror.Apply(&s.frames.back());
   const frontend::SensorFrame& repaired = s.frames.back();
   if (s.dead_reckoning) {

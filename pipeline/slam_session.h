@@ -91,6 +91,7 @@ class SlamSession {
 
   // Feeds the next frame, in the order the log delivers them. Not after Finish().
   void AddFrame(const frontend::SensorFrame& frame);
+  void AddFrame(frontend::SensorFrame&& frame);  // the same, taking the frame over
 
   // The estimate of the run so far; before any frame, an empty grid at the origin. Cheap
   // enough for a few calls per second (the fused grid is redrawn only after a re-solve).
