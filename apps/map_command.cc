@@ -141,6 +141,8 @@ CLI::App* AddMapCommand(CLI::App& app, MapCommandOptions* o) {
       ->capture_default_str();
   map->add_option("--threads", o->threads, "Worker threads")->check(CLI::PositiveNumber)->capture_default_str();
   map->add_option("--seed", o->seed, "Random seed")->capture_default_str();
+  map->add_flag("--online-graph", o->online_graph,
+                "--method fused: also run the pose graph while mapping, as a robot would (report.json: online)");
   map->add_flag("--print-config", o->print_config, "Print the effective configuration as YAML and exit");
   map->add_flag("--skip-bad-lines", o->skip_bad_lines,
                 "Skip bad log lines (listed in report.json) instead of stopping");
@@ -172,7 +174,13 @@ int RunMapCommand(const MapCommandOptions& options) {
   const double read_s = SecondsSince(start);
 
   const auto mapping_start = Clock::now();
-  pipeline::SlamSession session({*method, options.threads, options.seed, config.value()});
+  pipeline::SessionOptions session_options;
+  session_options.method = *method;
+  session_options.threads = options.threads;
+  session_options.seed = options.seed;
+  session_options.config = config.value();
+  session_options.online_graph = options.online_graph;
+  pipeline::SlamSession session(session_options);
   {
     ProgressBar bar("mapping");
     const std::size_t total = frames.value().size();

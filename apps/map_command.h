@@ -16,6 +16,7 @@ struct MapCommandOptions {
   int threads = 1;
   unsigned seed = 0;
   bool print_config = false;
+  bool online_graph = false;  // --method fused: also run the pose graph online (report.json: online)
   // Overrides of configuration keys given as flags.
   bool skip_bad_lines = false;
   bool file_order = false;

@@ -58,7 +58,7 @@ struct SlamSession::State {
 SlamSession::SlamSession(const SessionOptions& options) : options_(options), state_(std::make_unique<State>()) {
   if (RunsFilter(options_.method)) {
     state_->filter = std::make_unique<mapping::Rbpf>(FilterOptions(options_));
-    if (options_.method == Method::kFused) {
+    if (options_.method == Method::kFused && options_.online_graph) {
       state_->online =
           std::make_unique<backend::OnlineFusion>(BackendOptions(options_), state_->filter->matcher(),
                                                   options_.config.grid, options_.config.insertion, &state_->frames);
@@ -169,8 +169,8 @@ frontend::Result<SessionProduct> SlamSession::Finish() {
   const FilterStageResult filtered = PlaceFilterScans(s.frames, *s.filter, options_);
   product.map = filtered.map;
   product.filter_report = filtered.report;
-  if (!s.online) return product;
-  product.online_report = OnlineReportJson(*s.online);
+  if (options_.method != Method::kFused) return product;
+  if (s.online) product.online_report = OnlineReportJson(*s.online);
   auto fused = FuseAndRender(s.frames, filtered.map, s.filter->matcher(), options_);
   if (!fused) return fused.error();
   product.filter = std::move(product.map);

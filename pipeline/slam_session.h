@@ -37,6 +37,10 @@ struct SessionOptions {
   int threads = 1;
   std::uint64_t seed = 0;
   SlamConfig config;
+  // kFused: run the pose graph while frames arrive, for Snapshot(). Off, a fused session's
+  // snapshots are the filter's, and the graph runs only in Finish() (what offline `map` needs:
+  // on Intel the online graph adds two thirds to the run's time and 60 % to its memory).
+  bool online_graph = true;
 };
 
 // The estimate of the run so far. The grid shares its tiles with the session's (copying is

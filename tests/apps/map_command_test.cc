@@ -102,6 +102,19 @@ TEST(MapCommandTest, FusedWritesTheGraphTheCrossCheckAndTheFilterResultBeside) {
     EXPECT_EQ(frontend::ReadWholeFile(two + "/" + name).value(), frontend::ReadWholeFile(out + "/" + name).value())
         << name;
   }
+  // The online graph is the robot's, off by default; with it the report says what it did, and
+  // the map is the same (Finish() runs the offline backend either way).
+  EXPECT_FALSE(report.contains("online"));
+  const std::string online = dir.File("online");
+  ASSERT_EQ(RunContextslam("map " + log + " -o " + online + " --method fused --online-graph").exit_code, 0);
+  const auto online_report = nlohmann::json::parse(frontend::ReadWholeFile(online + "/report.json").value());
+  ASSERT_TRUE(online_report.contains("online"));
+  EXPECT_GT(online_report["online"]["keyframes"].get<int>(), 10);
+  EXPECT_GT(online_report["online"]["solves"].get<int>(), 0);
+  for (const char* name : {"trajectory.tum", "graph.g2o", "map.pgm"}) {
+    EXPECT_EQ(frontend::ReadWholeFile(online + "/" + name).value(), frontend::ReadWholeFile(out + "/" + name).value())
+        << name;
+  }
 }
 
 // The RMSE (Eq. 21) that 'contextslam eval TRAJ --truth LOG' prints.

@@ -162,6 +162,22 @@ TEST(SlamSessionTest, EveryMethodsSnapshotIsItsOwnEstimate) {
   }
 }
 
+TEST(SlamSessionTest, WithoutTheOnlineGraphAFusedSnapshotIsTheFiltersAndFinishTheSame) {
+  const std::vector<frontend::SensorFrame> frames = SampleFrames();
+  SessionOptions options;
+  options.method = Method::kFused;
+  options.online_graph = false;
+  SlamSession session(options);
+  for (std::size_t i = 0; i < frames.size() / 2; ++i) session.AddFrame(frames[i]);
+  const SessionSnapshot s = session.Snapshot();
+  EXPECT_FALSE(s.fused);
+  EXPECT_FALSE(s.landmarks.empty()) << "the filter's text landmarks";
+  auto product = session.Finish();
+  ASSERT_TRUE(product) << product.error().ToString();
+  EXPECT_TRUE(product.value().graph.has_value()) << "Finish() still runs the backend";
+  EXPECT_TRUE(product.value().online_report.is_null());
+}
+
 TEST(SlamSessionTest, FinishWithoutFramesIsAnError) {
   SlamSession session(SessionOptions{});
   auto product = session.Finish();
