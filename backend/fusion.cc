@@ -4,12 +4,9 @@
 #include <cassert>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <utility>
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 
@@ -22,8 +19,6 @@
 
 namespace contextslam::backend {
 namespace {
-
-frontend::Pose2 ToPose(const Se2Vertex& v) { return {v.x_m, v.y_m, v.yaw_rad}; }
 
 Eigen::Matrix2d Rotation(double theta) { return Eigen::Rotation2Dd(theta).toRotationMatrix(); }
 

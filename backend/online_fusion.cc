@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <limits>
 #include <utility>
 
 #include <Eigen/Geometry>
@@ -16,8 +15,6 @@
 
 namespace contextslam::backend {
 namespace {
-
-frontend::Pose2 ToPose(const Se2Vertex& v) { return {v.x_m, v.y_m, v.yaw_rad}; }
 
 Se2Edge MotionEdge(int from, int to, const frontend::Pose2& motion, const RelativeEdgeNoise& noise) {
   return {from, to, motion.x_m, motion.y_m, motion.theta_rad, RelativeInformation(motion, noise)};

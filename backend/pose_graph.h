@@ -19,6 +19,9 @@ struct Se2Vertex {
   double yaw_rad = 0.0;
 };
 
+// The vertex as a pose.
+inline frontend::Pose2 ToPose(const Se2Vertex& v) { return {v.x_m, v.y_m, v.yaw_rad}; }
+
 // A point landmark (g2o VERTEX_XY) in the world frame.
 struct XyVertex {
   int id = 0;

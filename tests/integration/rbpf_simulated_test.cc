@@ -20,9 +20,12 @@
 #include "eval/world_loader.h"
 #include "frontend/sensor_frames.h"
 #include "mapping/rbpf.h"
+#include "tests/testing/same_trajectory.h"
 
 namespace contextslam {
 namespace {
+
+using testing::ExpectSameTrajectory;
 
 struct SimulatedRun {
   eval::World world;
@@ -162,16 +165,6 @@ TEST_F(RbpfStoreRunTest, EveryMappedTextLiesNearAPlaceWhereThatTextIs) {
       nearest = std::min(nearest, (landmark.mean_m - it->second).norm());
     EXPECT_LT(nearest, 0.35) << landmark.text << " mapped at " << landmark.mean_m.transpose() << " from "
                              << landmark.observations << " detection(s)";
-  }
-}
-
-void ExpectSameTrajectory(const std::vector<frontend::StampedPose>& a, const std::vector<frontend::StampedPose>& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a[i].timestamp_s, b[i].timestamp_s) << "frame " << i;
-    ASSERT_EQ(a[i].pose.x_m, b[i].pose.x_m) << "frame " << i;
-    ASSERT_EQ(a[i].pose.y_m, b[i].pose.y_m) << "frame " << i;
-    ASSERT_EQ(a[i].pose.theta_rad, b[i].pose.theta_rad) << "frame " << i;
   }
 }
 

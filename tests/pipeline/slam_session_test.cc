@@ -2,6 +2,7 @@
 // TRUEPOS ground truth): fed frame by frame it gives what the offline stages give, and its
 // snapshots follow the run.
 #include "pipeline/slam_session.h"
+#include "tests/testing/same_trajectory.h"
 
 #include <cmath>
 #include <string>
@@ -22,6 +23,8 @@
 namespace contextslam::pipeline {
 namespace {
 
+using testing::ExpectSameTrajectory;
+
 const std::string kSample = std::string(CONTEXTSLAM_SOURCE_DIR) + "/data/samples/store-like.clf.gz";
 
 std::vector<frontend::SensorFrame> SampleFrames() {
@@ -33,16 +36,6 @@ std::vector<frontend::SensorFrame> SampleFrames() {
 
 std::string Pgm(const mapping::OccupancyGrid& grid) {
   return mapping::FormatPgm(mapping::RenderGridImage(grid, mapping::GridImageOptions{}));
-}
-
-void ExpectSameTrajectory(const std::vector<frontend::StampedPose>& a, const std::vector<frontend::StampedPose>& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a[i].timestamp_s, b[i].timestamp_s) << "frame " << i;
-    ASSERT_EQ(a[i].pose.x_m, b[i].pose.x_m) << "frame " << i;
-    ASSERT_EQ(a[i].pose.y_m, b[i].pose.y_m) << "frame " << i;
-    ASSERT_EQ(a[i].pose.theta_rad, b[i].pose.theta_rad) << "frame " << i;
-  }
 }
 
 // The offline path written out stage by stage from the libraries below the pipeline: the repaired
