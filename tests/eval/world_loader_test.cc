@@ -156,6 +156,23 @@ TEST(WorldLoaderTest, LoadsTheShippedWorlds) {
     EXPECT_FALSE(world.value().signs.empty()) << name;
     EXPECT_FALSE(world.value().products.empty()) << name;
   }
+  // The building-scale floor: at least 100 x 50 m, a laser of at most 30 m, and routes that
+  // close a loop of at least 300 m.
+  auto floor = LoadWorld(dir + "hospital-floor.yaml");
+  ASSERT_TRUE(floor.ok()) << floor.error().ToString();
+  EXPECT_GE(floor.value().walls.WidthM(), 100.0);
+  EXPECT_GE(floor.value().walls.HeightM(), 50.0);
+  EXPECT_LE(floor.value().sensors.lidar.max_range_m, 30.0);
+  ASSERT_FALSE(floor.value().routes.empty());
+  for (const std::vector<Eigen::Vector2d>& route : floor.value().routes) {
+    double length = 0.0;
+    Eigen::Vector2d at = floor.value().robot.start.Translation();
+    for (const Eigen::Vector2d& p : route) {
+      length += (p - at).norm();
+      at = p;
+    }
+    EXPECT_GE(length, 300.0);
+  }
 }
 
 }  // namespace
