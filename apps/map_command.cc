@@ -150,7 +150,7 @@ CLI::App* AddMapCommand(CLI::App& app, MapCommandOptions* o) {
   map->add_flag("--strict", o->strict, "Treat any backward timestamp step as a bad line");
   map->add_option("--reorder-window", o->reorder_window_s, "Reorder window in seconds (log.reorder_window_s)");
   map->add_option("--max-range", o->max_range_m,
-                  "Ranges at or beyond this are no-returns, metres (log.laser.max_range_m)");
+                  "Ranges at or beyond this are no-returns, metres, whatever the log says (log.laser.max_range_m)");
   map->add_option("--resolution", o->resolution_m, "Grid cell size in metres (grid.resolution_m)");
   return map;
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <stdexcept>
 #include <vector>
 
@@ -148,11 +150,16 @@ class FieldCursor {
   std::size_t next_ = 1;  // field 0 is the message name
 };
 
+// A laser without a maximum of its own gets infinity here, until the whole log is read
+// (DetectNoReturnRange).
 void SetRangeLimits(LaserScan& scan, double message_max_range_m, const LaserReadingOptions& options) {
   scan.range_min_m = options.min_range_m;
-  // A positive maximum in the message (ROBOTLASER1, RAWLASER) is the sensor's own limit.
-  scan.range_max_m =
-      message_max_range_m > 0.0 ? std::min(message_max_range_m, options.max_range_m) : options.max_range_m;
+  if (options.max_range_m > 0.0) {
+    scan.range_max_m = options.max_range_m;
+  } else {
+    // A positive maximum in the message (ROBOTLASER1, RAWLASER) is the sensor's own limit.
+    scan.range_max_m = message_max_range_m > 0.0 ? message_max_range_m : std::numeric_limits<double>::infinity();
+  }
 }
 
 CarmenOdometry ParseOdometry(FieldCursor& f) {
@@ -327,8 +334,33 @@ std::variant<ParsedLine, std::string> ParseCarmenLine(std::string_view line, con
   return parsed;
 }
 
+double DetectNoReturnRange(const std::vector<const std::vector<float>*>& scans) {
+  std::map<float, std::size_t> largest_count;  // a scan's largest range → how many scans
+  std::size_t readings = 0;
+  for (const std::vector<float>* ranges : scans) {
+    if (ranges->empty()) continue;
+    ++largest_count[*std::max_element(ranges->begin(), ranges->end())];
+    readings += ranges->size();
+  }
+  const double none = std::numeric_limits<double>::infinity();
+  if (largest_count.empty()) return none;
+  // The most frequent, the larger on a tie.
+  auto mode = largest_count.begin();
+  for (auto it = largest_count.begin(); it != largest_count.end(); ++it) {
+    if (it->second >= mode->second) mode = it;
+  }
+  if (20 * mode->second < scans.size()) return none;
+  std::size_t beyond = 0;
+  for (const std::vector<float>* ranges : scans) {
+    beyond += static_cast<std::size_t>(
+        std::count_if(ranges->begin(), ranges->end(), [&](float r) { return r > mode->first; }));
+  }
+  return 1000 * beyond <= readings ? mode->first : none;
+}
+
 std::string LaserReadingOptions::Validate() const {
-  if (!(max_range_m > min_range_m)) return "max_range_m must exceed min_range_m";
+  if (!(max_range_m >= 0.0)) return "max_range_m must not be negative (0: from the log)";
+  if (max_range_m > 0.0 && !(max_range_m > min_range_m)) return "max_range_m must exceed min_range_m";
   return "";
 }
 

@@ -1,6 +1,7 @@
 #include "frontend/carmen_log_reader.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <numeric>
@@ -68,6 +69,24 @@ std::optional<InputError> InterpolateRawLaserPoses(std::vector<CarmenMessage>& m
     }
   }
   return std::nullopt;
+}
+
+// The lasers that carry no maximum range (FLASER, RLASER: infinity from the parser) get the
+// value their log writes for a missing return, each laser its own.
+void SetNoReturnRanges(std::vector<CarmenMessage>& messages) {
+  for (const LaserMessageType type : {LaserMessageType::kFlaser, LaserMessageType::kRlaser}) {
+    std::vector<CarmenLaser*> lasers;
+    std::vector<const std::vector<float>*> ranges;
+    for (CarmenMessage& message : messages) {
+      auto* laser = std::get_if<CarmenLaser>(&message);
+      if (laser == nullptr || laser->type != type || std::isfinite(laser->scan.range_max_m)) continue;
+      lasers.push_back(laser);
+      ranges.push_back(&laser->scan.ranges_m);
+    }
+    if (lasers.empty()) continue;
+    const double no_return = DetectNoReturnRange(ranges);
+    for (CarmenLaser* laser : lasers) laser->scan.range_max_m = no_return;
+  }
 }
 
 }  // namespace
@@ -163,6 +182,7 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
   }
 
   if (auto error = InterpolateRawLaserPoses(messages, lines, name)) return *error;
+  if (options.laser.max_range_m == 0.0) SetNoReturnRanges(messages);
   if (!options.file_order) {
     // Every message is within the window of all that came before it, so a stable sort gives
     // what a bounded reorder buffer would emit: time order, ties in file order.

@@ -1,5 +1,8 @@
 #include "frontend/carmen_line_parser.h"
 
+#include <limits>
+#include <vector>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -170,6 +173,31 @@ TEST(CarmenLineParserTest, RejectsBinaryData) {
 
 TEST(CarmenLineParserTest, RejectsBadContextEscapes) {
   EXPECT_THAT(Bad("CONTEXT 1 TE%2 1 2 3 1 h 1"), HasSubstr("%-escape"));
+}
+
+// The no-return value of a log whose lasers carry no maximum: the value that is most often a
+// scan's largest, if it is in enough scans and nothing much lies beyond it.
+TEST(CarmenLineParserTest, DetectsTheValueALogWritesForAMissingReturn) {
+  auto detect = [](const std::vector<std::vector<float>>& scans) {
+    std::vector<const std::vector<float>*> pointers;
+    for (const auto& s : scans) pointers.push_back(&s);
+    return DetectNoReturnRange(pointers);
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  // A 50 m code in 10 of 100 scans, real returns up to 49 m in the rest.
+  std::vector<std::vector<float>> coded;
+  for (int i = 0; i < 100; ++i) coded.push_back({1.0f, 20.0f + 0.29f * i, i % 10 == 0 ? 50.0f : 3.0f});
+  EXPECT_EQ(detect(coded), 50.0f);
+  // The same in only 4 of 100 scans is too rare to be a code: every reading is a return.
+  std::vector<std::vector<float>> rare = coded;
+  for (int i = 0; i < 100; ++i) rare[i][2] = i % 25 == 0 ? 50.0f : 3.0f;
+  EXPECT_EQ(detect(rare), inf);
+  // A robot standing still repeats its largest reading (7.23 m in 60 of 100 scans), but the other
+  // scans read farther: not a code.
+  std::vector<std::vector<float>> still;
+  for (int i = 0; i < 100; ++i) still.push_back({1.0f, i < 60 ? 7.23f : 8.0f + 0.1f * i});
+  EXPECT_EQ(detect(still), inf);
+  EXPECT_EQ(detect({}), inf);
 }
 
 }  // namespace

@@ -151,5 +151,34 @@ TEST(CarmenLogReaderTest, ReadsPlainAndGzipFilesAndReportsMissingOnes) {
   EXPECT_THAT(ReadCarmenLog(binary, {}).error().reason, HasSubstr("binary"));
 }
 
+// Real returns beyond 40 m stay returns where the log says they are: a ROBOTLASER1 line by its
+// own maximum range, FLASER lines by the value the log writes for a missing return. A maximum
+// range given in the options overrides both.
+TEST(CarmenLogReaderTest, KeepsReturnsBeyondFortyMetresWhereTheLogSaysTheyAreReal) {
+  std::string text;
+  for (int i = 0; i < 20; ++i) {
+    const std::string t = std::to_string(1.0 + i);
+    text += "FLASER 3 2.5 " + std::string(i % 2 == 0 ? "81.83" : "3.1") + " 55.2 0 0 0 0 0 0 " + t + " h " + t + "\n";
+  }
+  text +=
+      "ROBOTLASER1 0 -1.5708 3.1416 1.5708 81.9 0.01 0 3 65.0 81.91 2.0 0 "
+      "0 0 0 0 0 0 0 0 0.5 0.3 1.2 30 h 30\n";
+  auto log = ParseCarmenLog(text, "t.log", {});
+  ASSERT_TRUE(log.ok()) << log.error().ToString();
+  const auto& flaser = std::get<CarmenLaser>(log.value().messages.front()).scan;
+  EXPECT_DOUBLE_EQ(flaser.range_max_m, 81.83f);
+  EXPECT_TRUE(flaser.IsNoReturn(1));   // 81.83
+  EXPECT_FALSE(flaser.IsNoReturn(2));  // 55.2 m: a wall far down a corridor
+  const auto& robot_laser = std::get<CarmenLaser>(log.value().messages.back()).scan;
+  EXPECT_FALSE(robot_laser.IsNoReturn(0));  // 65 m, under the line's 81.9 m
+  EXPECT_TRUE(robot_laser.IsNoReturn(1));   // 81.91
+  CarmenReadOptions forty;
+  forty.laser.max_range_m = 40.0;
+  auto capped = ParseCarmenLog(text, "t.log", forty);
+  ASSERT_TRUE(capped.ok());
+  EXPECT_TRUE(std::get<CarmenLaser>(capped.value().messages.front()).scan.IsNoReturn(2));
+  EXPECT_TRUE(std::get<CarmenLaser>(capped.value().messages.back()).scan.IsNoReturn(0));
+}
+
 }  // namespace
 }  // namespace contextslam::frontend

@@ -53,7 +53,8 @@ TEST(SlamConfigTest, PrintsNestedKeysWithShortestNumbers) {
   EXPECT_THAT(yaml, HasSubstr("backend:\n"));
   EXPECT_THAT(yaml, HasSubstr("\n  solver:\n    max_iterations: 100\n    robust_loss: cauchy\n"));
   EXPECT_THAT(yaml, HasSubstr("\n    search:\n      window_m: 0.3\n"));
-  EXPECT_THAT(yaml, HasSubstr("log:\n  laser:\n    max_range_m: 40.0\n"));
+  EXPECT_THAT(yaml, HasSubstr("log:\n  laser:\n    max_range_m: 0.0\n"));
+  EXPECT_THAT(yaml, HasSubstr("insertion:\n  max_usable_range_m: 30.0\n"));
   EXPECT_THAT(yaml, HasSubstr("function_tolerance: 0.001\n"));
   EXPECT_THAT(yaml, HasSubstr("online_resolve_every_keyframes: 10\n"));
   EXPECT_THAT(yaml, Not(HasSubstr("0000000")));
@@ -71,7 +72,7 @@ TEST(SlamConfigTest, ReportJsonNestsLikeTheYaml) {
   EXPECT_EQ(json["backend"]["solver"]["max_iterations"], 100);
   EXPECT_DOUBLE_EQ(json["rbpf"]["context"]["noise"]["sigma_range_m"].get<double>(), 0.05);
   EXPECT_DOUBLE_EQ(json["backend"]["scan_closures"]["search"]["window_m"].get<double>(), 0.3);
-  EXPECT_DOUBLE_EQ(json["log"]["laser"]["max_range_m"].get<double>(), 40.0);
+  EXPECT_DOUBLE_EQ(json["insertion"]["max_usable_range_m"].get<double>(), 30.0);
   EXPECT_TRUE(json["fused_map"]["refinement"]["enabled"].get<bool>());
   EXPECT_TRUE(json["smooth_refinement"].get<bool>());
 }
@@ -190,7 +191,8 @@ struct BadValue {
 
 // One out-of-range value per option family.
 const BadValue kBadValues[] = {
-    {"log:\n  laser:\n    min_range_m: 50\n", "log.laser.max_range_m"},
+    {"log:\n  laser:\n    max_range_m: 30\n    min_range_m: 50\n", "log.laser.max_range_m"},
+    {"log:\n  laser:\n    max_range_m: -1\n", "log.laser.max_range_m"},
     {"log:\n  reorder_window_s: -1\n", "log.reorder_window_s"},
     {"grid:\n  resolution_m: 0\n", "grid.resolution_m"},
     {"grid:\n  log_odds_miss: 0.1\n", "grid.log_odds_miss"},
