@@ -3,6 +3,7 @@
 add_library(contextslam_backend STATIC)
 add_library(contextslam::backend ALIAS contextslam_backend)
 target_sources(contextslam_backend PRIVATE
+  branch_and_bound_matcher.cc
   context_association.cc
   correlative_matcher.cc
   cross_check.cc

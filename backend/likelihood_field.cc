@@ -55,11 +55,22 @@ LikelihoodField::LikelihoodField(const mapping::OccupancyGrid& grid, const mappi
 }
 
 LikelihoodField LikelihoodField::MaxPooled(int cells) const {
+  if (cells <= 1 || values_.empty()) return *this;
+  std::vector<int> offsets(static_cast<std::size_t>(cells));
+  for (int i = 0; i < cells; ++i) offsets[static_cast<std::size_t>(i)] = i;
+  return PooledOver(offsets);
+}
+
+LikelihoodField LikelihoodField::MaxPooledDoubled(int cells) const {
+  if (values_.empty()) return *this;
+  return PooledOver({0, std::max(1, cells)});
+}
+
+LikelihoodField LikelihoodField::PooledOver(const std::vector<int>& offsets) const {
   LikelihoodField pooled = *this;
-  if (cells <= 1 || values_.empty()) return pooled;
-  // The pooled field reaches cells - 1 further down in x and y: a block starting there still
-  // holds cells of this field.
-  const int grow = cells - 1;
+  // The pooled field reaches the largest offset further down in x and y: a block starting there
+  // still holds cells of this field.
+  const int grow = offsets.back();
   pooled.min_x_ = min_x_ - grow;
   pooled.min_y_ = min_y_ - grow;
   pooled.width_ = width_ + grow;
@@ -71,7 +82,7 @@ LikelihoodField LikelihoodField::MaxPooled(int cells) const {
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < pooled.width_; ++x) {
       float m = -1.0f;
-      for (int i = 0; i < cells; ++i) m = std::max(m, ValueOfCell(x - grow + i, y));
+      for (int i : offsets) m = std::max(m, ValueOfCell(x - grow + i, y));
       rows[static_cast<std::size_t>(y) * pooled.width_ + x] = m;
     }
   }
@@ -79,7 +90,7 @@ LikelihoodField LikelihoodField::MaxPooled(int cells) const {
   for (int y = 0; y < pooled.height_; ++y) {
     for (int x = 0; x < pooled.width_; ++x) {
       float m = -1.0f;
-      for (int i = 0; i < cells; ++i) {
+      for (int i : offsets) {
         const int row = y - grow + i;
         if (row >= 0 && row < height_) m = std::max(m, rows[static_cast<std::size_t>(row) * pooled.width_ + x]);
       }

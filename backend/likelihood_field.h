@@ -32,6 +32,9 @@ class LikelihoodField {
   // cells - 1 cells, the bound a search on a coarse lattice of that step needs (Olson 2009's
   // multi-resolution search).
   LikelihoodField MaxPooled(int cells) const;
+  // This field taken as MaxPooled(cells) of another, pooled again to MaxPooled(2 · cells) of
+  // that one, from two lookups per cell and direction (a pyramid built level by level).
+  LikelihoodField MaxPooledDoubled(int cells) const;
 
   // Score at world point 'p', or a negative value where the grid knows nothing (never observed,
   // or outside): such beams neither support nor contradict a pose.
@@ -62,6 +65,9 @@ class LikelihoodField {
   int height() const { return height_; }
 
  private:
+  // Each cell the largest value at it and 'offsets' cells up (increasing, the first 0).
+  LikelihoodField PooledOver(const std::vector<int>& offsets) const;
+
   double inverse_resolution_ = 20.0;
   int min_x_ = 0;
   int min_y_ = 0;

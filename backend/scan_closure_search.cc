@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <utility>
 
 #include <tbb/parallel_for.h>
@@ -83,7 +84,10 @@ void ClosurePrematcher::Prepare(std::size_t first, std::size_t last,
       const ClosureCandidate& c = query.candidates[i];
       const CorrelativeSearchOptions window = WindowAfterTravel(o, c.drift_travel);
       const bool wide = window.window_m > o.search.window_m || window.window_rad > o.search.window_rad;
-      if (wide && (*submaps)[c.submap].pooled_field.empty()) to_pool.push_back(c.submap);
+      const Submap& submap = (*submaps)[c.submap];
+      if (wide && (o.wide_branch_and_bound ? !submap.pyramid : submap.pooled_field.empty())) {
+        to_pool.push_back(c.submap);
+      }
     }
   }
   std::sort(to_pool.begin(), to_pool.end());
@@ -91,7 +95,11 @@ void ClosurePrematcher::Prepare(std::size_t first, std::size_t last,
   arena_.execute([&] {
     tbb::parallel_for(std::size_t{0}, to_pool.size(), [&](std::size_t i) {
       Submap& submap = (*submaps)[to_pool[i]];
-      submap.pooled_field = submap.field.MaxPooled(o.wide_cells);
+      if (o.wide_branch_and_bound) {
+        submap.pyramid = std::make_shared<FieldPyramid>(submap.field, o.wide_pyramid_depth);
+      } else {
+        submap.pooled_field = submap.field.MaxPooled(o.wide_cells);
+      }
     });
     tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
       ClosureQuery& query = *queries_[jobs[j].first];

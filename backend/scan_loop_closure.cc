@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace contextslam::backend {
 
@@ -21,10 +22,28 @@ std::optional<ScanClosure> MatchScanToSubmap(Submap& submap, const mapping::Prep
   bool widened = false;
   const CorrelativeSearchOptions wide = WindowAfterTravel(options, travel_m);
   if (wide.window_m > options.search.window_m || wide.window_rad > options.search.window_rad) {
-    if (submap.pooled_field.empty()) submap.pooled_field = submap.field.MaxPooled(options.wide_cells);
-    const CorrelativeMatch found =
-        SearchWide(submap.field, submap.pooled_field, options.wide_cells, scan.end_points, initial_in_anchor, wide,
-                   static_cast<std::size_t>(std::max(1, options.wide_candidates)));
+    CorrelativeMatch found;
+    if (options.wide_branch_and_bound) {
+      if (!submap.pyramid) submap.pyramid = std::make_shared<FieldPyramid>(submap.field, options.wide_pyramid_depth);
+      GlobalSearchOptions global;
+      global.window_m = wide.window_m;
+      global.window_rad = wide.window_rad;
+      global.angular_step_rad = wide.angular_step_rad;
+      global.min_score = 0.5 * options.min_score;  // over every beam: those beyond the submap count 0
+      found = SearchBranchAndBound(*submap.pyramid, scan.end_points, initial_in_anchor, global);
+      // Scored as the other searches are, over the beams in known cells.
+      if (found.ok)
+        found = SearchCorrelative(submap.field, scan.end_points, found.pose, [&] {
+          CorrelativeSearchOptions here = options.search;
+          here.window_m = 0.0;
+          here.window_rad = 0.0;
+          return here;
+        }());
+    } else {
+      if (submap.pooled_field.empty()) submap.pooled_field = submap.field.MaxPooled(options.wide_cells);
+      found = SearchWide(submap.field, submap.pooled_field, options.wide_cells, scan.end_points, initial_in_anchor,
+                         wide, static_cast<std::size_t>(std::max(1, options.wide_candidates)));
+    }
     if (!found.ok || found.score < std::max(options.min_score, options.wide_min_score)) return std::nullopt;
     start = found.pose;
     widened = true;
@@ -55,6 +74,7 @@ std::string ScanLoopClosureOptions::Validate() const {
   if (!(max_window_rad >= 0.0)) return "max_window_rad must not be negative";
   if (wide_cells < 1) return "wide_cells must be at least 1";
   if (wide_candidates < 1) return "wide_candidates must be at least 1";
+  if (wide_pyramid_depth < 0 || wide_pyramid_depth > 12) return "wide_pyramid_depth must be in [0, 12]";
   if (wide_keyframe_stride < 1) return "wide_keyframe_stride must be at least 1";
   if (!(widen_after_m >= 0.0)) return "widen_after_m must not be negative";
   if (!(sigma_xy_m > 0.0)) return "sigma_xy_m must be positive";

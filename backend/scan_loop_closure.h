@@ -38,6 +38,10 @@ struct ScanLoopClosureOptions {
   double max_window_rad = 0.2;
   int wide_cells = 4;
   int wide_candidates = 256;
+  // Search a widened window exactly, by branch and bound over a pyramid of 'wide_pyramid_depth'
+  // pooled levels (SearchBranchAndBound), instead of SearchWide's two levels.
+  bool wide_branch_and_bound = false;
+  int wide_pyramid_depth = 6;
   // A widened window holds more poses that fit by chance: its best must score this much.
   double wide_min_score = 0.75;
   // Widened searches are costly: only at every this many keyframes (sparser, they lose most of

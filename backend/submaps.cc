@@ -18,7 +18,8 @@ std::vector<Submap> BuildSubmaps(const std::vector<frontend::SensorFrame>& frame
   const std::size_t span = static_cast<std::size_t>(std::max(1, options.keyframes));
   for (std::size_t first = 0; first + 1 < keyframes.size(); first += span) {
     const std::size_t last = std::min(first + span, keyframes.size() - 1);
-    submaps.push_back({first, last, mapping::OccupancyGrid(grid_options), LikelihoodField{}, LikelihoodField{}});
+    submaps.push_back(
+        {first, last, mapping::OccupancyGrid(grid_options), LikelihoodField{}, LikelihoodField{}, nullptr});
   }
   auto build = [&](Submap& submap) {
     const frontend::Pose2 anchor = trajectory[keyframes[submap.first_keyframe]].pose;

@@ -1,9 +1,11 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "backend/branch_and_bound_matcher.h"
 #include "backend/likelihood_field.h"
 #include "frontend/sensor_frame.h"
 #include "frontend/trajectory_io.h"
@@ -39,6 +41,8 @@ struct Submap {
   LikelihoodField field;
   // field.MaxPooled, for wide searches: built when the first one needs it.
   LikelihoodField pooled_field;
+  // The field's pyramid, for wide searches by branch and bound: built when the first one needs it.
+  std::shared_ptr<const FieldPyramid> pyramid;
 };
 
 // Submaps over 'keyframes' (frame indices, increasing): the keyframes from a submap's first to

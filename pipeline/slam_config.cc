@@ -133,6 +133,8 @@ void VisitBackendFields(Config& c, Visitor& visit) {
   visit("backend.scan_closures.max_window_rad", c.backend.scan_closures.max_window_rad);
   visit("backend.scan_closures.wide_cells", c.backend.scan_closures.wide_cells);
   visit("backend.scan_closures.wide_candidates", c.backend.scan_closures.wide_candidates);
+  visit("backend.scan_closures.wide_branch_and_bound", c.backend.scan_closures.wide_branch_and_bound);
+  visit("backend.scan_closures.wide_pyramid_depth", c.backend.scan_closures.wide_pyramid_depth);
   visit("backend.scan_closures.wide_min_score", c.backend.scan_closures.wide_min_score);
   visit("backend.scan_closures.wide_keyframe_stride", c.backend.scan_closures.wide_keyframe_stride);
   visit("backend.scan_closures.widen_after_m", c.backend.scan_closures.widen_after_m);

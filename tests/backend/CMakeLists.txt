@@ -1,6 +1,7 @@
 contextslam_add_test(backend_tests
   SOURCES
     angle_manifold_test.cc
+    branch_and_bound_matcher_test.cc
     context_association_test.cc
     correlative_matcher_test.cc
     cross_check_test.cc

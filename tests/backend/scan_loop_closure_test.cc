@@ -52,5 +52,41 @@ TEST(ScanLoopClosureTest, AScanFarOffIsMatchedOnlyAfterATravelThatWidensTheWindo
   EXPECT_TRUE(closure->widened);
 }
 
+// The same far-off scan found by branch and bound over the submap's pyramid: built on the first
+// widened search, and the closure the same as the two-level search gives.
+TEST(ScanLoopClosureTest, BranchAndBoundFindsTheFarOffScanAsTheTwoLevelSearchDoes) {
+  const test::Scene scene = test::MakeScene();
+  const frontend::Pose2 truth(1.2, 1.0, 0.3);
+  mapping::PreparedScan scan;
+  scan.end_points = test::PointsFrom(scene, truth);
+  const mapping::ScanMatcher matcher(mapping::ScanMatcherOptions{});
+  ScanLoopClosureOptions options;
+  options.drift_m_per_m = 0.02;
+  options.drift_rad_per_m = 0.001;
+  const frontend::Pose2 start(1.2 - 0.5, 1.0 + 0.6, 0.3 - 0.12);
+  auto submap_of_scene = [&] {
+    Submap submap;
+    submap.grid = scene.grid;
+    submap.field = LikelihoodField(scene.grid, 0.0, 0.05);
+    return submap;
+  };
+  Submap two_level = submap_of_scene();
+  const std::optional<ScanClosure> expected = MatchScanToSubmap(two_level, scan, start, 150.0, matcher, options);
+  ASSERT_TRUE(expected.has_value());
+  options.wide_branch_and_bound = true;
+  Submap pyramid = submap_of_scene();
+  EXPECT_FALSE(MatchScanToSubmap(pyramid, scan, start, 5.0, matcher, options).has_value());
+  EXPECT_EQ(pyramid.pyramid, nullptr);  // a plain search builds no pyramid
+  const std::optional<ScanClosure> closure = MatchScanToSubmap(pyramid, scan, start, 150.0, matcher, options);
+  ASSERT_TRUE(closure.has_value());
+  ASSERT_NE(pyramid.pyramid, nullptr);
+  EXPECT_EQ(pyramid.pyramid->depth(), options.wide_pyramid_depth);
+  EXPECT_TRUE(pyramid.pooled_field.empty());
+  EXPECT_TRUE(closure->widened);
+  EXPECT_NEAR(closure->pose_in_anchor.x_m, expected->pose_in_anchor.x_m, 1e-9);
+  EXPECT_NEAR(closure->pose_in_anchor.y_m, expected->pose_in_anchor.y_m, 1e-9);
+  EXPECT_NEAR(closure->pose_in_anchor.theta_rad, expected->pose_in_anchor.theta_rad, 1e-9);
+}
+
 }  // namespace
 }  // namespace contextslam::backend
