@@ -43,9 +43,21 @@ std::vector<ClosureCandidate> FindClosureCandidates(const std::vector<Submap>& s
     if (nearest <= radius) near.push_back({nearest, {s, drift_travel}});
   }
   std::stable_sort(near.begin(), near.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  near.resize(std::min(near.size(), static_cast<std::size_t>(std::max(0, o.max_submaps_per_query))));
+  const std::size_t nearest_kept =
+      std::min(near.size(), static_cast<std::size_t>(std::max(0, o.max_submaps_per_query)));
   std::vector<ClosureCandidate> candidates;
-  for (const auto& [distance, c] : near) candidates.push_back(c);
+  for (std::size_t i = 0; i < nearest_kept; ++i) candidates.push_back(near[i].second);
+  // The nearest submaps are the recent past after a long excursion; a revisit the drift put far
+  // off is among the widened ones, the longest drift first.
+  std::vector<ClosureCandidate> widened;
+  for (std::size_t i = nearest_kept; i < near.size(); ++i) {
+    if (near[i].second.drift_travel > 0.0) widened.push_back(near[i].second);
+  }
+  std::stable_sort(widened.begin(), widened.end(), [](const ClosureCandidate& a, const ClosureCandidate& b) {
+    return a.drift_travel > b.drift_travel;
+  });
+  widened.resize(std::min(widened.size(), static_cast<std::size_t>(std::max(0, o.max_widened_submaps_per_query))));
+  candidates.insert(candidates.end(), widened.begin(), widened.end());
   return candidates;
 }
 

@@ -67,6 +67,7 @@ std::string ScanLoopClosureOptions::Validate() const {
   if (!(search_radius_m >= 0.0)) return "search_radius_m must not be negative";
   if (keyframe_stride < 1) return "keyframe_stride must be at least 1";
   if (max_submaps_per_query < 0) return "max_submaps_per_query must not be negative";
+  if (max_widened_submaps_per_query < 0) return "max_widened_submaps_per_query must not be negative";
   if (std::string invalid = search.Validate(); !invalid.empty()) return "search." + invalid;
   if (!(drift_m_per_m >= 0.0)) return "drift_m_per_m must not be negative";
   if (!(drift_rad_per_m >= 0.0)) return "drift_rad_per_m must not be negative";

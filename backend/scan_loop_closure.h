@@ -22,6 +22,9 @@ struct ScanLoopClosureOptions {
   // Query every this many keyframes, against at most this many submaps (the nearest).
   int keyframe_stride = 2;
   int max_submaps_per_query = 3;
+  // And besides those, at most this many of the farther submaps a widened window reaches, the
+  // longest drift travel first.
+  int max_widened_submaps_per_query = 0;
   CorrelativeSearchOptions search;
   // The pose of a scan far from a submap may be off by more than the search window. The window
   // then grows by these per metre of travel between the two, up to the maxima, and is searched

@@ -121,6 +121,7 @@ void VisitBackendFields(Config& c, Visitor& visit) {
   visit("backend.scan_closures.search_radius_m", c.backend.scan_closures.search_radius_m);
   visit("backend.scan_closures.keyframe_stride", c.backend.scan_closures.keyframe_stride);
   visit("backend.scan_closures.max_submaps_per_query", c.backend.scan_closures.max_submaps_per_query);
+  visit("backend.scan_closures.max_widened_submaps_per_query", c.backend.scan_closures.max_widened_submaps_per_query);
   visit("backend.scan_closures.search.window_m", c.backend.scan_closures.search.window_m);
   visit("backend.scan_closures.search.window_rad", c.backend.scan_closures.search.window_rad);
   visit("backend.scan_closures.search.linear_step_m", c.backend.scan_closures.search.linear_step_m);

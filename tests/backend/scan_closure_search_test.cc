@@ -66,5 +66,27 @@ TEST_F(ClosureCandidatesTest, AfterLongTravelTheWindowWidensAndSoDoesTheRadius) 
   EXPECT_TRUE(At(37, frontend::Pose2(9.0, 2.6, 0.0)).empty());
 }
 
+// After a long excursion the nearest submaps are the recent past; a revisit that drift put far
+// off comes in besides them when widened submaps are allowed, the longest drift first.
+TEST_F(ClosureCandidatesTest, WidenedSubmapsCanComeBesideTheNearest) {
+  options_.widen_after_m = 10.0;
+  options_.drift_m_per_m = 0.5;
+  options_.max_window_m = 30.0;
+  options_.max_submaps_per_query = 1;
+  // Keyframe 39 estimated at x = 20: the nearest submap allowed is 16-20 (keyframe 20 on it);
+  // every earlier one lies within its widened radius, submap 0-4 with the longest drift.
+  const frontend::Pose2 query(20.0, 0.0, 0.0);
+  const std::vector<ClosureCandidate> nearest = At(39, query);
+  ASSERT_EQ(nearest.size(), 1u);
+  EXPECT_EQ(nearest[0].submap, 4u);
+  options_.max_widened_submaps_per_query = 2;
+  const std::vector<ClosureCandidate> c = At(39, query);
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0].submap, 4u);
+  EXPECT_EQ(c[1].submap, 0u);  // 0-4: 35 m of drift travel since it
+  EXPECT_EQ(c[2].submap, 1u);
+  EXPECT_GT(c[1].drift_travel, c[2].drift_travel);
+}
+
 }  // namespace
 }  // namespace contextslam::backend
