@@ -18,7 +18,7 @@
 
 namespace contextslam::backend {
 
-// A field and its max-pooled copies: level h pools 2^h cells (level 0 is the field).
+// A field and its max-pooled copies: level h pools 2^h cells (level 0 is a copy of the field).
 class FieldPyramid {
  public:
   FieldPyramid(const LikelihoodField& field, int depth);

@@ -5,6 +5,17 @@
 #include <memory>
 
 namespace contextslam::backend {
+namespace {
+
+// 'pose' scored as the lattice searches score, over the beams that end in known cells.
+CorrelativeMatch ScoredOverKnownBeams(const LikelihoodField& field, const std::vector<Eigen::Vector2d>& points,
+                                      const frontend::Pose2& pose, CorrelativeSearchOptions search) {
+  search.window_m = 0.0;
+  search.window_rad = 0.0;
+  return SearchCorrelative(field, points, pose, search);
+}
+
+}  // namespace
 
 CorrelativeSearchOptions WindowAfterTravel(const ScanLoopClosureOptions& options, double travel_m) {
   CorrelativeSearchOptions window = options.search;
@@ -31,14 +42,7 @@ std::optional<ScanClosure> MatchScanToSubmap(Submap& submap, const mapping::Prep
       global.angular_step_rad = wide.angular_step_rad;
       global.min_score = 0.5 * options.min_score;  // over every beam: those beyond the submap count 0
       found = SearchBranchAndBound(*submap.pyramid, scan.end_points, initial_in_anchor, global);
-      // Scored as the other searches are, over the beams in known cells.
-      if (found.ok)
-        found = SearchCorrelative(submap.field, scan.end_points, found.pose, [&] {
-          CorrelativeSearchOptions here = options.search;
-          here.window_m = 0.0;
-          here.window_rad = 0.0;
-          return here;
-        }());
+      if (found.ok) found = ScoredOverKnownBeams(submap.field, scan.end_points, found.pose, options.search);
     } else {
       if (submap.pooled_field.empty()) submap.pooled_field = submap.field.MaxPooled(options.wide_cells);
       found = SearchWide(submap.field, submap.pooled_field, options.wide_cells, scan.end_points, initial_in_anchor,
