@@ -17,6 +17,7 @@ target_sources(contextslam_backend PRIVATE
   keyframes.cc
   likelihood_field.cc
   loop_closures.cc
+  map_consistency.cc
   odometry_calibration.cc
   online_fusion.cc
   pose_graph.cc

@@ -145,9 +145,18 @@ mapping::MappingResult BuildFusedMap(const std::vector<frontend::SensorFrame>& f
   return result;
 }
 
+bool FusedMapIsLessConsistent(const MapConsistency& filter, const MapConsistency& fused,
+                              const FusedMapOptions& options) {
+  return fused.mean_misfit_m > options.fallback_misfit_ratio * filter.mean_misfit_m &&
+         fused.mean_misfit_m > filter.mean_misfit_m + options.fallback_misfit_margin_m;
+}
+
 std::string FusedMapOptions::Validate() const {
   if (std::string invalid = refinement.Validate(); !invalid.empty()) return "refinement." + invalid;
   if (rounds < 0) return "rounds must not be negative";
+  if (!(fallback_misfit_ratio > 0.0)) return "fallback_misfit_ratio must be positive";
+  if (!(fallback_misfit_margin_m >= 0.0)) return "fallback_misfit_margin_m must not be negative";
+  if (std::string invalid = consistency.Validate(); !invalid.empty()) return "consistency." + invalid;
   return "";
 }
 

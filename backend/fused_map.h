@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "backend/map_consistency.h"
 #include "backend/smooth_scan_refinement.h"
 #include "frontend/pose2.h"
 #include "frontend/sensor_frame.h"
@@ -21,6 +22,14 @@ struct FusedMapOptions {
   // Move the fused map rigidly so that its aligned first scan lies at 'start' (where the filter
   // started): re-placing every scan drifts the map's frame. Without alignment: left as it is.
   bool anchor_to_start = true;
+  // Publish the filter's map instead when the fused map's passes agree less than the filter's
+  // (FusedMapIsLessConsistent): the backend must not publish a map worse than its input.
+  bool fall_back_to_filter = true;
+  // "Less" is a mean misfit above the filter's times this ratio and by this margin: below a
+  // centimetre the misfit of 10 cm cells is noise, and either map may win it.
+  double fallback_misfit_ratio = 1.5;
+  double fallback_misfit_margin_m = 0.01;
+  MapConsistencyOptions consistency;
 
   // Empty when valid, else "<field> <reason>" (the field's path within this struct).
   std::string Validate() const;
@@ -32,6 +41,11 @@ struct FusedMapReport {
   bool anchored = false;          // whether the map was moved to the start (anchor_to_start)
   frontend::Pose2 moved_by;       // that rigid motion: a pose p became moved_by ⊕ p
 };
+
+// Whether the fused map's passes agree less with each other than the filter's, by more than
+// options' ratio and margin: then the filter's map is published (options.fall_back_to_filter).
+bool FusedMapIsLessConsistent(const MapConsistency& filter, const MapConsistency& fused,
+                              const FusedMapOptions& options);
 
 // The fused occupancy grid. Scans are aligned by a ScanAligner to the map of the keyframes'
 // scans ('keyframe_frames') at their poses of 'trajectory' (the optimized one): the keyframes

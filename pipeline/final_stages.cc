@@ -6,6 +6,7 @@
 
 #include "backend/fused_map.h"
 #include "backend/fusion.h"
+#include "backend/map_consistency.h"
 #include "backend/smooth_scan_refinement.h"
 #include "mapping/scan_refinement.h"
 #include "pipeline/session_report.h"
@@ -26,6 +27,25 @@ std::vector<mapping::ContextLandmark> MovedLandmarks(std::vector<mapping::Contex
     landmark.covariance = r * landmark.covariance * r.transpose();
   }
   return landmarks;
+}
+
+// Measures how much the filter's and the fused map contradict themselves (report "consistency")
+// and, when the fused one does more (fused_map.fall_back_to_filter), puts the filter's map in
+// its place. Returns whether it did.
+bool FallBackWhenLessConsistent(const std::vector<frontend::SensorFrame>& frames, const MapProduct& filtered,
+                                const SlamConfig& config, FusedStageResult* stage) {
+  const backend::FusedMapOptions& options = config.fused_map;
+  const backend::MapConsistency filter =
+      backend::MeasureMapConsistency(frames, filtered.trajectory, config.insertion, options.consistency);
+  const backend::MapConsistency fused =
+      backend::MeasureMapConsistency(frames, stage->map.trajectory, config.insertion, options.consistency);
+  const bool fall_back = options.fall_back_to_filter && backend::FusedMapIsLessConsistent(filter, fused, options);
+  stage->report["consistency"] = {{"filter_misfit_m", filter.mean_misfit_m},
+                                  {"fused_misfit_m", fused.mean_misfit_m},
+                                  {"filter_comparisons", filter.comparisons},
+                                  {"fused_comparisons", fused.comparisons}};
+  if (fall_back) stage->map = filtered;
+  return fall_back;
 }
 
 }  // namespace
@@ -94,6 +114,10 @@ frontend::Result<FusedStageResult> FuseAndRender(const std::vector<frontend::Sen
                               {"theta_rad", fused_map_report.moved_by.theta_rad}};
   stage.report["graph_frame"] = "map";  // graph.g2o is moved with the map
   stage.report["seconds"]["fused_map"] = SecondsSince(fused_map_start);
+  const auto consistency_start = Clock::now();
+  const bool fell_back = FallBackWhenLessConsistent(frames, filtered, config, &stage);
+  stage.report["seconds"]["consistency"] = SecondsSince(consistency_start);
+  stage.report["published"] = fell_back ? "filter" : "fused";
   return stage;
 }
 

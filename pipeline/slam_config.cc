@@ -186,6 +186,14 @@ void VisitFusedMapFields(Config& c, Visitor& visit) {
         c.fused_map.refinement.recovery_search.min_known_fraction);
   visit("fused_map.rounds", c.fused_map.rounds);
   visit("fused_map.anchor_to_start", c.fused_map.anchor_to_start);
+  visit("fused_map.fall_back_to_filter", c.fused_map.fall_back_to_filter);
+  visit("fused_map.fallback_misfit_ratio", c.fused_map.fallback_misfit_ratio);
+  visit("fused_map.fallback_misfit_margin_m", c.fused_map.fallback_misfit_margin_m);
+  visit("fused_map.consistency.resolution_m", c.fused_map.consistency.resolution_m);
+  visit("fused_map.consistency.blocks", c.fused_map.consistency.blocks);
+  visit("fused_map.consistency.scan_stride", c.fused_map.consistency.scan_stride);
+  visit("fused_map.consistency.max_misfit_m", c.fused_map.consistency.max_misfit_m);
+  visit("fused_map.consistency.beam_stride", c.fused_map.consistency.beam_stride);
 }
 
 template <typename Config, typename Visitor>

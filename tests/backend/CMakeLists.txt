@@ -14,6 +14,7 @@ contextslam_add_test(backend_tests
     graph_travel_test.cc
     keyframes_test.cc
     loop_closures_test.cc
+    map_consistency_test.cc
     odometry_calibration_test.cc
     online_fusion_test.cc
     point_in_pose_residual_test.cc

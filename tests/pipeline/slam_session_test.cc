@@ -233,6 +233,30 @@ TEST(SlamSessionTest, FinishedAsAnotherVariantItGivesThatVariantsOwnSession) {
   ExpectSameTrajectory(as_contextslam.value().map.trajectory, expected.value().filter->trajectory);
 }
 
+TEST(SlamSessionTest, AFusedMapThatAgreesLessThanTheFiltersGivesWayToIt) {
+  std::vector<frontend::SensorFrame> frames = SampleFrames();
+  frames.resize(frames.size() / 2);
+  SessionOptions fused;
+  fused.online_graph = false;
+  // Any misfit above the filter's counts as worse: the fallback is forced.
+  SessionOptions strict = fused;
+  strict.config.fused_map.fallback_misfit_ratio = 1e-9;
+  strict.config.fused_map.fallback_misfit_margin_m = 0.0;
+  SlamSession session(fused);
+  for (const auto& frame : frames) session.AddFrame(frame);
+  auto product = session.Finish(strict);
+  ASSERT_TRUE(product) << product.error().ToString();
+  const SessionProduct& p = product.value();
+  const nlohmann::json& consistency = p.backend_report["consistency"];
+  EXPECT_GT(consistency["fused_comparisons"].get<double>(), 1e5);
+  EXPECT_GT(consistency["fused_misfit_m"].get<double>(), 0.0);
+  EXPECT_EQ(p.backend_report["published"], "filter");
+  ASSERT_TRUE(p.filter.has_value());
+  ExpectSameTrajectory(p.map.trajectory, p.filter->trajectory);
+  EXPECT_EQ(Pgm(p.map.grid), Pgm(p.filter->grid));
+  EXPECT_TRUE(p.graph.has_value()) << "the graph is still written, beside the report's verdict";
+}
+
 TEST(SlamSessionTest, FinishWithoutFramesIsAnError) {
   SlamSession session(SessionOptions{});
   auto product = session.Finish();
