@@ -21,9 +21,10 @@ function(contextslam_target_options target)
 endfunction()
 
 # contextslam_add_benchmark(name source lib ...): a Google Benchmark executable, built only when
-# the library is installed; CONTEXTSLAM_SOURCE_DIR lets it find the bundled data.
+# the library is installed and the build is not sanitized (timings under the sanitizers mean
+# nothing); CONTEXTSLAM_SOURCE_DIR lets it find the bundled data.
 function(contextslam_add_benchmark name source)
-  if(NOT CONTEXTSLAM_HAVE_BENCHMARK)
+  if(NOT CONTEXTSLAM_HAVE_BENCHMARK OR CONTEXTSLAM_SANITIZE)
     return()
   endif()
   add_executable(${name} ${source})

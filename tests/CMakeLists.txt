@@ -4,8 +4,15 @@ include(GoogleTest)
 # executable. LABELS go on every test it holds: `slow` marks the end-to-end runs, so that
 # `ctest -LE slow` is the fast inner loop. One label only: gtest_discover_tests flattens lists
 # in PROPERTIES, so "a;b" would not reach LABELS intact.
+# Which executables labelled `slow` are built: "all", or a list of names (the sanitizer build of
+# CI runs only some of them, and builds only those).
+set(CONTEXTSLAM_SLOW_TESTS "all" CACHE STRING "Slow test executables to build: all, or a list of names")
+
 function(contextslam_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(ARG_LABELS STREQUAL "slow" AND NOT CONTEXTSLAM_SLOW_TESTS STREQUAL "all" AND NOT name IN_LIST CONTEXTSLAM_SLOW_TESTS)
+    return()
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE

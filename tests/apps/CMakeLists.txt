@@ -8,5 +8,7 @@ contextslam_add_test(apps_e2e_tests
     study_command_test.cc
   LIBS contextslam::cli nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs
   LABELS slow)
-target_compile_definitions(apps_e2e_tests PRIVATE CONTEXTSLAM_BINARY="$<TARGET_FILE:contextslam>")
-add_dependencies(apps_e2e_tests contextslam)
+if(TARGET apps_e2e_tests)  # not built when CONTEXTSLAM_SLOW_TESTS leaves it out
+  target_compile_definitions(apps_e2e_tests PRIVATE CONTEXTSLAM_BINARY="$<TARGET_FILE:contextslam>")
+  add_dependencies(apps_e2e_tests contextslam)
+endif()
