@@ -22,7 +22,6 @@ target_sources(contextslam_backend PRIVATE
   online_fusion.cc
   pose_graph.cc
   scan_closure_search.cc
-  scan_degeneracy.cc
   scan_loop_closure.cc
   smooth_scan_refinement.cc
   submaps.cc

@@ -15,7 +15,7 @@
 #include "backend/graph_travel.h"
 #include "backend/odometry_calibration.h"
 #include "backend/scan_closure_search.h"
-#include "backend/scan_degeneracy.h"
+#include "mapping/scan_degeneracy.h"
 
 namespace contextslam::backend {
 namespace {
@@ -74,7 +74,7 @@ class GraphBuilder {
     const ClosureQuery* prepared = prematcher_.Get(k);
     Eigen::Matrix2d spread = 0.5 * Eigen::Matrix2d::Identity();
     if (weigh_by_surfaces) {
-      spread = SurfaceNormalSpread(
+      spread = mapping::SurfaceNormalSpread(
           prepared != nullptr ? prepared->scan.end_points
                               : mapping::PrepareScan(frames_[keyframes_[k]].scan, matcher_.options()).end_points);
     }
@@ -95,7 +95,7 @@ class GraphBuilder {
         const Eigen::Matrix2d r = Rotation(motion.theta_rad);
         const Eigen::Matrix2d both = 0.5 * (previous_spread_ + r * spread * r.transpose());
         information.topLeftCorner<2, 2>() =
-            information(0, 0) * MatchInformationShare(both, options_.degenerate_match_floor);
+            information(0, 0) * mapping::MatchInformationShare(both, options_.degenerate_match_floor);
       }
       graph_.pose_edges.push_back({id - 1, id, motion.x_m, motion.y_m, motion.theta_rad, information});
       if (options_.odometry_edges) {

@@ -12,6 +12,7 @@ target_sources(contextslam_mapping PRIVATE
   rbpf.cc
   resampling.cc
   scan_inserter.cc
+  scan_degeneracy.cc
   scan_matcher.cc
   scan_refinement.cc
 )

@@ -1,5 +1,9 @@
 #include "mapping/context_map.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 namespace contextslam::mapping {
 
 std::optional<std::size_t> ContextMap::Associate(const std::string& text, const RangeBearing& measured,
@@ -22,9 +26,25 @@ double ContextMap::LogLikelihood(const std::vector<frontend::ContextObservation>
   double sum = 0.0;
   for (const auto& o : observations) {
     const RangeBearing measured = ToRangeBearing(o.position_m);
-    const auto match = Associate(o.text, measured, pose, options);
-    sum +=
-        match ? landmarks_[*match].LogLikelihood(measured, pose, options.noise) : options.new_landmark_log_likelihood;
+    if (const auto match = Associate(o.text, measured, pose, options)) {
+      sum += landmarks_[*match].LogLikelihood(measured, pose, options.noise);
+      continue;
+    }
+    const double p = options.same_landmark_probability;
+    double same = -std::numeric_limits<double>::infinity();  // the likeliest landmark of the text
+    if (p > 0.0) {
+      for (const ContextLandmark& landmark : landmarks_) {
+        if (landmark.text == o.text) same = std::max(same, landmark.LogLikelihood(measured, pose, options.noise));
+      }
+    }
+    if (same == -std::numeric_limits<double>::infinity()) {
+      sum += options.new_landmark_log_likelihood;
+      continue;
+    }
+    // log(p e^same + (1 - p) e^new), without underflow
+    const double other = std::log1p(-p) + options.new_landmark_log_likelihood;
+    const double top = std::max(std::log(p) + same, other);
+    sum += top + std::log(std::exp(std::log(p) + same - top) + std::exp(other - top));
   }
   return sum;
 }
@@ -45,6 +65,9 @@ std::string ContextMapOptions::Validate() const {
   if (!(noise.sigma_range_m > 0.0)) return "noise.sigma_range_m must be positive";
   if (!(noise.sigma_bearing_rad > 0.0)) return "noise.sigma_bearing_rad must be positive";
   if (!(gate_mahalanobis_squared > 0.0)) return "gate_mahalanobis_squared must be positive";
+  if (!(same_landmark_probability >= 0.0 && same_landmark_probability < 1.0)) {
+    return "same_landmark_probability must be in [0, 1)";
+  }
   return "";
 }
 

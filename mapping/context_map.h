@@ -16,6 +16,11 @@ struct ContextMapOptions {
   // log density of a detection that starts a new landmark (per m·rad): about uniform over the
   // camera's field (3 m × 2 rad).
   double new_landmark_log_likelihood = -1.8;
+  // A detection of a text the particle maps, but outside the gate of every landmark of that
+  // text: with this probability it is of the nearest one (the particle's pose is wrong), else a
+  // new instance of the text or a misread (the new-landmark density). 0: always the latter, so a
+  // particle that disagrees with its own landmarks loses nothing by it.
+  double same_landmark_probability = 0.0;
 
   // Empty when valid, else "<field> <reason>" (the field's path within this struct).
   std::string Validate() const;
@@ -32,7 +37,9 @@ class ContextMap {
                                        const frontend::Pose2& pose, const ContextMapOptions& options) const;
 
   // log Pr(o_t | K, pose) of Eqs. 9–10: the sum over 'observations' (robot frame) of the
-  // associated landmark's log-likelihood, or the new-landmark constant.
+  // associated landmark's log-likelihood, or for a text seen outside the gate the mixture of the
+  // nearest same-text landmark's and the new-landmark density (same_landmark_probability), or
+  // for a new text the new-landmark constant.
   double LogLikelihood(const std::vector<frontend::ContextObservation>& observations, const frontend::Pose2& pose,
                        const ContextMapOptions& options) const;
 

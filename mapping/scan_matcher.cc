@@ -6,8 +6,11 @@
 #include <limits>
 
 #include <tbb/parallel_invoke.h>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include "mapping/non_positive_exp.h"
+#include "mapping/scan_degeneracy.h"
 
 namespace contextslam::mapping {
 
@@ -25,6 +28,7 @@ PreparedScan PrepareScan(const frontend::LaserScan& scan, const ScanMatcherOptio
     prepared.end_points.push_back(scan.laser_offset.Translation() + scan.ranges_m[i] * direction);
   }
   prepared.beams = prepared.end_points.size();
+  prepared.surface_spread = SurfaceNormalSpread(prepared.end_points);
   return prepared;
 }
 
@@ -157,8 +161,19 @@ ScanMatch ScanMatcher::Match(const OccupancyGrid& grid, const frontend::Pose2& i
   double angular = options_.angular_step_rad;
   double score = 0.0;
   // The climb sees every beam: its final score is the pose's full score (times its gain).
-  const frontend::Pose2 pose =
+  frontend::Pose2 pose =
       HillClimb(grid, initial, initial, scan, 1, options_.refinements, parallel_moves, &linear, &angular, &score);
+  if (options_.min_surface_spread > 0.0) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> spread(scan.surface_spread);
+    if (spread.eigenvalues()(0) < options_.min_surface_spread) {
+      // The unfixed direction in the world frame, and the climb's move along it taken back.
+      const Eigen::Vector2d along = Eigen::Rotation2Dd(pose.theta_rad) * spread.eigenvectors().col(0);
+      const Eigen::Vector2d moved = pose.Translation() - initial.Translation();
+      const Eigen::Vector2d kept = pose.Translation() - along.dot(moved) * along;
+      pose = {kept.x(), kept.y(), pose.theta_rad};
+      score = Score(grid, pose, scan, 1) * OdometryGain(pose, initial);
+    }
+  }
   return {pose, score, score > options_.min_score};
 }
 
@@ -240,6 +255,7 @@ std::string ScanMatcherOptions::Validate() const {
   if (min_beam_spacing_rad < 0.0) return "min_beam_spacing_rad must not be negative";
   if (!(linear_odometry_reliability >= 0.0)) return "linear_odometry_reliability must not be negative";
   if (!(angular_odometry_reliability >= 0.0)) return "angular_odometry_reliability must not be negative";
+  if (!(min_surface_spread >= 0.0 && min_surface_spread <= 0.5)) return "min_surface_spread must be in [0, 0.5]";
   return "";
 }
 

@@ -44,6 +44,11 @@ struct ScanMatcherOptions {
   // scan see nearly the same surface and are not independent; counting them all would make the
   // likelihood, and so the particle weights, more peaked the denser the laser.
   double min_beam_spacing_rad = 0.0174;
+  // A direction in which the scan's surfaces face less than this (an eigenvalue of its
+  // SurfaceNormalSpread, ½ both ways in a room, ~0 along a corridor) is one the scan does not
+  // fix: the match keeps its start's position along it, instead of sliding on the score's
+  // noise. 0: the climb alone decides.
+  double min_surface_spread = 0.02;
   // Beams longer than this are not matched (their end point is too uncertain).
   double max_range_m = 30.0;
   // Beams whose static weight is below this (they hit a moving person) are not matched. Not a
@@ -60,6 +65,7 @@ struct PreparedScan {
   std::vector<Eigen::Vector2d> end_points;  // robot frame, metres
   std::vector<Eigen::Vector2d> directions;  // unit beam directions, robot frame
   std::size_t beams = 0;
+  Eigen::Matrix2d surface_spread = 0.5 * Eigen::Matrix2d::Identity();  // SurfaceNormalSpread, robot frame
 };
 
 PreparedScan PrepareScan(const frontend::LaserScan& scan, const ScanMatcherOptions& options);
@@ -83,7 +89,8 @@ class ScanMatcher {
   double LogLikelihood(const OccupancyGrid& grid, const frontend::Pose2& pose, const PreparedScan& scan) const;
 
   // Hill climbing from 'initial' (world frame) to the pose of best score (times the odometry
-  // gain, which is 1 at 'initial'; the score returned includes it). With 'parallel_moves'
+  // gain, which is 1 at 'initial'; the score returned includes it), then back to the initial
+  // position along any direction the scan does not fix (options' min_surface_spread). With 'parallel_moves'
   // the candidate moves of each step are scored concurrently (in the calling TBB arena); the
   // result is the same, bit for bit, as the choice among the scores stays sequential. Worth it
   // only where nothing else runs in parallel: one move is a few microseconds of work.

@@ -72,6 +72,7 @@ void VisitFilterFields(Config& c, Visitor& visit) {
   visit("rbpf.matcher.angular_odometry_reliability", c.rbpf.matcher.angular_odometry_reliability);
   visit("rbpf.matcher.min_score", c.rbpf.matcher.min_score);
   visit("rbpf.matcher.min_beam_spacing_rad", c.rbpf.matcher.min_beam_spacing_rad);
+  visit("rbpf.matcher.min_surface_spread", c.rbpf.matcher.min_surface_spread);
   visit("rbpf.matcher.max_range_m", c.rbpf.matcher.max_range_m);
   visit("rbpf.proposal.linear_range_m", c.rbpf.proposal.linear_range_m);
   visit("rbpf.proposal.linear_step_m", c.rbpf.proposal.linear_step_m);
@@ -81,6 +82,7 @@ void VisitFilterFields(Config& c, Visitor& visit) {
   visit("rbpf.context.noise.sigma_bearing_rad", c.rbpf.context.noise.sigma_bearing_rad);
   visit("rbpf.context.gate_mahalanobis_squared", c.rbpf.context.gate_mahalanobis_squared);
   visit("rbpf.context.new_landmark_log_likelihood", c.rbpf.context.new_landmark_log_likelihood);
+  visit("rbpf.context.same_landmark_probability", c.rbpf.context.same_landmark_probability);
   visit("refinement.enabled", c.refinement.enabled);
   visit("refinement.max_shift_m", c.refinement.max_shift_m);
   visit("refinement.max_turn_rad", c.refinement.max_turn_rad);

@@ -23,7 +23,6 @@ contextslam_add_test(backend_tests
     relative_pose_residual_test.cc
     smooth_scan_refinement_test.cc
     scan_closure_search_test.cc
-    scan_degeneracy_test.cc
     scan_loop_closure_test.cc
     submaps_test.cc
     square_loop_solve_test.cc

@@ -10,6 +10,7 @@ contextslam_add_test(mapping_tests
     non_positive_exp_test.cc
     occupancy_grid_test.cc
     resampling_test.cc
+    scan_degeneracy_test.cc
     scan_matcher_test.cc
     scan_refinement_test.cc
     scan_inserter_test.cc

@@ -133,5 +133,33 @@ TEST_F(ContextMapTest, LogLikelihoodUsesTheNewLandmarkConstantForUnmatchedDetect
               on_landmark - 0.5 * 0.05 * 0.05 / (2.0 * sr2 + 1e-6), 1e-9);
 }
 
+TEST_F(ContextMapTest, AKnownTextOutsideTheGateCountsAgainstThePoseWhenItIsLikelyTheSameSign) {
+  ContextMapOptions options = options_;
+  options.new_landmark_log_likelihood = -3.7;
+  // "PASTA" 0.5 m ahead: outside both landmarks' gates (they are 2.24 m away).
+  const std::vector<ContextObservation> off = {Seen("PASTA", 0.5, 0.0)};
+  EXPECT_NEAR(map_.LogLikelihood(off, origin_, options), -3.7, 1e-12) << "probability 0: a new landmark";
+  options.same_landmark_probability = 0.9;
+  // Far outside the gate the same-landmark density vanishes: what is left is the 10 % that it is
+  // another sign.
+  EXPECT_NEAR(map_.LogLikelihood(off, origin_, options), std::log(0.1) - 3.7, 1e-6);
+  // Just outside the gate the mixture is the same-landmark density, mostly: between the two.
+  ContextMap one;
+  one.Update({Seen("RICE", 2.0, 0.0)}, origin_, options);
+  const double gate_edge_range = 2.0 + 0.05 * std::sqrt(2.0) * 3.2;  // d² ≈ 10.2 along the range
+  const std::vector<ContextObservation> edge = {Seen("RICE", gate_edge_range, 0.0)};
+  ContextMapOptions wide = options;
+  wide.gate_mahalanobis_squared = 100.0;  // the same detection inside a wider gate
+  const double inside = one.LogLikelihood(edge, origin_, wide);
+  const double mixture = one.LogLikelihood(edge, origin_, options);
+  EXPECT_NEAR(mixture, std::log(0.9 * std::exp(inside) + 0.1 * std::exp(-3.7)), 1e-9);
+  EXPECT_GT(mixture, std::log(0.1) - 3.7);
+  // A text the particle does not map is unaffected.
+  EXPECT_NEAR(map_.LogLikelihood({Seen("TEA", 0.5, 0.0)}, origin_, options), -3.7, 1e-12);
+  // The update still starts a new landmark: the mixture changes the weight, not the map.
+  map_.Update(off, origin_, options);
+  EXPECT_EQ(map_.landmarks().size(), 3u);
+}
+
 }  // namespace
 }  // namespace contextslam::mapping

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
+#include <Eigen/Eigenvalues>
 
 #include "tests/testing/synthetic_room.h"
 
@@ -180,6 +181,52 @@ TEST_F(ScanMatcherTest, ScoringTheMovesInParallelChangesNothing) {
     EXPECT_EQ(parallel.pose.y_m, sequential.pose.y_m);
     EXPECT_EQ(parallel.pose.theta_rad, sequential.pose.theta_rad);
     EXPECT_EQ(parallel.score, sequential.score);
+  }
+}
+
+// A hall 6 m wide and 200 m long, whose ends no 12 m beam reaches: a scan fixes the robot across
+// it and in heading, and says nothing about where along it. (Its walls are 3 m away: between
+// beams 1° apart a centimetre of range noise turns a surface normal by about 6°, so the scan's
+// SurfaceNormalSpread shows what it is; at 1 m they turn by tens of degrees.)
+std::vector<testing::Segment> Corridor() { return {{{-100.0, 0.0}, {100.0, 0.0}}, {{-100.0, 6.0}, {100.0, 6.0}}}; }
+
+LaserScan CorridorScan(const Pose2& pose, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  LaserScan scan;
+  scan.angle_min_rad = -M_PI;
+  scan.angle_increment_rad = 2.0 * M_PI / 360.0;
+  scan.range_min_m = 0.05;
+  scan.range_max_m = 12.0;
+  for (int i = 0; i < 360; ++i) {
+    const double angle = pose.theta_rad + scan.BeamAngle(static_cast<std::size_t>(i));
+    const double r = testing::CastRay(Corridor(), pose.Translation(), {std::cos(angle), std::sin(angle)});
+    scan.ranges_m.push_back(static_cast<float>(r < scan.range_max_m ? r + noise(rng) : scan.range_max_m));
+  }
+  return scan;
+}
+
+TEST(ScanMatcherCorridorTest, AScanThatFixesOnlyTheCrossDirectionDoesNotSlideAlongTheCorridor) {
+  OccupancyGrid grid;
+  for (int i = -20; i <= 20; ++i) {
+    const Pose2 pose(0.5 * i, 3.0, 0.0);
+    InsertScan(pose, CorridorScan(pose, 1000 + static_cast<std::uint64_t>(i + 20)), {}, &grid);
+  }
+  const ScanMatcher matcher{ScanMatcherOptions()};
+  const Pose2 truth(0.3, 3.1, 0.05);
+  const PreparedScan scan = PrepareScan(CorridorScan(truth, 7), matcher.options());
+  // Started where the odometry says, 0.2 m ahead of the truth (which no scan can tell) and off
+  // across and in heading (which it can): across and heading come back, along stays.
+  EXPECT_LT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scan.surface_spread).eigenvalues()(0),
+            matcher.options().min_surface_spread);
+  for (const Pose2& start : {truth, Pose2(0.5, 3.0, 0.0), Pose2(0.1, 3.2, 0.1)}) {
+    const ScanMatch match = matcher.Match(grid, start, scan);
+    ASSERT_TRUE(match.ok);
+    // A cell across: the walls 3 m away are hit mostly at a slant, and fewer beams fix y than in
+    // the room above.
+    EXPECT_NEAR(match.pose.y_m, truth.y_m, 0.05) << "from " << start.x_m << " " << start.y_m;
+    EXPECT_NEAR(match.pose.theta_rad, truth.theta_rad, kHeadingToleranceRad) << "from " << start.theta_rad;
+    EXPECT_NEAR(match.pose.x_m, start.x_m, kPositionToleranceM) << "slid along the corridor from " << start.x_m;
   }
 }
 

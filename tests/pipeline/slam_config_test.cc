@@ -207,6 +207,8 @@ const BadValue kBadValues[] = {
     {"rbpf:\n  resample_threshold: 1.5\n", "rbpf.resample_threshold"},
     {"rbpf:\n  motion:\n    srt: -0.1\n", "rbpf.motion.srt"},
     {"rbpf:\n  matcher:\n    kernel_size: 9\n", "rbpf.matcher.kernel_size"},
+    {"rbpf:\n  matcher:\n    min_surface_spread: 0.6\n", "rbpf.matcher.min_surface_spread"},
+    {"rbpf:\n  context:\n    same_landmark_probability: 1\n", "rbpf.context.same_landmark_probability"},
     {"rbpf:\n  matcher:\n    angular_odometry_reliability: -1\n", "rbpf.matcher.angular_odometry_reliability"},
     {"rbpf:\n  proposal:\n    linear_step_m: 0\n", "rbpf.proposal.linear_step_m"},
     {"rbpf:\n  context:\n    noise:\n      sigma_bearing_rad: 0\n", "rbpf.context.noise.sigma_bearing_rad"},

@@ -1,11 +1,11 @@
-#include "backend/scan_degeneracy.h"
+#include "mapping/scan_degeneracy.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
 
-namespace contextslam::backend {
+namespace contextslam::mapping {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -74,4 +74,4 @@ TEST(MatchInformationShareTest, KeepsTheFloorAlongACorridorAndAllOfItInARoom) {
 }
 
 }  // namespace
-}  // namespace contextslam::backend
+}  // namespace contextslam::mapping

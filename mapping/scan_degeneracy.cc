@@ -1,10 +1,10 @@
-#include "backend/scan_degeneracy.h"
+#include "mapping/scan_degeneracy.h"
 
 #include <algorithm>
 
 #include <Eigen/Eigenvalues>
 
-namespace contextslam::backend {
+namespace contextslam::mapping {
 
 Eigen::Matrix2d SurfaceNormalSpread(const std::vector<Eigen::Vector2d>& end_points, double max_gap_m, int min_normals) {
   Eigen::Matrix2d sum = Eigen::Matrix2d::Zero();
@@ -30,4 +30,4 @@ Eigen::Matrix2d MatchInformationShare(const Eigen::Matrix2d& spread, double floo
   return eigen.eigenvectors() * share.asDiagonal() * eigen.eigenvectors().transpose();
 }
 
-}  // namespace contextslam::backend
+}  // namespace contextslam::mapping

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-namespace contextslam::backend {
+namespace contextslam::mapping {
 
 // How a scan's surfaces face, in its own frame: the mean of n nᵀ over the unit normals n of its
 // end points (each from the two beams beside it, when both end within 'max_gap_m'), a 2×2
@@ -19,4 +19,4 @@ Eigen::Matrix2d SurfaceNormalSpread(const std::vector<Eigen::Vector2d>& end_poin
 // A floor of 1 leaves the information whole in every direction.
 Eigen::Matrix2d MatchInformationShare(const Eigen::Matrix2d& spread, double floor);
 
-}  // namespace contextslam::backend
+}  // namespace contextslam::mapping
