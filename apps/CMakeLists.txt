@@ -3,7 +3,9 @@ add_library(contextslam_cli STATIC)
 add_library(contextslam::cli ALIAS contextslam_cli)
 target_sources(contextslam_cli PRIVATE
   bench_command.cc
+  convert_command.cc
   eval_command.cc
+  info_command.cc
   map_command.cc
   online_bench.cc
   optimize_command.cc

@@ -4,14 +4,16 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/bench_command.h"
+#include "apps/convert_command.h"
 #include "apps/eval_command.h"
+#include "apps/info_command.h"
 #include "apps/map_command.h"
 #include "apps/optimize_command.h"
 #include "apps/simulate_command.h"
 #include "apps/study_command.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"contextslam: occupancy maps annotated with text landmarks, from CARMEN logs"};
+  CLI::App app{"contextslam: occupancy maps annotated with text landmarks, from CARMEN logs and ROS bags"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "contextslam 0.1.0");
 
@@ -27,6 +29,10 @@ int main(int argc, char** argv) {
   CLI::App* optimize = contextslam::apps::AddOptimizeCommand(app, &optimize_options);
   contextslam::apps::StudyCommandOptions study_options;
   CLI::App* study = contextslam::apps::AddStudyCommand(app, &study_options);
+  contextslam::apps::ConvertCommandOptions convert_options;
+  CLI::App* convert = contextslam::apps::AddConvertCommand(app, &convert_options);
+  contextslam::apps::InfoCommandOptions info_options;
+  CLI::App* info = contextslam::apps::AddInfoCommand(app, &info_options);
 
   try {
     app.parse(argc, argv);
@@ -38,6 +44,8 @@ int main(int argc, char** argv) {
   if (eval->parsed()) return contextslam::apps::RunEvalCommand(eval_options);
   if (bench->parsed()) return contextslam::apps::RunBenchCommand(bench_options);
   if (optimize->parsed()) return contextslam::apps::RunOptimizeCommand(optimize_options);
+  if (convert->parsed()) return contextslam::apps::RunConvertCommand(convert_options);
+  if (info->parsed()) return contextslam::apps::RunInfoCommand(info_options);
   if (study->parsed()) {
     return contextslam::apps::RunStudyCommand(study_options, study->get_subcommand("merge")->parsed());
   }

@@ -131,9 +131,19 @@ std::optional<std::string> WriteOutputs(const std::filesystem::path& dir, const 
 
 }  // namespace
 
+void AddBagTopicOptions(CLI::App& command, frontend::BagTopicOptions* topics) {
+  command.add_option("--scan-topic", topics->scan_topic, "ROS bag: sensor_msgs/LaserScan topic (default: the only one)");
+  command.add_option("--odom-topic", topics->odom_topic,
+                     "ROS bag: nav_msgs/Odometry topic (default: the only one; none: /tf from --odom-frame)");
+  command.add_option("--odom-frame", topics->odom_frame, "ROS bag: odometry frame in /tf")->capture_default_str();
+  command.add_option("--base-frame", topics->base_frame, "ROS bag: robot frame in /tf")->capture_default_str();
+  command.add_option("--context-topic", topics->context_topic,
+                     "ROS bag: std_msgs/String topic of CONTEXT payloads (default: /context if present)");
+}
+
 CLI::App* AddMapCommand(CLI::App& app, MapCommandOptions* o) {
-  CLI::App* map = app.add_subcommand("map", "Build a map from a CARMEN log (plain or .gz)");
-  map->add_option("LOG", o->log_path, "CARMEN log file")->check(CLI::ExistingFile);
+  CLI::App* map = app.add_subcommand("map", "Build a map from a CARMEN log (plain or .gz) or a ROS 1 bag");
+  map->add_option("LOG", o->log_path, "CARMEN log or ROS 1 bag (told apart by content)")->check(CLI::ExistingFile);
   map->add_option("-o,--output", o->output_dir, "Output folder (created if needed)");
   map->add_option("--config", o->config_path, "YAML configuration (see --print-config)")->check(CLI::ExistingFile);
   map->add_option("--method", o->method, "Mapping method")
@@ -152,6 +162,7 @@ CLI::App* AddMapCommand(CLI::App& app, MapCommandOptions* o) {
   map->add_option("--max-range", o->max_range_m,
                   "Ranges at or beyond this are no-returns, metres, whatever the log says (log.laser.max_range_m)");
   map->add_option("--resolution", o->resolution_m, "Grid cell size in metres (grid.resolution_m)");
+  AddBagTopicOptions(*map, &o->bag);
   return map;
 }
 
@@ -169,7 +180,7 @@ int RunMapCommand(const MapCommandOptions& options) {
   if (options.output_dir.empty()) return Fail("-o DIR is required (see --help)");
 
   frontend::CarmenReadReport log_report;
-  auto frames = pipeline::ReadLogFrames(options.log_path, config.value().log, &log_report);
+  auto frames = pipeline::ReadLogFrames(options.log_path, config.value().log, &log_report, options.bag);
   if (!frames) return Fail(frames.error().ToString());
   const double read_s = SecondsSince(start);
 

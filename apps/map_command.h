@@ -5,6 +5,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "frontend/ros_bag_reader.h"
+
 namespace contextslam::apps {
 
 // What `contextslam map` was asked to do; command-line values override the configuration file.
@@ -24,7 +26,12 @@ struct MapCommandOptions {
   std::optional<double> reorder_window_s;
   std::optional<double> max_range_m;
   std::optional<double> resolution_m;
+  // Which topics and frames of a ROS bag to read.
+  frontend::BagTopicOptions bag;
 };
+
+// Adds --scan-topic, --odom-topic, --odom-frame, --base-frame and --context-topic to 'command'.
+void AddBagTopicOptions(CLI::App& command, frontend::BagTopicOptions* topics);
 
 // Adds the `map` subcommand to 'app'; when it is chosen, RunMapCommand(*options) runs it.
 CLI::App* AddMapCommand(CLI::App& app, MapCommandOptions* options);

@@ -61,3 +61,34 @@ else()
   set(CONTEXTSLAM_HAVE_BENCHMARK OFF)
   message(STATUS "Google Benchmark not found (Debian package 'libbenchmark-dev'): benchmarks are not built.")
 endif()
+
+# ROS 1 bag storage and message headers (Debian's librosbag-storage-dev and the *-msgs-dev
+# packages). Their own CMake configurations need catkin and ament, so the headers and libraries
+# are found directly. Five dependencies keep their headers one folder deeper, in a folder of
+# their own name.
+find_path(CONTEXTSLAM_ROSBAG_INCLUDE_DIR rosbag/bag.h)
+find_path(CONTEXTSLAM_ROS_MSGS_INCLUDE_DIR sensor_msgs/LaserScan.h)
+set(contextslam_ros_libraries rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
+set(contextslam_ros_library_paths)
+foreach(library ${contextslam_ros_libraries})
+  find_library(CONTEXTSLAM_ROS_${library}_LIBRARY NAMES ${library})
+  if(NOT CONTEXTSLAM_ROS_${library}_LIBRARY)
+    message(FATAL_ERROR "contextslam needs lib${library}: install the Debian packages 'librosbag-storage-dev' "
+                        "'libsensor-msgs-dev' 'libnav-msgs-dev' 'libtf2-msgs-dev' 'libstd-msgs-dev'.")
+  endif()
+  list(APPEND contextslam_ros_library_paths ${CONTEXTSLAM_ROS_${library}_LIBRARY})
+endforeach()
+if(NOT CONTEXTSLAM_ROSBAG_INCLUDE_DIR OR NOT CONTEXTSLAM_ROS_MSGS_INCLUDE_DIR)
+  message(FATAL_ERROR "contextslam needs the ROS bag and message headers: install the Debian packages "
+                      "'librosbag-storage-dev' 'libsensor-msgs-dev' 'libnav-msgs-dev' 'libtf2-msgs-dev' 'libstd-msgs-dev'.")
+endif()
+set(contextslam_ros_include_dirs ${CONTEXTSLAM_ROSBAG_INCLUDE_DIR})
+foreach(nested pluginlib class_loader rcpputils rcutils ament_index_cpp)
+  if(EXISTS ${CONTEXTSLAM_ROSBAG_INCLUDE_DIR}/${nested}/${nested})
+    list(APPEND contextslam_ros_include_dirs ${CONTEXTSLAM_ROSBAG_INCLUDE_DIR}/${nested})
+  endif()
+endforeach()
+add_library(contextslam_ros_bag INTERFACE IMPORTED)
+# As system headers: their warnings are not ours.
+target_include_directories(contextslam_ros_bag SYSTEM INTERFACE ${contextslam_ros_include_dirs})
+target_link_libraries(contextslam_ros_bag INTERFACE ${contextslam_ros_library_paths})

@@ -6,14 +6,22 @@ target_sources(contextslam_frontend PRIVATE
   carmen_log_reader.cc
   carmen_log_writer.cc
   file_io.cc
+  log_format.cc
+  log_summary.cc
   odometry_repair.cc
+  odometry_track.cc
   percent_encoding.cc
   pgm_reader.cc
   png_writer.cc
+  ros_bag_reader.cc
+  ros_bag_summary.cc
+  ros_bag_writer.cc
+  ros_conversions.cc
   sensor_frames.cc
   trajectory_io.cc
 )
 target_link_libraries(contextslam_frontend
   PUBLIC Eigen3::Eigen
-  PRIVATE ZLIB::ZLIB PNG::PNG)
+  PRIVATE ZLIB::ZLIB PNG::PNG contextslam_ros_bag)
 contextslam_target_options(contextslam_frontend)
+contextslam_add_benchmark(bench_ros_bag bench_ros_bag.cc contextslam::frontend)

@@ -105,6 +105,14 @@ std::string FormatCarmenLog(const CarmenLog& log) {
       "# CARMEN Logfile\n"
       "# message_name [message contents] ipc_timestamp ipc_hostname logger_timestamp\n"
       "# CONTEXT n text_1 x_1 y_1 z_1 ... text_n x_n y_n z_n (robot frame, text %-encoded)\n";
+  // Reserved from an estimate (a range takes about 5 characters, a line's other fields about
+  // 150), so that a large log's text is not held twice over by the string's doubling growth.
+  std::size_t estimate = text.size();
+  for (const auto& m : log.messages) {
+    const auto* laser = std::get_if<CarmenLaser>(&m);
+    estimate += 150 + (laser == nullptr ? 0 : 6 * (laser->scan.size() + laser->remissions.size()));
+  }
+  text.reserve(estimate);
   for (const auto& p : log.params) {
     LineBuilder line("PARAM");
     line.AddText(p.name).AddText(p.value);

@@ -16,3 +16,10 @@ contextslam_add_test(frontend_real_logs_tests
   SOURCES real_carmen_logs_test.cc
   LIBS contextslam::frontend ZLIB::ZLIB
   LABELS slow)
+
+# Reads the real ROS 1 bags of ../shared/data/bags/ against their CARMEN logs (skips without
+# them): `slow`.
+contextslam_add_test(frontend_real_bags_tests
+  SOURCES real_ros_bags_test.cc
+  LIBS contextslam::frontend
+  LABELS slow)
