@@ -9,6 +9,7 @@
 #include <numeric>
 #include <optional>
 #include <set>
+#include <unordered_map>
 #include <sstream>
 #include <vector>
 
@@ -377,10 +378,9 @@ CarmenLog Read(rosbag::Bag& bag, const CarmenReadOptions& options, const BagTopi
   for (const std::string* topic : {&chosen.odom, &chosen.context, &chosen.truth}) {
     if (!topic->empty()) wanted.push_back(*topic);
   }
-  // /tf is read with the rest when it is the odometry; else only if /tf_static lacks a mounting.
-  if (bag_topics.Has(kTfStaticTopic)) wanted.emplace_back(kTfStaticTopic);
-  bool read_tf = chosen.odom.empty();
-  if (read_tf) wanted.emplace_back(kTfTopic);
+  for (const char* tf_topic : {kTfTopic, kTfStaticTopic}) {
+    if (bag_topics.Has(tf_topic)) wanted.emplace_back(tf_topic);
+  }
 
   CarmenLog log;
   std::vector<std::string> message_topics;  // per message of 'log', for errors
@@ -389,15 +389,19 @@ CarmenLog Read(rosbag::Bag& bag, const CarmenReadOptions& options, const BagTopi
   MountingTree mounting;
   const std::string odom_frame = Frame(topic_options.odom_frame);
   const std::string base_frame = Frame(topic_options.base_frame);
-  // The transforms of one /tf or /tf_static message: mountings, and with no odometry topic the
-  // odometry.
+  // The odom -> base transforms of /tf by stamp, when the odometry is a topic: the robot's pose
+  // at a scan stamped exactly then (as a robot publishes with its scans).
+  std::unordered_map<double, Pose2> tf_odometry;
+  // The transforms of one /tf or /tf_static message: mountings, and the odometry.
   auto read_transforms = [&](const rosbag::MessageInstance& m) {
     const auto tf = Instantiate<tf2_msgs::TFMessage>(m, kTfType);
     for (const auto& t : tf->transforms) {
       const bool is_odometry = Frame(t.header.frame_id) == odom_frame && Frame(t.child_frame_id) == base_frame;
       if (!is_odometry) {
         mounting.Add(t, m.getTopic() == kTfStaticTopic);
-      } else if (chosen.odom.empty()) {
+      } else if (!chosen.odom.empty()) {
+        tf_odometry.emplace(Seconds(t.header.stamp), PoseOf(t.transform));
+      } else {
         CarmenOdometry odometry;
         odometry.stamp = StampOf(m, Seconds(t.header.stamp));
         odometry.odometry.timestamp_s = odometry.stamp.timestamp_s;
@@ -452,19 +456,6 @@ CarmenLog Read(rosbag::Bag& bag, const CarmenReadOptions& options, const BagTopi
     }
   }
 
-  const auto lacks_mounting = [&](const PendingLaser& l) {
-    return !l.frame.empty() && !mounting.Find(base_frame, l.frame);
-  };
-  if (!read_tf && bag_topics.Has(kTfTopic) && std::any_of(lasers.begin(), lasers.end(), lacks_mounting)) {
-    for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(std::string(kTfTopic)))) {
-      try {
-        read_transforms(m);
-      } catch (const ros::Exception& e) {
-        throw BagError{At(kTfTopic, Seconds(m.getTime())) + "cannot be read: " + e.what()};
-      }
-    }
-  }
-
   // Poses: the odometry at each scan's and each TRUEPOS' time, the mounting per laser frame.
   if (odometry_messages.empty()) {
     throw BagError{chosen.odom.empty() ? "no odometry: " + std::string(kTfTopic) + " has no transform " + odom_frame +
@@ -494,7 +485,8 @@ CarmenLog Read(rosbag::Bag& bag, const CarmenReadOptions& options, const BagTopi
       laser.type = LaserMessageType::kRobotLaser1;  // FLASER lines cannot say where the laser sits
     }
     laser.scan.laser_offset = mount;
-    const Odometry at_scan = track.At(laser.stamp.timestamp_s);
+    Odometry at_scan = track.At(laser.stamp.timestamp_s);
+    if (const auto tf = tf_odometry.find(laser.stamp.timestamp_s); tf != tf_odometry.end()) at_scan.pose = tf->second;
     laser.robot_pose = at_scan.pose;
     laser.recorded_laser_pose = no_offset ? at_scan.pose : at_scan.pose.Compose(mount);
     laser.laser_tv = at_scan.tv_mps;
@@ -502,7 +494,8 @@ CarmenLog Read(rosbag::Bag& bag, const CarmenReadOptions& options, const BagTopi
   }
   for (auto& message : log.messages) {
     if (auto* truth = std::get_if<CarmenTruePose>(&message)) {
-      truth->odom_pose = track.At(truth->stamp.timestamp_s).pose;
+      const auto tf = tf_odometry.find(truth->stamp.timestamp_s);
+      truth->odom_pose = tf != tf_odometry.end() ? tf->second : track.At(truth->stamp.timestamp_s).pose;
     }
   }
   if (lasers.empty()) throw BagError{"topic " + chosen.scan + " holds no message"};

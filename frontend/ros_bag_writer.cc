@@ -31,7 +31,9 @@ struct WriteError {
 
 ros::Time RosTime(double seconds, const std::string& what) {
   if (!(seconds >= 0.0 && seconds < 4294967296.0)) {
-    std::string reason = what + " at " + std::to_string(seconds) + " s: a ROS time holds 0 to 2^32 s only";
+    char text[32];
+    const auto printed = std::to_chars(text, text + sizeof text, seconds);
+    std::string reason = what + " at " + std::string(text, printed.ptr) + " s: a ROS time holds 0 to 2^32 s only";
     throw WriteError{std::move(reason)};
   }
   const RosStamp stamp = StampFromSeconds(seconds);
@@ -170,6 +172,21 @@ void WriteMessages(rosbag::Bag& bag, const CarmenLog& log) {
   // header.seq numbers each topic's messages in the log's order, which a reader follows where
   // stamps step back.
   std::map<std::string, std::uint32_t> seq;
+  // The odometry poses written to /tf by stamp: a scan or ground truth whose odometry pose is
+  // not among them gets its own /tf transform at its stamp, so that a reader finds it exactly.
+  std::map<double, Pose2> tf_poses;
+  const auto write_tf = [&](const Pose2& pose, const MessageStamp& when, const std::string& what) {
+    const auto written = tf_poses.find(when.timestamp_s);
+    if (written != tf_poses.end() && written->second.x_m == pose.x_m && written->second.y_m == pose.y_m &&
+        written->second.theta_rad == pose.theta_rad) {
+      return;
+    }
+    tf_poses[when.timestamp_s] = pose;
+    tf2_msgs::TFMessage tf;
+    tf.transforms.push_back(Transform(pose, RosTime(when.timestamp_s, what), kOdomFrame, kBaseFrame));
+    tf.transforms.back().header.seq = seq["/tf"]++;
+    writer.Write("/tf", RecordTime(when, what), tf, when.host);
+  };
   for (const CarmenMessage& message : log.messages) {
     if (const auto* odometry = std::get_if<CarmenOdometry>(&message)) {
       const ros::Time stamp = RosTime(odometry->stamp.timestamp_s, "ODOM");
@@ -183,17 +200,16 @@ void WriteMessages(rosbag::Bag& bag, const CarmenLog& log) {
       odom.twist.twist.linear.x = odometry->odometry.tv_mps;
       odom.twist.twist.angular.z = odometry->odometry.rv_radps;
       writer.Write("/odom", recorded, odom, odometry->stamp.host);
-      tf2_msgs::TFMessage tf;
-      tf.transforms.push_back(Transform(odometry->odometry.pose, stamp, kOdomFrame, kBaseFrame));
-      tf.transforms.back().header.seq = odom.header.seq;
-      writer.Write("/tf", recorded, tf, odometry->stamp.host);
+      write_tf(odometry->odometry.pose, odometry->stamp, "ODOM");
     } else if (const auto* laser = std::get_if<CarmenLaser>(&message)) {
       const std::string name = MessageName(message);
       const LaserChannel channel = ChannelOf(*laser);
+      write_tf(laser->robot_pose, laser->stamp, name);
       sensor_msgs::LaserScan scan = ScanMessage(*laser, RosTime(laser->stamp.timestamp_s, name), channel.frame);
       scan.header.seq = seq[channel.topic]++;
       writer.Write(channel.topic, RecordTime(laser->stamp, name), scan, laser->stamp.host);
     } else if (const auto* truth = std::get_if<CarmenTruePose>(&message)) {
+      write_tf(truth->odom_pose, truth->stamp, "TRUEPOS");
       nav_msgs::Odometry odom;
       odom.header.stamp = RosTime(truth->stamp.timestamp_s, "TRUEPOS");
       odom.header.seq = seq["/ground_truth"]++;

@@ -10,7 +10,8 @@ namespace contextslam::frontend {
 // Writes 'log' as a ROS 1 bag (lz4-compressed chunks) that ROS tools play as a robot's
 // recording and ReadRosBag reads back:
 //   /odom         nav_msgs/Odometry, odom -> base_link, per ODOM (velocities in the twist)
-//   /tf           tf2_msgs/TFMessage, odom -> base_link, per ODOM
+//   /tf           tf2_msgs/TFMessage, odom -> base_link, per ODOM, and at a scan's or
+//                 TRUEPOS' stamp when no ODOM there has its odometry pose
 //   /tf_static    tf2_msgs/TFMessage, base_link -> each laser frame, once
 //   /scan         sensor_msgs/LaserScan, frame laser (FLASER, ROBOTLASER1, RAWLASER1; RLASER on
 //                 /rear_scan, frame rear_laser; RAWLASERk on /scan_k)

@@ -11,6 +11,15 @@ contextslam_add_test(frontend_tests
     trajectory_io_test.cc
   LIBS contextslam::frontend ZLIB::ZLIB)
 
+# ROS 1 bags written by the tests with the rosbag library, read back and written.
+contextslam_add_test(frontend_bag_tests
+  SOURCES
+    odometry_track_test.cc
+    ros_bag_reader_test.cc
+    ros_bag_writer_test.cc
+    ros_conversions_test.cc
+  LIBS contextslam::frontend contextslam_ros_bag)
+
 # Reads the whole real CARMEN logs of ../shared/data/carmen/ (skips without them): `slow`.
 contextslam_add_test(frontend_real_logs_tests
   SOURCES real_carmen_logs_test.cc
