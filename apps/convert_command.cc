@@ -33,10 +33,12 @@ CLI::App* AddConvertCommand(CLI::App& app, ConvertCommandOptions* o) {
 }
 
 int RunConvertCommand(const ConvertCommandOptions& options) {
+  const auto format = frontend::DetectLogFormat(options.input);
+  if (!format) return Fail(format.error().ToString());
   frontend::CarmenReadOptions read_options;
-  // A CARMEN log keeps its line order (a bag numbers each topic's messages in it); a bag is
-  // read in time order.
-  read_options.file_order = true;
+  // A CARMEN log keeps its line order (a bag numbers each topic's messages in it); a bag, whose
+  // topics share no order at equal times, is read in time order.
+  read_options.file_order = format.value() == frontend::LogFormat::kCarmen;
   auto log = frontend::ReadLog(options.input, read_options, options.bag);
   if (!log) return Fail(log.error().ToString());
   const bool to_bag = EndsWith(options.output, ".bag");

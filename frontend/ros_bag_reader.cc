@@ -23,6 +23,7 @@
 #include "frontend/carmen_line_parser.h"
 #include "frontend/odometry_track.h"
 #include "frontend/permutation.h"
+#include "frontend/ros_bag_fields.h"
 #include "frontend/ros_conversions.h"
 
 namespace contextslam::frontend {
@@ -279,6 +280,22 @@ CarmenLaser LaserOf(const sensor_msgs::LaserScan& scan, const MessageStamp& stam
   return laser;
 }
 
+// A ROBOTLASER1's constants, when the bag was written from one (see kCarmenLaserField).
+void ReadLaserConstants(const rosbag::MessageInstance& m, CarmenLaser& laser) {
+  const auto header = m.getConnectionHeader();
+  if (!header) return;
+  const auto field = header->find(kCarmenLaserField);
+  if (field == header->end()) return;
+  std::istringstream values(field->second);
+  double laser_type = 0.0, remission_mode = 0.0;
+  if (values >> laser_type >> laser.accuracy >> remission_mode >> laser.forward_safety_dist >>
+      laser.side_safety_dist >> laser.turn_axis) {
+    laser.type = LaserMessageType::kRobotLaser1;
+    laser.laser_type = static_cast<int>(laser_type);
+    laser.remission_mode = static_cast<int>(remission_mode);
+  }
+}
+
 // The CONTEXT message a /context string holds: "n text_1 x_1 y_1 z_1 ... [timestamp host
 // logger_timestamp]"; without the stamp, the message's record time stands for it.
 CarmenContext ContextOf(const std::string& payload, const rosbag::MessageInstance& m, const std::string& topic) {
@@ -425,6 +442,7 @@ CarmenLog Read(rosbag::Bag& bag, const CarmenReadOptions& options, const BagTopi
         if (scan->ranges.empty()) throw BagError{At(topic, Seconds(scan->header.stamp)) + "scan has no ranges"};
         const MessageStamp stamp = StampOf(m, Seconds(scan->header.stamp));
         CarmenLaser laser = LaserOf(*scan, stamp, options);
+        ReadLaserConstants(m, laser);
         lasers.push_back({log.messages.size(), Frame(scan->header.frame_id)});
         log.messages.emplace_back(std::move(laser));
         message_topics.push_back(topic);

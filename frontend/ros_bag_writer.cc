@@ -7,6 +7,7 @@
 #include <exception>
 #include <filesystem>
 #include <map>
+#include <tuple>
 #include <utility>
 
 #include <nav_msgs/Odometry.h>
@@ -16,6 +17,7 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include "frontend/carmen_log_writer.h"
+#include "frontend/ros_bag_fields.h"
 #include "frontend/ros_conversions.h"
 
 namespace contextslam::frontend {
@@ -117,6 +119,21 @@ sensor_msgs::LaserScan ScanMessage(const CarmenLaser& laser, const ros::Time& st
   return message;
 }
 
+// The ROBOTLASER1 and RAWLASER fields a LaserScan has no place for (a laser's constants), kept
+// in the connection header: scans that differ in them go to connections of their own.
+ros::M_string LaserConstants(const CarmenLaser& laser) {
+  if (laser.type != LaserMessageType::kRobotLaser1 && laser.type != LaserMessageType::kRawLaser) return {};
+  std::string fields;
+  for (const double value : {static_cast<double>(laser.laser_type), laser.accuracy,
+                             static_cast<double>(laser.remission_mode), laser.forward_safety_dist,
+                             laser.side_safety_dist, laser.turn_axis}) {
+    char text[32];
+    const auto printed = std::to_chars(text, text + sizeof text, value);
+    fields += (fields.empty() ? "" : " ") + std::string(text, printed.ptr);
+  }
+  return {{std::string(kCarmenLaserField), fields}};
+}
+
 std::string Payload(const CarmenContext& context) {
   const std::string line = FormatCarmenMessage(context);
   return line.substr(line.find(' ') + 1);
@@ -127,10 +144,11 @@ class BagWriter {
  public:
   explicit BagWriter(rosbag::Bag& bag) : bag_(bag) {}
 
+  // 'extra': more connection header fields, for what a ROS message has no field for.
   template <typename T>
   void Write(const std::string& topic, const ros::Time& time, const T& message, const std::string& host,
-             bool latching = false) {
-    auto& header = headers_[{topic, host}];
+             bool latching = false, const ros::M_string& extra = {}) {
+    auto& header = headers_[{topic, host, extra}];
     if (!header) {
       header = boost::make_shared<ros::M_string>();
       (*header)["type"] = ros::message_traits::datatype(message);
@@ -138,13 +156,14 @@ class BagWriter {
       (*header)["message_definition"] = ros::message_traits::definition(message);
       (*header)["callerid"] = "/" + (host.empty() ? std::string("nohost") : host);
       if (latching) (*header)["latching"] = "1";
+      header->insert(extra.begin(), extra.end());
     }
     bag_.write(topic, time, message, header);
   }
 
  private:
   rosbag::Bag& bag_;
-  std::map<std::pair<std::string, std::string>, boost::shared_ptr<ros::M_string>> headers_;
+  std::map<std::tuple<std::string, std::string, ros::M_string>, boost::shared_ptr<ros::M_string>> headers_;
 };
 
 void WriteMessages(rosbag::Bag& bag, const CarmenLog& log) {
@@ -207,7 +226,8 @@ void WriteMessages(rosbag::Bag& bag, const CarmenLog& log) {
       write_tf(laser->robot_pose, laser->stamp, name);
       sensor_msgs::LaserScan scan = ScanMessage(*laser, RosTime(laser->stamp.timestamp_s, name), channel.frame);
       scan.header.seq = seq[channel.topic]++;
-      writer.Write(channel.topic, RecordTime(laser->stamp, name), scan, laser->stamp.host);
+      writer.Write(channel.topic, RecordTime(laser->stamp, name), scan, laser->stamp.host, false,
+                   LaserConstants(*laser));
     } else if (const auto* truth = std::get_if<CarmenTruePose>(&message)) {
       write_tf(truth->odom_pose, truth->stamp, "TRUEPOS");
       nav_msgs::Odometry odom;

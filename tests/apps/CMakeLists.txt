@@ -2,6 +2,7 @@
 contextslam_add_test(apps_e2e_tests
   SOURCES
     bench_command_test.cc
+    convert_command_test.cc
     eval_command_test.cc
     map_command_test.cc
     optimize_command_test.cc
