@@ -48,7 +48,6 @@ int RunConvertCommand(const ConvertCommandOptions& options) {
   std::string counts;
   for (const auto& [name, count] : log.value().report.message_counts) {
     counts += (counts.empty() ? "" : ", ") + std::to_string(count) + " " + name;
-
   }
   std::cerr << "contextslam convert: " << options.input << " -> " << options.output << " ("
             << (to_bag ? "ROS 1 bag" : "CARMEN log") << "): " << counts << "\n";

@@ -132,7 +132,8 @@ std::optional<std::string> WriteOutputs(const std::filesystem::path& dir, const 
 }  // namespace
 
 void AddBagTopicOptions(CLI::App& command, frontend::BagTopicOptions* topics) {
-  command.add_option("--scan-topic", topics->scan_topic, "ROS bag: sensor_msgs/LaserScan topic (default: the only one)");
+  command.add_option("--scan-topic", topics->scan_topic,
+                     "ROS bag: sensor_msgs/LaserScan topic (default: the only one)");
   command.add_option("--odom-topic", topics->odom_topic,
                      "ROS bag: nav_msgs/Odometry topic (default: the only one; none: /tf from --odom-frame)");
   command.add_option("--odom-frame", topics->odom_frame, "ROS bag: odometry frame in /tf")->capture_default_str();

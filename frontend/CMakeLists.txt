@@ -22,6 +22,6 @@ target_sources(contextslam_frontend PRIVATE
 )
 target_link_libraries(contextslam_frontend
   PUBLIC Eigen3::Eigen
-  PRIVATE ZLIB::ZLIB PNG::PNG contextslam_ros_bag)
+  PRIVATE ZLIB::ZLIB PNG::PNG Threads::Threads contextslam_ros_bag)
 contextslam_target_options(contextslam_frontend)
 contextslam_add_benchmark(bench_ros_bag bench_ros_bag.cc contextslam::frontend)

@@ -78,10 +78,10 @@ std::string FormatLogSummary(const LogSummary& summary) {
   for (const auto& l : summary.lasers) {
     const double degrees = 180.0 / M_PI;
     const double angle_max = l.angle_min_rad + static_cast<double>(l.beams - 1) * l.angle_increment_rad;
-    text += Line("laser %s%s%s: %zu beams, %.4f to %.4f deg by %.6f deg (%.9g rad), ranges %.3g to %.6g m",
-                 l.stream.c_str(), l.frame.empty() ? "" : " frame ", l.frame.c_str(), l.beams,
-                 l.angle_min_rad * degrees, angle_max * degrees, l.angle_increment_rad * degrees,
-                 l.angle_increment_rad, l.range_min_m, l.range_max_m);
+    text +=
+        Line("laser %s%s%s: %zu beams, %.4f to %.4f deg by %.6f deg (%.9g rad), ranges %.3g to %.6g m",
+             l.stream.c_str(), l.frame.empty() ? "" : " frame ", l.frame.c_str(), l.beams, l.angle_min_rad * degrees,
+             angle_max * degrees, l.angle_increment_rad * degrees, l.angle_increment_rad, l.range_min_m, l.range_max_m);
   }
   return text;
 }

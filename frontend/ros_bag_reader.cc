@@ -4,13 +4,15 @@
 #include <charconv>
 #include <cmath>
 #include <exception>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <numeric>
 #include <optional>
 #include <set>
-#include <unordered_map>
 #include <sstream>
+#include <thread>
+#include <unordered_map>
 #include <vector>
 
 #include <nav_msgs/Odometry.h>
@@ -110,8 +112,8 @@ struct ChosenTopics {
 void RequireTopic(const BagTopics& bag, const std::string& topic, const std::string& type, const std::string& flag) {
   if (!bag.Has(topic)) {
     const auto candidates = bag.OfType(type);
-    throw BagError{"no topic " + topic + " (" + flag + "); " + type + " topics: " +
-                   (candidates.empty() ? "none" : Join(candidates))};
+    throw BagError{"no topic " + topic + " (" + flag + "); " + type +
+                   " topics: " + (candidates.empty() ? "none" : Join(candidates))};
   }
   const auto& types = bag.types_by_topic.at(topic);
   if (types.size() != 1 || *types.begin() != type) {
@@ -227,8 +229,6 @@ struct PendingLaser {
   std::string frame;
 };
 
-
-
 // The beams of 'scan' in the scan model's terms: invalid readings (NaN, -inf, below range_min)
 // become 0, +inf becomes a no-return at range_max.
 std::vector<float> Ranges(const sensor_msgs::LaserScan& scan) {
@@ -288,8 +288,8 @@ void ReadLaserConstants(const rosbag::MessageInstance& m, CarmenLaser& laser) {
   if (field == header->end()) return;
   std::istringstream values(field->second);
   double laser_type = 0.0, remission_mode = 0.0;
-  if (values >> laser_type >> laser.accuracy >> remission_mode >> laser.forward_safety_dist >>
-      laser.side_safety_dist >> laser.turn_axis) {
+  if (values >> laser_type >> laser.accuracy >> remission_mode >> laser.forward_safety_dist >> laser.side_safety_dist >>
+      laser.turn_axis) {
     laser.type = LaserMessageType::kRobotLaser1;
     laser.laser_type = static_cast<int>(laser_type);
     laser.remission_mode = static_cast<int>(remission_mode);
@@ -382,7 +382,117 @@ boost::shared_ptr<T> Instantiate(const rosbag::MessageInstance& m, const char* t
   return message;
 }
 
-CarmenLog Read(rosbag::Bag& bag, const CarmenReadOptions& options, const BagTopicOptions& topic_options) {
+// What the reader is after in a bag.
+struct Wanted {
+  ChosenTopics topics;
+  std::vector<std::string> all;  // every topic to read, transforms included
+  std::string odom_frame, base_frame;
+};
+
+// The messages of one span of the bag's record times, in the bag's order.
+struct Slice {
+  std::vector<CarmenMessage> messages;
+  std::vector<std::string> topics;             // per message, for errors
+  std::vector<PendingLaser> lasers;            // indices into 'messages'
+  std::vector<std::size_t> odometry_messages;  // indices into 'messages'
+  struct Mounting {
+    geometry_msgs::TransformStamped transform;
+    bool is_static = false;
+  };
+  std::vector<Mounting> mountings;                    // in the bag's order
+  std::vector<std::pair<double, Pose2>> tf_odometry;  // odom -> base by stamp, in order
+  std::size_t read = 0;                               // messages read
+};
+
+void AddMessage(Slice& slice, CarmenMessage message, const std::string& topic) {
+  slice.messages.push_back(std::move(message));
+  slice.topics.push_back(topic);
+}
+
+// The transforms of one /tf or /tf_static message: mountings, and the odometry.
+void ReadTransforms(const rosbag::MessageInstance& m, const Wanted& wanted, Slice& slice) {
+  const auto tf = Instantiate<tf2_msgs::TFMessage>(m, kTfType);
+  for (const auto& t : tf->transforms) {
+    const bool is_odometry =
+        Frame(t.header.frame_id) == wanted.odom_frame && Frame(t.child_frame_id) == wanted.base_frame;
+    if (!is_odometry) {
+      slice.mountings.push_back({t, m.getTopic() == kTfStaticTopic});
+    } else if (!wanted.topics.odom.empty()) {
+      slice.tf_odometry.emplace_back(Seconds(t.header.stamp), PoseOf(t.transform));
+    } else {
+      CarmenOdometry odometry;
+      odometry.stamp = StampOf(m, Seconds(t.header.stamp));
+      odometry.odometry.timestamp_s = odometry.stamp.timestamp_s;
+      odometry.odometry.pose = PoseOf(t.transform);
+      slice.odometry_messages.push_back(slice.messages.size());
+      AddMessage(slice, std::move(odometry), m.getTopic());
+    }
+  }
+}
+
+void ReadMessage(const rosbag::MessageInstance& m, const Wanted& wanted, const CarmenReadOptions& options,
+                 Slice& slice) {
+  const std::string& topic = m.getTopic();
+  const ChosenTopics& chosen = wanted.topics;
+  if (topic == kTfTopic || topic == kTfStaticTopic) {
+    ReadTransforms(m, wanted, slice);
+  } else if (topic == chosen.scan) {
+    const auto scan = Instantiate<sensor_msgs::LaserScan>(m, kLaserScanType);
+    if (scan->ranges.empty()) throw BagError{At(topic, Seconds(scan->header.stamp)) + "scan has no ranges"};
+    CarmenLaser laser = LaserOf(*scan, StampOf(m, Seconds(scan->header.stamp)), options);
+    ReadLaserConstants(m, laser);
+    slice.lasers.push_back({slice.messages.size(), Frame(scan->header.frame_id)});
+    AddMessage(slice, std::move(laser), topic);
+  } else if (topic == chosen.odom || topic == chosen.truth) {
+    const auto odom = Instantiate<nav_msgs::Odometry>(m, kOdometryType);
+    const MessageStamp stamp = StampOf(m, Seconds(odom->header.stamp));
+    if (topic == chosen.odom) {
+      CarmenOdometry odometry;
+      odometry.stamp = stamp;
+      odometry.odometry = {stamp.timestamp_s, PoseOf(odom->pose.pose), odom->twist.twist.linear.x,
+                           odom->twist.twist.angular.z};
+      slice.odometry_messages.push_back(slice.messages.size());
+      AddMessage(slice, std::move(odometry), topic);
+    } else {
+      CarmenTruePose truth;
+      truth.stamp = stamp;
+      truth.true_pose = PoseOf(odom->pose.pose);
+      AddMessage(slice, std::move(truth), topic);
+    }
+  } else if (topic == chosen.context) {
+    const auto text = Instantiate<std_msgs::String>(m, kStringType);
+    AddMessage(slice, ContextOf(text->data, m, topic), topic);
+  }
+}
+
+// Reads the messages recorded from 'begin' to 'end' (both included) with a bag of its own, so
+// that slices decompress their chunks in parallel.
+void ReadSlice(const std::string& path, const Wanted& wanted, const CarmenReadOptions& options, ros::Time begin,
+               ros::Time end, Slice& slice) {
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  rosbag::View view(bag, rosbag::TopicQuery(wanted.all), begin, end);
+  slice.messages.reserve(view.size());
+  slice.topics.reserve(view.size());
+  for (const rosbag::MessageInstance& m : view) {
+    ++slice.read;
+    try {
+      ReadMessage(m, wanted, options, slice);
+    } catch (const ros::Exception& e) {
+      // A message whose bytes do not deserialize (a corrupt chunk, a wrong definition).
+      throw BagError{At(m.getTopic(), Seconds(m.getTime())) + "cannot be read: " + e.what()};
+    }
+  }
+}
+
+// How many slices a bag of 'messages' is read in: one per core up to two (chunks are
+// decompressed one at a time, and bz2 takes most of the reading time).
+std::size_t SliceCount(std::size_t messages) {
+  if (messages < 10000) return 1;
+  return std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 2);
+}
+
+CarmenLog Read(const std::string& path, const CarmenReadOptions& options, const BagTopicOptions& topic_options) {
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
   BagTopics bag_topics;
   {
     rosbag::View everything(bag);
@@ -390,89 +500,76 @@ CarmenLog Read(rosbag::Bag& bag, const CarmenReadOptions& options, const BagTopi
       bag_topics.types_by_topic[c->topic].insert(c->datatype);
     }
   }
-  const ChosenTopics chosen = ChooseTopics(bag_topics, topic_options);
-  std::vector<std::string> wanted = {chosen.scan};
+  Wanted wanted;
+  wanted.topics = ChooseTopics(bag_topics, topic_options);
+  const ChosenTopics& chosen = wanted.topics;
+  wanted.all = {chosen.scan};
   for (const std::string* topic : {&chosen.odom, &chosen.context, &chosen.truth}) {
-    if (!topic->empty()) wanted.push_back(*topic);
+    if (!topic->empty()) wanted.all.push_back(*topic);
   }
   for (const char* tf_topic : {kTfTopic, kTfStaticTopic}) {
-    if (bag_topics.Has(tf_topic)) wanted.emplace_back(tf_topic);
+    if (bag_topics.Has(tf_topic)) wanted.all.emplace_back(tf_topic);
+  }
+  wanted.odom_frame = Frame(topic_options.odom_frame);
+  wanted.base_frame = Frame(topic_options.base_frame);
+
+  // The record times split evenly; the slices are merged in order, so the result is the same
+  // whatever their number.
+  std::vector<Slice> slices;
+  {
+    rosbag::View view(bag, rosbag::TopicQuery(wanted.all));
+    const std::size_t count = view.size() == 0 ? 1 : SliceCount(view.size());
+    slices.resize(count);
+    const std::uint64_t first = view.size() == 0 ? 0 : view.getBeginTime().toNSec();
+    const std::uint64_t last = view.size() == 0 ? 0 : view.getEndTime().toNSec();
+    std::vector<std::thread> workers;
+    std::vector<std::exception_ptr> errors(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::uint64_t from = first + (last - first) / count * i + (i == 0 ? 0 : 1);
+      const std::uint64_t to = i + 1 == count ? last : first + (last - first) / count * (i + 1);
+      ros::Time begin, end;
+      begin.fromNSec(from);
+      end.fromNSec(to);
+      workers.emplace_back([&, i, begin, end] {
+        try {
+          ReadSlice(path, wanted, options, begin, end, slices[i]);
+        } catch (...) {
+          errors[i] = std::current_exception();
+        }
+      });
+    }
+    for (auto& worker : workers) worker.join();
+    for (const auto& error : errors) {
+      if (error) std::rethrow_exception(error);
+    }
   }
 
   CarmenLog log;
-  std::vector<std::string> message_topics;  // per message of 'log', for errors
+  std::vector<std::string> message_topics;
   std::vector<PendingLaser> lasers;
-  std::vector<std::size_t> odometry_messages;  // indices in the log's messages
+  std::vector<std::size_t> odometry_messages;
   MountingTree mounting;
-  const std::string odom_frame = Frame(topic_options.odom_frame);
-  const std::string base_frame = Frame(topic_options.base_frame);
-  // The odom -> base transforms of /tf by stamp, when the odometry is a topic: the robot's pose
-  // at a scan stamped exactly then (as a robot publishes with its scans).
-  std::unordered_map<double, Pose2> tf_odometry;
-  // The transforms of one /tf or /tf_static message: mountings, and the odometry.
-  auto read_transforms = [&](const rosbag::MessageInstance& m) {
-    const auto tf = Instantiate<tf2_msgs::TFMessage>(m, kTfType);
-    for (const auto& t : tf->transforms) {
-      const bool is_odometry = Frame(t.header.frame_id) == odom_frame && Frame(t.child_frame_id) == base_frame;
-      if (!is_odometry) {
-        mounting.Add(t, m.getTopic() == kTfStaticTopic);
-      } else if (!chosen.odom.empty()) {
-        tf_odometry.emplace(Seconds(t.header.stamp), PoseOf(t.transform));
-      } else {
-        CarmenOdometry odometry;
-        odometry.stamp = StampOf(m, Seconds(t.header.stamp));
-        odometry.odometry.timestamp_s = odometry.stamp.timestamp_s;
-        odometry.odometry.pose = PoseOf(t.transform);
-        odometry_messages.push_back(log.messages.size());
-        log.messages.emplace_back(std::move(odometry));
-        message_topics.push_back(m.getTopic());
-      }
+  std::unordered_map<double, Pose2> tf_odometry;  // first transform at each stamp
+  std::size_t total = 0, read = 0;
+  for (const Slice& slice : slices) total += slice.messages.size();
+  log.messages.reserve(total);
+  message_topics.reserve(total);
+  for (Slice& slice : slices) {
+    const std::size_t base = log.messages.size();
+    for (PendingLaser& laser : slice.lasers) {
+      laser.message += base;
+      lasers.push_back(std::move(laser));
     }
-  };
-  rosbag::View view(bag, rosbag::TopicQuery(wanted));
-  log.messages.reserve(view.size());
-  message_topics.reserve(view.size());
-  for (const rosbag::MessageInstance& m : view) {
-    const std::string& topic = m.getTopic();
-    try {
-      if (topic == kTfTopic || topic == kTfStaticTopic) {
-        read_transforms(m);
-      } else if (topic == chosen.scan) {
-        const auto scan = Instantiate<sensor_msgs::LaserScan>(m, kLaserScanType);
-        if (scan->ranges.empty()) throw BagError{At(topic, Seconds(scan->header.stamp)) + "scan has no ranges"};
-        const MessageStamp stamp = StampOf(m, Seconds(scan->header.stamp));
-        CarmenLaser laser = LaserOf(*scan, stamp, options);
-        ReadLaserConstants(m, laser);
-        lasers.push_back({log.messages.size(), Frame(scan->header.frame_id)});
-        log.messages.emplace_back(std::move(laser));
-        message_topics.push_back(topic);
-      } else if (topic == chosen.odom || topic == chosen.truth) {
-        const auto odom = Instantiate<nav_msgs::Odometry>(m, kOdometryType);
-        const MessageStamp stamp = StampOf(m, Seconds(odom->header.stamp));
-        if (topic == chosen.odom) {
-          CarmenOdometry odometry;
-          odometry.stamp = stamp;
-          odometry.odometry = {stamp.timestamp_s, PoseOf(odom->pose.pose), odom->twist.twist.linear.x,
-                               odom->twist.twist.angular.z};
-          odometry_messages.push_back(log.messages.size());
-          log.messages.emplace_back(std::move(odometry));
-        } else {
-          CarmenTruePose truth;
-          truth.stamp = stamp;
-          truth.true_pose = PoseOf(odom->pose.pose);
-          log.messages.emplace_back(std::move(truth));
-        }
-        message_topics.push_back(topic);
-      } else if (topic == chosen.context) {
-        const auto text = Instantiate<std_msgs::String>(m, kStringType);
-        log.messages.emplace_back(ContextOf(text->data, m, topic));
-        message_topics.push_back(topic);
-      }
-    } catch (const ros::Exception& e) {
-      // A message whose bytes do not deserialize (a corrupt chunk, a wrong definition).
-      throw BagError{At(topic, Seconds(m.getTime())) + "cannot be read: " + e.what()};
-    }
+    for (const std::size_t i : slice.odometry_messages) odometry_messages.push_back(base + i);
+    for (const auto& m : slice.mountings) mounting.Add(m.transform, m.is_static);
+    for (const auto& [stamp, pose] : slice.tf_odometry) tf_odometry.emplace(stamp, pose);
+    std::move(slice.messages.begin(), slice.messages.end(), std::back_inserter(log.messages));
+    std::move(slice.topics.begin(), slice.topics.end(), std::back_inserter(message_topics));
+    read += slice.read;
+    slice = Slice();
   }
+  const std::string& odom_frame = wanted.odom_frame;
+  const std::string& base_frame = wanted.base_frame;
 
   // Poses: the odometry at each scan's and each TRUEPOS' time, the mounting per laser frame.
   if (odometry_messages.empty()) {
@@ -492,8 +589,9 @@ CarmenLog Read(rosbag::Bag& bag, const CarmenReadOptions& options, const BagTopi
       const std::optional<Pose2> found =
           pending.frame.empty() ? std::optional<Pose2>(Pose2()) : mounting.Find(base_frame, pending.frame);
       if (!found) {
-        throw BagError{At(chosen.scan, laser.stamp.timestamp_s) + "no transform from " + base_frame + " to the scan's frame " +
-                       pending.frame + " on " + kTfStaticTopic + " or " + kTfTopic + " (--base-frame)"};
+        throw BagError{At(chosen.scan, laser.stamp.timestamp_s) + "no transform from " + base_frame +
+                       " to the scan's frame " + pending.frame + " on " + kTfStaticTopic + " or " + kTfTopic +
+                       " (--base-frame)"};
       }
       offset = offsets.emplace(pending.frame, *found).first;
     }
@@ -518,19 +616,16 @@ CarmenLog Read(rosbag::Bag& bag, const CarmenReadOptions& options, const BagTopi
   }
   if (lasers.empty()) throw BagError{"topic " + chosen.scan + " holds no message"};
   OrderByTime(log, message_topics, options);
-  log.report.lines = view.size();
+  log.report.lines = read;
   return log;
 }
 
 }  // namespace
 
-Result<CarmenLog> ReadRosBag(const std::string& path, const CarmenReadOptions& options,
-                             const BagTopicOptions& topics) {
+Result<CarmenLog> ReadRosBag(const std::string& path, const CarmenReadOptions& options, const BagTopicOptions& topics) {
   // The ROS libraries report every problem by exception; none leaves this function.
   try {
-    rosbag::Bag bag;
-    bag.open(path, rosbag::bagmode::Read);
-    return Read(bag, options, topics);
+    return Read(path, options, topics);
   } catch (const BagError& e) {
     return InputError{path, 0, e.reason};
   } catch (const rosbag::BagUnindexedException&) {

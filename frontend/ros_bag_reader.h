@@ -36,7 +36,6 @@ struct BagTopicOptions {
 // Fails, naming the file, the topic and the message time where they apply, on a bag that
 // cannot be read (truncated, corrupt, unindexed), a missing or ambiguous topic, a topic of the
 // wrong type, a missing transform, or a message out of order beyond the window.
-Result<CarmenLog> ReadRosBag(const std::string& path, const CarmenReadOptions& options,
-                             const BagTopicOptions& topics);
+Result<CarmenLog> ReadRosBag(const std::string& path, const CarmenReadOptions& options, const BagTopicOptions& topics);
 
 }  // namespace contextslam::frontend

@@ -124,9 +124,9 @@ sensor_msgs::LaserScan ScanMessage(const CarmenLaser& laser, const ros::Time& st
 ros::M_string LaserConstants(const CarmenLaser& laser) {
   if (laser.type != LaserMessageType::kRobotLaser1 && laser.type != LaserMessageType::kRawLaser) return {};
   std::string fields;
-  for (const double value : {static_cast<double>(laser.laser_type), laser.accuracy,
-                             static_cast<double>(laser.remission_mode), laser.forward_safety_dist,
-                             laser.side_safety_dist, laser.turn_axis}) {
+  for (const double value :
+       {static_cast<double>(laser.laser_type), laser.accuracy, static_cast<double>(laser.remission_mode),
+        laser.forward_safety_dist, laser.side_safety_dist, laser.turn_axis}) {
     char text[32];
     const auto printed = std::to_chars(text, text + sizeof text, value);
     fields += (fields.empty() ? "" : " ") + std::string(text, printed.ptr);
@@ -179,12 +179,12 @@ void WriteMessages(rosbag::Bag& bag, const CarmenLog& log) {
     const LaserChannel channel = ChannelOf(*laser);
     if (mounted[channel.frame]) continue;
     mounted[channel.frame] = true;
-    mounts.transforms.push_back(Transform(Mounting(*laser), RosTime(laser->stamp.timestamp_s, "scan"), kBaseFrame,
-                                          channel.frame));
+    mounts.transforms.push_back(
+        Transform(Mounting(*laser), RosTime(laser->stamp.timestamp_s, "scan"), kBaseFrame, channel.frame));
   }
   if (!log.messages.empty() && !mounts.transforms.empty()) {
-    const MessageStamp& first = std::visit([](const auto& m) -> const MessageStamp& { return m.stamp; },
-                                           log.messages.front());
+    const MessageStamp& first =
+        std::visit([](const auto& m) -> const MessageStamp& { return m.stamp; }, log.messages.front());
     writer.Write("/tf_static", RecordTime(first, "first message"), mounts, first_laser->stamp.host, true);
   }
 

@@ -1,10 +1,10 @@
 #include "frontend/ros_conversions.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <string_view>
-#include <algorithm>
 
 #include "frontend/pose2.h"
 
@@ -38,7 +38,8 @@ RosStamp StampFromSeconds(double seconds) {
 
 double SecondsFromStamp(std::uint32_t sec, std::uint32_t nsec) {
   char text[32];
-  const int length = std::snprintf(text, sizeof text, "%u.%09u", static_cast<unsigned>(sec), static_cast<unsigned>(nsec));
+  const int length =
+      std::snprintf(text, sizeof text, "%u.%09u", static_cast<unsigned>(sec), static_cast<unsigned>(nsec));
   double seconds = 0.0;
   std::from_chars(text, text + length, seconds);
   return seconds;

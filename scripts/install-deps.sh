@@ -9,6 +9,10 @@ packages=(
   libeigen3-dev libceres-dev libsuitesparse-dev libopencv-dev libompl-dev
   zlib1g-dev libpng-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # ROS 1 bags: storage (bz2 and lz4 chunks come with it: libbz2-dev, libroslz4-dev) and the
+  # headers of the messages read and written.
+  librosbag-storage-dev libroscpp-core-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev
+  libgeometry-msgs-dev libstd-msgs-dev libbz2-dev libroslz4-dev
   "$@"
 )
 

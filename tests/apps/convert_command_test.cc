@@ -56,8 +56,8 @@ void ExpectSameRecords(const frontend::CarmenLog& original, const frontend::Carm
           }
         },
         copy);
-    ASSERT_EQ(frontend::FormatCarmenMessage(copy), frontend::FormatCarmenMessage(original.messages[i])) << "message "
-                                                                                                         << i;
+    ASSERT_EQ(frontend::FormatCarmenMessage(copy), frontend::FormatCarmenMessage(original.messages[i]))
+        << "message " << i;
   }
 }
 
@@ -160,8 +160,8 @@ TEST(ConvertCommandTest, BadBagsStopWithOneLineAndWriteNothing) {
   EXPECT_EQ(std::count(convert.output.begin(), convert.output.end(), '\n'), 1) << convert.output;
   EXPECT_FALSE(std::filesystem::exists(dir.File("out.clf")));
 
-  const RunResult topic = RunContextslam("map " + dir.File("run.bag") + " -o " + dir.File("out") +
-                                         " --scan-topic /base_scan");
+  const RunResult topic =
+      RunContextslam("map " + dir.File("run.bag") + " -o " + dir.File("out") + " --scan-topic /base_scan");
   EXPECT_NE(topic.exit_code, 0);
   EXPECT_THAT(topic.output, HasSubstr("no topic /base_scan (--scan-topic); sensor_msgs/LaserScan topics: /scan"));
 

@@ -24,7 +24,7 @@ std::string SharedFile(const std::string& name) {
   if ((path).empty()) GTEST_SKIP() << "../shared/data is absent: real-bag test skipped"
 
 struct FrameDifferences {
-  double max_pose = 0.0;  // metres or radians
+  double max_pose = 0.0;       // metres or radians
   double max_angle_min = 0.0;  // radians
   double max_fov = 0.0;        // radians, beam 0 to beam N-1
   std::size_t range_mismatches = 0, no_return_mismatches = 0, stamp_mismatches = 0, pose_mismatches = 0;
@@ -46,7 +46,8 @@ FrameDifferences Compare(const std::vector<SensorFrame>& bag, const std::vector<
     const double n = static_cast<double>(a.scan.size() - 1);
     d.max_fov = std::max(d.max_fov, std::abs(n * (a.scan.angle_increment_rad - b.scan.angle_increment_rad)));
     if (a.scan.ranges_m != b.scan.ranges_m) ++d.range_mismatches;
-    for (std::size_t k = 0; k < a.scan.size(); ++k) d.no_return_mismatches += a.scan.IsNoReturn(k) != b.scan.IsNoReturn(k);
+    for (std::size_t k = 0; k < a.scan.size(); ++k)
+      d.no_return_mismatches += a.scan.IsNoReturn(k) != b.scan.IsNoReturn(k);
   }
   return d;
 }
@@ -70,7 +71,9 @@ void ExpectSameFrames(const std::string& bag_name, const std::string& carmen_nam
   EXPECT_EQ(d.range_mismatches, 0u);
   EXPECT_EQ(d.no_return_mismatches, 0u);
   EXPECT_EQ(d.pose_mismatches, overlap_frames);
-  if (overlap_frames == 0) EXPECT_LE(d.max_pose, 5.1e-7);  // the CARMEN logs round poses to 1e-6  // the CARMEN logs round the interpolated pose to 1e-6
+  if (overlap_frames == 0) {
+    EXPECT_LE(d.max_pose, 5.1e-7);  // the CARMEN logs round poses to 1e-6
+  }
   // Both start at -90°; the bags spread the beams over exactly 180°, FLASER over 180° - 180°/N.
   EXPECT_LE(d.max_angle_min, 1e-7);
   EXPECT_NEAR(d.max_fov, fov_difference_rad, 1e-6);

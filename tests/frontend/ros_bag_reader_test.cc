@@ -279,7 +279,8 @@ TEST(RosBagReaderTest, FailsCleanlyOnATruncatedBag) {
   ASSERT_TRUE(ReadRosBag(path, {}, {}).ok());
   const std::string content = ReadWholeFile(path).value();
   for (const double fraction : {0.9, 0.5, 0.1}) {
-    const std::string cut = dir.Write("cut.bag", content.substr(0, static_cast<std::size_t>(fraction * content.size())));
+    const std::string cut =
+        dir.Write("cut.bag", content.substr(0, static_cast<std::size_t>(fraction * content.size())));
     EXPECT_THAT(Error(cut), HasSubstr(cut)) << fraction;
   }
   // Only the 13-byte magic line: a bag without even its header.
@@ -335,7 +336,8 @@ TEST(LogFormatTest, TellsABagFromACarmenLogByContentNotName) {
 
   const std::string carmen = dir.Write("looks-like.bag", "ODOM 0 0 0 0 0 0 1 host 1\n");
   EXPECT_EQ(DetectLogFormat(carmen).value(), LogFormat::kCarmen);
-  EXPECT_THAT(DetectLogFormat(dir.Write("ros2.bag", "#ROSBAG V3.0\n")).error().ToString(), HasSubstr("only version 2.0"));
+  EXPECT_THAT(DetectLogFormat(dir.Write("ros2.bag", "#ROSBAG V3.0\n")).error().ToString(),
+              HasSubstr("only version 2.0"));
   EXPECT_THAT(DetectLogFormat(dir.File("missing.bag")).error().ToString(), HasSubstr("cannot open"));
 }
 

@@ -94,8 +94,9 @@ TEST(RosBagWriterTest, WritesTheTopicsRosToolsExpect) {
                                                        {"/tf", "tf2_msgs/TFMessage"},
                                                        {"/tf_static", "tf2_msgs/TFMessage"}}));
   // /tf: the three ODOM, and the two scans stamped where no ODOM is.
-  EXPECT_EQ(counts, (std::map<std::string, std::size_t>{
-                        {"/context", 2}, {"/ground_truth", 2}, {"/odom", 3}, {"/scan", 2}, {"/tf", 5}, {"/tf_static", 1}}));
+  EXPECT_EQ(counts,
+            (std::map<std::string, std::size_t>{
+                {"/context", 2}, {"/ground_truth", 2}, {"/odom", 3}, {"/scan", 2}, {"/tf", 5}, {"/tf_static", 1}}));
   for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(std::string("/tf_static")))) {
     const auto tf = m.instantiate<tf2_msgs::TFMessage>();
     ASSERT_EQ(tf->transforms.size(), 1u);

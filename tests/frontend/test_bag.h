@@ -35,7 +35,7 @@ inline nav_msgs::Odometry OdometryMessage(double t, double x, double y, double y
 }
 
 inline geometry_msgs::TransformStamped TransformMessage(double t, const std::string& parent, const std::string& child,
-                                                       double x, double y, double yaw) {
+                                                        double x, double y, double yaw) {
   geometry_msgs::TransformStamped transform;
   transform.header.stamp = RosTime(t);
   transform.header.frame_id = parent;
