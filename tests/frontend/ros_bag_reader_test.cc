@@ -324,6 +324,28 @@ TEST(RosBagReaderTest, FailsOnABagWithoutScans) {
   EXPECT_THAT(Error(path), HasSubstr("holds no sensor_msgs/LaserScan topic"));
 }
 
+TEST(RosBagReaderTest, ReadsALargeBagInSlicesWithoutLosingOrRepeatingAMessage) {
+  TempDir dir;
+  const std::string path = dir.File("large.bag");
+  constexpr int kScans = 6000;  // with as many odometry readings: read in slices
+  {
+    TestBag bag(path, rosbag::compression::LZ4);
+    bag.Write("/tf_static", 1.0, Tf({TransformMessage(1.0, "base_link", "laser", 0.0, 0.0, 0.0)}));
+    for (int i = 0; i < kScans; ++i) {
+      const double t = 1.0 + 0.1 * i;
+      bag.Write("/odom", t, OdometryMessage(t, 0.5 * i, 0.0, 0.0));
+      bag.Write("/scan", t + 0.05, ScanMessage(t + 0.05, {static_cast<float>(i), 1.0f, 1.0f}));
+    }
+  }
+  const auto frames = Frames(path);
+  ASSERT_EQ(frames.size(), static_cast<std::size_t>(kScans));
+  for (int i = 0; i < kScans; ++i) {
+    ASSERT_EQ(frames[i].scan.ranges_m[0], static_cast<float>(i)) << i;
+    // Halfway between readings i and i + 1 (held after the last).
+    ASSERT_NEAR(frames[i].odometry.pose.x_m, i + 1 < kScans ? 0.5 * i + 0.25 : 0.5 * i, 1e-9) << i;
+  }
+}
+
 TEST(LogFormatTest, TellsABagFromACarmenLogByContentNotName) {
   TempDir dir;
   const std::string bag = dir.File("looks-like.clf");
