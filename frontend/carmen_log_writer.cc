@@ -96,15 +96,28 @@ struct MessageFormatter {
   }
 };
 
+// The header comment and the PARAM lines.
+std::string FormatCarmenHeader(const CarmenLog& log) {
+  std::string text =
+      "# CARMEN Logfile\n"
+      "# message_name [message contents] ipc_timestamp ipc_hostname logger_timestamp\n"
+      "# CONTEXT n text_1 x_1 y_1 z_1 ... text_n x_n y_n z_n (robot frame, text %-encoded)\n";
+  for (const auto& p : log.params) {
+    LineBuilder line("PARAM");
+    line.AddText(p.name).AddText(p.value);
+    if (!p.trailing.empty()) line.AddText(p.trailing);
+    text += line.Take();
+    text += '\n';
+  }
+  return text;
+}
+
 }  // namespace
 
 std::string FormatCarmenMessage(const CarmenMessage& message) { return std::visit(MessageFormatter{}, message); }
 
 std::string FormatCarmenLog(const CarmenLog& log) {
-  std::string text =
-      "# CARMEN Logfile\n"
-      "# message_name [message contents] ipc_timestamp ipc_hostname logger_timestamp\n"
-      "# CONTEXT n text_1 x_1 y_1 z_1 ... text_n x_n y_n z_n (robot frame, text %-encoded)\n";
+  std::string text = FormatCarmenHeader(log);
   // Reserved from an estimate (a range takes about 5 characters, a line's other fields about
   // 150), so that a large log's text is not held twice over by the string's doubling growth.
   std::size_t estimate = text.size();
@@ -113,13 +126,6 @@ std::string FormatCarmenLog(const CarmenLog& log) {
     estimate += 150 + (laser == nullptr ? 0 : 6 * (laser->scan.size() + laser->remissions.size()));
   }
   text.reserve(estimate);
-  for (const auto& p : log.params) {
-    LineBuilder line("PARAM");
-    line.AddText(p.name).AddText(p.value);
-    if (!p.trailing.empty()) line.AddText(p.trailing);
-    text += line.Take();
-    text += '\n';
-  }
   for (const auto& m : log.messages) {
     text += FormatCarmenMessage(m);
     text += '\n';
@@ -128,7 +134,19 @@ std::string FormatCarmenLog(const CarmenLog& log) {
 }
 
 Result<bool> WriteCarmenLog(const std::string& path, const CarmenLog& log) {
-  return WriteFileAtomically(path, FormatCarmenLog(log));
+  // Written in pieces of about a megabyte: a large log's text is never held whole.
+  AtomicFileWriter writer(path);
+  std::string text = FormatCarmenHeader(log);
+  for (const auto& m : log.messages) {
+    text += FormatCarmenMessage(m);
+    text += '\n';
+    if (text.size() >= (1u << 20)) {
+      writer.Write(text);
+      text.clear();
+    }
+  }
+  writer.Write(text);
+  return writer.Commit();
 }
 
 }  // namespace contextslam::frontend

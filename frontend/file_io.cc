@@ -71,32 +71,59 @@ Result<std::string> ReadWholeFile(const std::string& path) {
   return content;
 }
 
-Result<bool> WriteFileAtomically(const std::string& path, const std::string& content) {
-  const std::string temporary = TemporaryNameFor(path);
-  bool written = false;
-  if (EndsWith(path, ".gz")) {
-    gzFile file = gzopen(temporary.c_str(), "wb6");
-    if (file != nullptr) {
-      written = content.empty() || gzwrite(file, content.data(), static_cast<unsigned>(content.size())) ==
-                                       static_cast<int>(content.size());
-      written = (gzclose(file) == Z_OK) && written;
-    }
+AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)), temporary_(TemporaryNameFor(path_)) {
+  if (EndsWith(path_, ".gz")) {
+    gz_ = gzopen(temporary_.c_str(), "wb6");
+    ok_ = gz_ != nullptr;
   } else {
-    std::FILE* file = std::fopen(temporary.c_str(), "wb");
-    if (file != nullptr) {
-      written = std::fwrite(content.data(), 1, content.size(), file) == content.size();
-      written = (std::fclose(file) == 0) && written;
-    }
+    file_ = std::fopen(temporary_.c_str(), "wb");
+    ok_ = file_ != nullptr;
   }
-  if (!written) {
-    std::remove(temporary.c_str());
-    return InputError{path, 0, std::string("cannot write: ") + std::strerror(errno)};
+  if (!ok_) error_ = errno;
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  Close();
+  if (!committed_) std::remove(temporary_.c_str());
+}
+
+void AtomicFileWriter::Close() {
+  if (gz_ != nullptr) ok_ = (gzclose(static_cast<gzFile>(gz_)) == Z_OK) && ok_;
+  if (file_ != nullptr) ok_ = (std::fclose(file_) == 0) && ok_;
+  gz_ = nullptr;
+  file_ = nullptr;
+}
+
+bool AtomicFileWriter::Write(std::string_view piece) {
+  if (!ok_ || piece.empty()) return ok_;
+  if (gz_ != nullptr) {
+    ok_ = gzwrite(static_cast<gzFile>(gz_), piece.data(), static_cast<unsigned>(piece.size())) ==
+          static_cast<int>(piece.size());
+  } else {
+    ok_ = std::fwrite(piece.data(), 1, piece.size(), file_) == piece.size();
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    return InputError{path, 0, std::string("cannot rename into place: ") + std::strerror(errno)};
+  if (!ok_) error_ = errno;
+  return ok_;
+}
+
+Result<bool> AtomicFileWriter::Commit() {
+  Close();
+  committed_ = true;
+  if (!ok_) {
+    std::remove(temporary_.c_str());
+    return InputError{path_, 0, std::string("cannot write: ") + std::strerror(error_ != 0 ? error_ : errno)};
+  }
+  if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
+    std::remove(temporary_.c_str());
+    return InputError{path_, 0, std::string("cannot rename into place: ") + std::strerror(errno)};
   }
   return true;
+}
+
+Result<bool> WriteFileAtomically(const std::string& path, const std::string& content) {
+  AtomicFileWriter writer(path);
+  writer.Write(content);
+  return writer.Commit();
 }
 
 }  // namespace contextslam::frontend

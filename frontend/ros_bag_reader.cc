@@ -492,36 +492,40 @@ std::size_t SliceCount(std::size_t messages) {
 }
 
 CarmenLog Read(const std::string& path, const CarmenReadOptions& options, const BagTopicOptions& topic_options) {
-  rosbag::Bag bag(path, rosbag::bagmode::Read);
-  BagTopics bag_topics;
+  Wanted wanted;
+  std::uint64_t first = 0, last = 0;  // record times, nanoseconds
+  std::size_t count = 1;              // slices
   {
+    rosbag::Bag bag(path, rosbag::bagmode::Read);
+    BagTopics bag_topics;
     rosbag::View everything(bag);
     for (const rosbag::ConnectionInfo* c : everything.getConnections()) {
       bag_topics.types_by_topic[c->topic].insert(c->datatype);
     }
+    wanted.topics = ChooseTopics(bag_topics, topic_options);
+    const ChosenTopics& chosen = wanted.topics;
+    wanted.all = {chosen.scan};
+    for (const std::string* topic : {&chosen.odom, &chosen.context, &chosen.truth}) {
+      if (!topic->empty()) wanted.all.push_back(*topic);
+    }
+    for (const char* tf_topic : {kTfTopic, kTfStaticTopic}) {
+      if (bag_topics.Has(tf_topic)) wanted.all.emplace_back(tf_topic);
+    }
+    rosbag::View view(bag, rosbag::TopicQuery(wanted.all));
+    if (view.size() > 0) {
+      first = view.getBeginTime().toNSec();
+      last = view.getEndTime().toNSec();
+      count = SliceCount(view.size());
+    }
   }
-  Wanted wanted;
-  wanted.topics = ChooseTopics(bag_topics, topic_options);
   const ChosenTopics& chosen = wanted.topics;
-  wanted.all = {chosen.scan};
-  for (const std::string* topic : {&chosen.odom, &chosen.context, &chosen.truth}) {
-    if (!topic->empty()) wanted.all.push_back(*topic);
-  }
-  for (const char* tf_topic : {kTfTopic, kTfStaticTopic}) {
-    if (bag_topics.Has(tf_topic)) wanted.all.emplace_back(tf_topic);
-  }
   wanted.odom_frame = Frame(topic_options.odom_frame);
   wanted.base_frame = Frame(topic_options.base_frame);
 
   // The record times split evenly; the slices are merged in order, so the result is the same
   // whatever their number.
-  std::vector<Slice> slices;
+  std::vector<Slice> slices(count);
   {
-    rosbag::View view(bag, rosbag::TopicQuery(wanted.all));
-    const std::size_t count = view.size() == 0 ? 1 : SliceCount(view.size());
-    slices.resize(count);
-    const std::uint64_t first = view.size() == 0 ? 0 : view.getBeginTime().toNSec();
-    const std::uint64_t last = view.size() == 0 ? 0 : view.getEndTime().toNSec();
     std::vector<std::thread> workers;
     std::vector<std::exception_ptr> errors(count);
     for (std::size_t i = 0; i < count; ++i) {
