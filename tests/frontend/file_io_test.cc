@@ -21,6 +21,29 @@ TEST(FileIoTest, AtomicWriteReplacesTheFileAndLeavesNoTemporary) {
   EXPECT_EQ(files, 1u);
 }
 
+TEST(FileIoTest, AWriterInPiecesCommitsTheirConcatenationOrLeavesNothing) {
+  testing::TempDir dir;
+  for (const std::string name : {"pieces.txt", "pieces.txt.gz"}) {
+    const std::string path = dir.File(name);
+    {
+      AtomicFileWriter writer(path);
+      EXPECT_TRUE(writer.Write("ODOM 1"));
+      EXPECT_TRUE(writer.Write(""));
+      EXPECT_TRUE(writer.Write(" 2 3\n"));
+      EXPECT_FALSE(std::filesystem::exists(path)) << "visible before Commit";
+      ASSERT_TRUE(writer.Commit().ok());
+    }
+    EXPECT_EQ(ReadWholeFile(path).value(), "ODOM 1 2 3\n") << name;
+  }
+  {
+    AtomicFileWriter abandoned(dir.File("abandoned.txt"));
+    abandoned.Write("half");
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.File("abandoned.txt")));
+  // Only the files committed above: no temporary left behind.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), std::filesystem::directory_iterator()), 2);
+}
+
 TEST(FileIoTest, WriteIntoAMissingFolderFailsWithoutCreatingIt) {
   testing::TempDir dir;
   const auto result = WriteFileAtomically(dir.File("no/such/folder/map.pgm"), "x");
