@@ -5,6 +5,7 @@ target_sources(contextslam_frontend PRIVATE
   carmen_log.cc
   carmen_log_reader.cc
   carmen_log_writer.cc
+  fault_guard.cc
   file_io.cc
   log_format.cc
   log_summary.cc

@@ -7,6 +7,7 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <set>
@@ -23,6 +24,7 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include "frontend/carmen_line_parser.h"
+#include "frontend/fault_guard.h"
 #include "frontend/odometry_track.h"
 #include "frontend/permutation.h"
 #include "frontend/ros_bag_fields.h"
@@ -465,11 +467,10 @@ void ReadMessage(const rosbag::MessageInstance& m, const Wanted& wanted, const C
   }
 }
 
-// Reads the messages recorded from 'begin' to 'end' (both included) with a bag of its own, so
-// that slices decompress their chunks in parallel.
-void ReadSlice(const std::string& path, const Wanted& wanted, const CarmenReadOptions& options, ros::Time begin,
-               ros::Time end, Slice& slice) {
-  rosbag::Bag bag(path, rosbag::bagmode::Read);
+// Reads the messages recorded from 'begin' to 'end' (both included) from a bag handle of its own,
+// so that slices decompress their chunks in parallel.
+void ReadSlice(rosbag::Bag& bag, const Wanted& wanted, const CarmenReadOptions& options, ros::Time begin, ros::Time end,
+               Slice& slice) {
   rosbag::View view(bag, rosbag::TopicQuery(wanted.all), begin, end);
   slice.messages.reserve(view.size());
   slice.topics.reserve(view.size());
@@ -484,6 +485,12 @@ void ReadSlice(const std::string& path, const Wanted& wanted, const CarmenReadOp
   }
 }
 
+// The error for a bag whose reading faulted with 'signal' in 'where'.
+std::string CorruptBag(int signal, const std::string& where) {
+  return "the bag is corrupt: reading " + where + " failed (signal " + std::to_string(signal) +
+         " in the rosbag library)";
+}
+
 // How many slices a bag of 'messages' is read in: one per core up to two (chunks are
 // decompressed one at a time, and bz2 takes most of the reading time).
 std::size_t SliceCount(std::size_t messages) {
@@ -495,7 +502,7 @@ CarmenLog Read(const std::string& path, const CarmenReadOptions& options, const 
   Wanted wanted;
   std::uint64_t first = 0, last = 0;  // record times, nanoseconds
   std::size_t count = 1;              // slices
-  {
+  const int index_fault = RunGuardedAgainstFaults([&] {
     rosbag::Bag bag(path, rosbag::bagmode::Read);
     BagTopics bag_topics;
     rosbag::View everything(bag);
@@ -517,7 +524,8 @@ CarmenLog Read(const std::string& path, const CarmenReadOptions& options, const 
       last = view.getEndTime().toNSec();
       count = SliceCount(view.size());
     }
-  }
+  });
+  if (index_fault != 0) throw BagError{CorruptBag(index_fault, "its index")};
   const ChosenTopics& chosen = wanted.topics;
   wanted.odom_frame = Frame(topic_options.odom_frame);
   wanted.base_frame = Frame(topic_options.base_frame);
@@ -526,8 +534,16 @@ CarmenLog Read(const std::string& path, const CarmenReadOptions& options, const 
   // whatever their number.
   std::vector<Slice> slices(count);
   {
+    // Opened and closed here, one at a time: opening a bag loads its encryption plugin through
+    // class_loader, whose registry is not thread-safe.
+    std::vector<std::unique_ptr<rosbag::Bag>> bags;
+    for (std::size_t i = 0; i < count; ++i) {
+      const int fault = RunGuardedAgainstFaults([&] { bags.push_back(std::make_unique<rosbag::Bag>(path)); });
+      if (fault != 0) throw BagError{CorruptBag(fault, "its index")};
+    }
     std::vector<std::thread> workers;
     std::vector<std::exception_ptr> errors(count);
+    std::vector<int> faults(count, 0);
     for (std::size_t i = 0; i < count; ++i) {
       const std::uint64_t from = first + (last - first) / count * i + (i == 0 ? 0 : 1);
       const std::uint64_t to = i + 1 == count ? last : first + (last - first) / count * (i + 1);
@@ -536,15 +552,20 @@ CarmenLog Read(const std::string& path, const CarmenReadOptions& options, const 
       end.fromNSec(to);
       workers.emplace_back([&, i, begin, end] {
         try {
-          ReadSlice(path, wanted, options, begin, end, slices[i]);
+          faults[i] = RunGuardedAgainstFaults([&] { ReadSlice(*bags[i], wanted, options, begin, end, slices[i]); });
         } catch (...) {
           errors[i] = std::current_exception();
         }
       });
     }
     for (auto& worker : workers) worker.join();
-    for (const auto& error : errors) {
-      if (error) std::rethrow_exception(error);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (faults[i] != 0) {
+        // Abandoned mid-read: their state is unknown, so they are neither used nor destroyed.
+        for (auto& bag : bags) bag.release();
+        throw BagError{CorruptBag(faults[i], "its messages")};
+      }
+      if (errors[i]) std::rethrow_exception(errors[i]);
     }
   }
 

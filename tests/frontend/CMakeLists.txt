@@ -3,6 +3,7 @@ contextslam_add_test(frontend_tests
     carmen_line_parser_test.cc
     carmen_log_reader_test.cc
     carmen_log_writer_test.cc
+    fault_guard_test.cc
     file_io_test.cc
     odometry_repair_test.cc
     percent_encoding_test.cc

@@ -12,6 +12,7 @@
 
 #include "frontend/file_io.h"
 #include "frontend/log_format.h"
+#include "frontend/log_summary.h"
 #include "frontend/sensor_frames.h"
 #include "tests/frontend/test_bag.h"
 #include "tests/testing/temp_dir.h"
@@ -302,6 +303,32 @@ TEST(RosBagReaderTest, FailsCleanlyOnCorruptBytes) {
   for (std::size_t i = content.size() / 3; i < content.size() / 3 + 64; ++i) content[i] = static_cast<char>(0xA5);
   const std::string corrupt = dir.Write("corrupt.bag", content);
   EXPECT_THAT(Error(corrupt), AllOf(HasSubstr(corrupt), HasSubstr("cannot")));
+}
+
+TEST(RosBagReaderTest, FailsCleanlyOnACorruptIndexThatSendsTheLibraryOutsideItsBuffers) {
+  TempDir dir;
+  const std::string path = dir.File("robot.bag");
+  {
+    TestBag bag(path, rosbag::compression::BZ2);
+    for (int i = 0; i < 300; ++i) {
+      bag.Write("/odom", 1.0 + 0.1 * i, OdometryMessage(1.0 + 0.1 * i, 0.01 * i, 0.0, 0.0));
+      bag.Write("/scan", 1.05 + 0.1 * i, ScanMessage(1.05 + 0.1 * i, std::vector<float>(360, 2.0f), "base_link"));
+    }
+  }
+  const std::string content = ReadWholeFile(path).value();
+  // The index records after each chunk ("op" 4) give each message's offset in the chunk: garbage
+  // there makes rosbag read wherever it points.
+  const std::string index_op = std::string("op=") + '\x04';
+  std::size_t corrupted = 0;
+  for (std::size_t at = content.find(index_op); at != std::string::npos; at = content.find(index_op, at + 1)) {
+    std::string bad = content;
+    for (std::size_t i = at + 40; i < std::min(bad.size(), at + 200); ++i) bad[i] = static_cast<char>(0x7F ^ i);
+    const std::string file = dir.Write("bad-index.bag", bad);
+    EXPECT_THAT(Error(file), AllOf(HasSubstr(file), HasSubstr("the bag is corrupt: reading its messages failed")));
+    (void)SummarizeRosBag(file);  // returns, whatever it finds
+    ++corrupted;
+  }
+  EXPECT_GT(corrupted, 0u);
 }
 
 TEST(RosBagReaderTest, ExplainsAnUnindexedBag) {
