@@ -52,7 +52,7 @@ std::string Number(double value) {
   return std::string(text, printed.ptr);
 }
 
-std::string Milliseconds(double seconds) {
+std::string SecondsToTheMillisecond(double seconds) {
   std::ostringstream out;
   out.setf(std::ios::fixed);
   out.precision(3);
@@ -343,14 +343,14 @@ void OrderByTime(CarmenLog& log, const std::vector<std::string>& topics, const C
     const std::string name = MessageName(log.messages[i]);
     ++report.message_counts[name];
     if (!options.file_order && time < newest - options.reorder_window_s) {
-      throw BagError{At(topics[i], time) + "stamped " + Milliseconds(newest - time) +
-                     " s before an earlier message, beyond the " + Milliseconds(options.reorder_window_s) +
+      throw BagError{At(topics[i], time) + "stamped " + SecondsToTheMillisecond(newest - time) +
+                     " s before an earlier message, beyond the " + SecondsToTheMillisecond(options.reorder_window_s) +
                      " s reorder window"};
     }
     const auto last = last_time_by_name.find(name);
     if (last != last_time_by_name.end() && time < last->second) {
       if (options.strict) {
-        throw BagError{At(topics[i], time) + "stamp goes back by " + Milliseconds(last->second - time) +
+        throw BagError{At(topics[i], time) + "stamp goes back by " + SecondsToTheMillisecond(last->second - time) +
                        " s (--strict)"};
       }
       ++report.backward_jumps[name];
@@ -498,105 +498,56 @@ std::size_t SliceCount(std::size_t messages) {
   return std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, 2);
 }
 
-CarmenLog Read(const std::string& path, const CarmenReadOptions& options, const BagTopicOptions& topic_options) {
-  Wanted wanted;
-  std::uint64_t first = 0, last = 0;  // record times, nanoseconds
-  std::size_t count = 1;              // slices
-  const int index_fault = RunGuardedAgainstFaults([&] {
-    rosbag::Bag bag(path, rosbag::bagmode::Read);
-    BagTopics bag_topics;
-    rosbag::View everything(bag);
-    for (const rosbag::ConnectionInfo* c : everything.getConnections()) {
-      bag_topics.types_by_topic[c->topic].insert(c->datatype);
-    }
-    wanted.topics = ChooseTopics(bag_topics, topic_options);
-    const ChosenTopics& chosen = wanted.topics;
-    wanted.all = {chosen.scan};
-    for (const std::string* topic : {&chosen.odom, &chosen.context, &chosen.truth}) {
-      if (!topic->empty()) wanted.all.push_back(*topic);
-    }
-    for (const char* tf_topic : {kTfTopic, kTfStaticTopic}) {
-      if (bag_topics.Has(tf_topic)) wanted.all.emplace_back(tf_topic);
-    }
-    rosbag::View view(bag, rosbag::TopicQuery(wanted.all));
-    if (view.size() > 0) {
-      first = view.getBeginTime().toNSec();
-      last = view.getEndTime().toNSec();
-      count = SliceCount(view.size());
-    }
-  });
-  if (index_fault != 0) throw BagError{CorruptBag(index_fault, "its index")};
-  const ChosenTopics& chosen = wanted.topics;
-  wanted.odom_frame = Frame(topic_options.odom_frame);
-  wanted.base_frame = Frame(topic_options.base_frame);
-
+// Reads the messages in 'count' slices of the record times from 'first' to 'last' (ns), at once.
+std::vector<Slice> ReadInSlices(const std::string& path, const Wanted& wanted, const CarmenReadOptions& options,
+                                std::uint64_t first, std::uint64_t last, std::size_t count) {
   // The record times split evenly; the slices are merged in order, so the result is the same
   // whatever their number.
   std::vector<Slice> slices(count);
-  {
-    // Opened and closed here, one at a time: opening a bag loads its encryption plugin through
-    // class_loader, whose registry is not thread-safe.
-    std::vector<std::unique_ptr<rosbag::Bag>> bags;
-    for (std::size_t i = 0; i < count; ++i) {
-      const int fault = RunGuardedAgainstFaults([&] { bags.push_back(std::make_unique<rosbag::Bag>(path)); });
-      if (fault != 0) throw BagError{CorruptBag(fault, "its index")};
-    }
-    std::vector<std::thread> workers;
-    std::vector<std::exception_ptr> errors(count);
-    std::vector<int> faults(count, 0);
-    for (std::size_t i = 0; i < count; ++i) {
-      const std::uint64_t from = first + (last - first) / count * i + (i == 0 ? 0 : 1);
-      const std::uint64_t to = i + 1 == count ? last : first + (last - first) / count * (i + 1);
-      ros::Time begin, end;
-      begin.fromNSec(from);
-      end.fromNSec(to);
-      workers.emplace_back([&, i, begin, end] {
-        try {
-          faults[i] = RunGuardedAgainstFaults([&] { ReadSlice(*bags[i], wanted, options, begin, end, slices[i]); });
-        } catch (...) {
-          errors[i] = std::current_exception();
-        }
-      });
-    }
-    for (auto& worker : workers) worker.join();
-    for (std::size_t i = 0; i < count; ++i) {
-      if (faults[i] != 0) {
-        // Abandoned mid-read: their state is unknown, so they are neither used nor destroyed.
-        for (auto& bag : bags) bag.release();
-        throw BagError{CorruptBag(faults[i], "its messages")};
+  // Opened and closed here, one at a time: opening a bag loads its encryption plugin through
+  // class_loader, whose registry is not thread-safe.
+  std::vector<std::unique_ptr<rosbag::Bag>> bags;
+  for (std::size_t i = 0; i < count; ++i) {
+    const int fault = RunGuardedAgainstFaults([&] { bags.push_back(std::make_unique<rosbag::Bag>(path)); });
+    if (fault != 0) throw BagError{CorruptBag(fault, "its index")};
+  }
+  std::vector<std::thread> workers;
+  std::vector<std::exception_ptr> errors(count);
+  std::vector<int> faults(count, 0);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint64_t from = first + (last - first) / count * i + (i == 0 ? 0 : 1);
+    const std::uint64_t to = i + 1 == count ? last : first + (last - first) / count * (i + 1);
+    ros::Time begin, end;
+    begin.fromNSec(from);
+    end.fromNSec(to);
+    workers.emplace_back([&, i, begin, end] {
+      try {
+        faults[i] = RunGuardedAgainstFaults([&] { ReadSlice(*bags[i], wanted, options, begin, end, slices[i]); });
+      } catch (...) {
+        errors[i] = std::current_exception();
       }
-      if (errors[i]) std::rethrow_exception(errors[i]);
-    }
+    });
   }
+  for (auto& worker : workers) worker.join();
+  for (std::size_t i = 0; i < count; ++i) {
+    if (faults[i] != 0) {
+      // Abandoned mid-read: their state is unknown, so they are neither used nor destroyed.
+      for (auto& bag : bags) bag.release();
+      throw BagError{CorruptBag(faults[i], "its messages")};
+    }
+    if (errors[i]) std::rethrow_exception(errors[i]);
+  }
+  return slices;
+}
 
-  CarmenLog log;
-  std::vector<std::string> message_topics;
-  std::vector<PendingLaser> lasers;
-  std::vector<std::size_t> odometry_messages;
-  MountingTree mounting;
-  std::unordered_map<double, Pose2> tf_odometry;  // first transform at each stamp
-  std::size_t total = 0, read = 0;
-  for (const Slice& slice : slices) total += slice.messages.size();
-  log.messages.reserve(total);
-  message_topics.reserve(total);
-  for (Slice& slice : slices) {
-    const std::size_t base = log.messages.size();
-    for (PendingLaser& laser : slice.lasers) {
-      laser.message += base;
-      lasers.push_back(std::move(laser));
-    }
-    for (const std::size_t i : slice.odometry_messages) odometry_messages.push_back(base + i);
-    for (const auto& m : slice.mountings) mounting.Add(m.transform, m.is_static);
-    for (const auto& [stamp, pose] : slice.tf_odometry) tf_odometry.emplace(stamp, pose);
-    std::move(slice.messages.begin(), slice.messages.end(), std::back_inserter(log.messages));
-    std::move(slice.topics.begin(), slice.topics.end(), std::back_inserter(message_topics));
-    read += slice.read;
-    slice = Slice();
-  }
+// Gives each scan and TRUEPOS its odometry pose (the /tf transform at its stamp, else the odometry
+// interpolated) and each scan its mounting; 'odometry_messages' and 'lasers' index 'log'.
+void PlacePoses(const Wanted& wanted, const MountingTree& mounting,
+                const std::unordered_map<double, Pose2>& tf_odometry, const std::vector<std::size_t>& odometry_messages,
+                const std::vector<PendingLaser>& lasers, CarmenLog& log) {
+  const ChosenTopics& chosen = wanted.topics;
   const std::string& odom_frame = wanted.odom_frame;
   const std::string& base_frame = wanted.base_frame;
-
-  // Poses: the odometry at each scan's and each TRUEPOS' time, the mounting per laser frame.
   if (odometry_messages.empty()) {
     throw BagError{chosen.odom.empty() ? "no odometry: " + std::string(kTfTopic) + " has no transform " + odom_frame +
                                              " -> " + base_frame + " and the bag has no " + kOdometryType + " topic"
@@ -639,6 +590,67 @@ CarmenLog Read(const std::string& path, const CarmenReadOptions& options, const 
       truth->odom_pose = tf != tf_odometry.end() ? tf->second : track.At(truth->stamp.timestamp_s).pose;
     }
   }
+}
+
+CarmenLog Read(const std::string& path, const CarmenReadOptions& options, const BagTopicOptions& topic_options) {
+  Wanted wanted;
+  std::uint64_t first = 0, last = 0;  // record times, nanoseconds
+  std::size_t count = 1;              // slices
+  const int index_fault = RunGuardedAgainstFaults([&] {
+    rosbag::Bag bag(path, rosbag::bagmode::Read);
+    BagTopics bag_topics;
+    rosbag::View everything(bag);
+    for (const rosbag::ConnectionInfo* c : everything.getConnections()) {
+      bag_topics.types_by_topic[c->topic].insert(c->datatype);
+    }
+    wanted.topics = ChooseTopics(bag_topics, topic_options);
+    const ChosenTopics& chosen = wanted.topics;
+    wanted.all = {chosen.scan};
+    for (const std::string* topic : {&chosen.odom, &chosen.context, &chosen.truth}) {
+      if (!topic->empty()) wanted.all.push_back(*topic);
+    }
+    for (const char* tf_topic : {kTfTopic, kTfStaticTopic}) {
+      if (bag_topics.Has(tf_topic)) wanted.all.emplace_back(tf_topic);
+    }
+    rosbag::View view(bag, rosbag::TopicQuery(wanted.all));
+    if (view.size() > 0) {
+      first = view.getBeginTime().toNSec();
+      last = view.getEndTime().toNSec();
+      count = SliceCount(view.size());
+    }
+  });
+  if (index_fault != 0) throw BagError{CorruptBag(index_fault, "its index")};
+  const ChosenTopics& chosen = wanted.topics;
+  wanted.odom_frame = Frame(topic_options.odom_frame);
+  wanted.base_frame = Frame(topic_options.base_frame);
+
+  std::vector<Slice> slices = ReadInSlices(path, wanted, options, first, last, count);
+
+  CarmenLog log;
+  std::vector<std::string> message_topics;
+  std::vector<PendingLaser> lasers;
+  std::vector<std::size_t> odometry_messages;
+  MountingTree mounting;
+  std::unordered_map<double, Pose2> tf_odometry;  // first transform at each stamp
+  std::size_t total = 0, read = 0;
+  for (const Slice& slice : slices) total += slice.messages.size();
+  log.messages.reserve(total);
+  message_topics.reserve(total);
+  for (Slice& slice : slices) {
+    const std::size_t base = log.messages.size();
+    for (PendingLaser& laser : slice.lasers) {
+      laser.message += base;
+      lasers.push_back(std::move(laser));
+    }
+    for (const std::size_t i : slice.odometry_messages) odometry_messages.push_back(base + i);
+    for (const auto& m : slice.mountings) mounting.Add(m.transform, m.is_static);
+    for (const auto& [stamp, pose] : slice.tf_odometry) tf_odometry.emplace(stamp, pose);
+    std::move(slice.messages.begin(), slice.messages.end(), std::back_inserter(log.messages));
+    std::move(slice.topics.begin(), slice.topics.end(), std::back_inserter(message_topics));
+    read += slice.read;
+    slice = Slice();
+  }
+  PlacePoses(wanted, mounting, tf_odometry, odometry_messages, lasers, log);
   if (lasers.empty()) throw BagError{"topic " + chosen.scan + " holds no message"};
   OrderByTime(log, message_topics, options);
   log.report.lines = read;
