@@ -472,8 +472,14 @@ void ReadMessage(const rosbag::MessageInstance& m, const Wanted& wanted, const C
 void ReadSlice(rosbag::Bag& bag, const Wanted& wanted, const CarmenReadOptions& options, ros::Time begin, ros::Time end,
                Slice& slice) {
   rosbag::View view(bag, rosbag::TopicQuery(wanted.all), begin, end);
-  slice.messages.reserve(view.size());
-  slice.topics.reserve(view.size());
+  // One message per bag message, but for /tf when the odometry is a topic (Intel's /tf is two
+  // thirds of the messages read); the array of messages is most of a log's memory.
+  std::size_t expected = view.size();
+  if (!wanted.topics.odom.empty()) {
+    expected -= rosbag::View(bag, rosbag::TopicQuery(std::string(kTfTopic)), begin, end).size();
+  }
+  slice.messages.reserve(expected);
+  slice.topics.reserve(expected);
   for (const rosbag::MessageInstance& m : view) {
     ++slice.read;
     try {

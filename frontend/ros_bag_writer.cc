@@ -188,8 +188,7 @@ void WriteMessages(rosbag::Bag& bag, const CarmenLog& log) {
     writer.Write("/tf_static", RecordTime(first, "first message"), mounts, first_laser->stamp.host, true);
   }
 
-  // header.seq numbers each topic's messages in the log's order, which a reader follows where
-  // stamps step back.
+  // header.seq numbers each topic's messages in the log's order, as a ROS publisher numbers them.
   std::map<std::string, std::uint32_t> seq;
   // The odometry poses written to /tf by stamp: a scan or ground truth whose odometry pose is
   // not among them gets its own /tf transform at its stamp, so that a reader finds it exactly.
@@ -256,7 +255,8 @@ Result<bool> WriteRosBag(const std::string& path, const CarmenLog& log) {
     WriteMessages(bag, log);
     bag.close();
   } catch (const WriteError& e) {
-    std::filesystem::remove(temporary);
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
     return InputError{path, 0, e.reason};
   } catch (const std::exception& e) {
     std::error_code ignored;
