@@ -4,6 +4,10 @@
 #include <csignal>
 #include <mutex>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+
 namespace contextslam::frontend {
 namespace {
 
@@ -38,6 +42,19 @@ void InstallHandlers() {
   sigaction(SIGBUS, &action, &previous_bus);
 }
 
+// What the guarded work allocates is not leak-checked under LeakSanitizer: after a fault it is
+// abandoned by design. A per-thread count, as LeakSanitizer keeps it.
+void StopLeakChecks() {
+#if defined(__SANITIZE_ADDRESS__)
+  __lsan_disable();
+#endif
+}
+void ResumeLeakChecks() {
+#if defined(__SANITIZE_ADDRESS__)
+  __lsan_enable();
+#endif
+}
+
 }  // namespace
 
 int RunGuardedAgainstFaults(void (*work)(void*), void* context) {
@@ -48,16 +65,20 @@ int RunGuardedAgainstFaults(void (*work)(void*), void* context) {
   const int signal = sigsetjmp(target, 1);
   if (signal != 0) {
     armed = outer;
+    ResumeLeakChecks();
     return signal;
   }
+  StopLeakChecks();
   armed = &target;
   try {
     work(context);
   } catch (...) {
     armed = outer;
+    ResumeLeakChecks();
     throw;
   }
   armed = outer;
+  ResumeLeakChecks();
   return 0;
 }
 

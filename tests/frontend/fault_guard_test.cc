@@ -9,16 +9,18 @@
 namespace contextslam::frontend {
 namespace {
 
-// A read through a pointer the compiler cannot see is null.
-int ReadThrough(volatile int* const* pointer) { return **pointer; }
+// A segmentation fault as the running thread gets it from a bad read, without the undefined
+// behaviour of one (which UndefinedBehaviorSanitizer would stop first).
+int Fault() {
+  raise(SIGSEGV);
+  return 1;
+}
 
 TEST(FaultGuardTest, ASegmentationFaultInsideTheGuardIsReturned) {
-  int* null = nullptr;
-  volatile int* const* where = reinterpret_cast<volatile int* const*>(&null);
   int value = 0;
-  EXPECT_EQ(RunGuardedAgainstFaults([&] { value = ReadThrough(where); }), SIGSEGV);
+  EXPECT_EQ(RunGuardedAgainstFaults([&] { value = Fault(); }), SIGSEGV);
   // And again: the guard stays installed.
-  EXPECT_EQ(RunGuardedAgainstFaults([&] { value = ReadThrough(where); }), SIGSEGV);
+  EXPECT_EQ(RunGuardedAgainstFaults([&] { value = Fault(); }), SIGSEGV);
   EXPECT_EQ(value, 0);
 }
 
@@ -30,10 +32,8 @@ TEST(FaultGuardTest, WorkThatRunsThroughOrThrowsIsUntouched) {
 }
 
 TEST(FaultGuardTest, EachThreadGuardsItsOwnWork) {
-  int* null = nullptr;
-  volatile int* const* where = reinterpret_cast<volatile int* const*>(&null);
   int faulted = -1, clean = -1;
-  std::thread a([&] { faulted = RunGuardedAgainstFaults([&] { ReadThrough(where); }); });
+  std::thread a([&] { faulted = RunGuardedAgainstFaults([] { Fault(); }); });
   std::thread b([&] { clean = RunGuardedAgainstFaults([] {}); });
   a.join();
   b.join();
