@@ -191,19 +191,7 @@ TEST_F(ScanMatcherTest, ScoringTheMovesInParallelChangesNothing) {
 std::vector<testing::Segment> Corridor() { return {{{-100.0, 0.0}, {100.0, 0.0}}, {{-100.0, 6.0}, {100.0, 6.0}}}; }
 
 LaserScan CorridorScan(const Pose2& pose, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> noise(0.0, 0.01);
-  LaserScan scan;
-  scan.angle_min_rad = -M_PI;
-  scan.angle_increment_rad = 2.0 * M_PI / 360.0;
-  scan.range_min_m = 0.05;
-  scan.range_max_m = 12.0;
-  for (int i = 0; i < 360; ++i) {
-    const double angle = pose.theta_rad + scan.BeamAngle(static_cast<std::size_t>(i));
-    const double r = testing::CastRay(Corridor(), pose.Translation(), {std::cos(angle), std::sin(angle)});
-    scan.ranges_m.push_back(static_cast<float>(r < scan.range_max_m ? r + noise(rng) : scan.range_max_m));
-  }
-  return scan;
+  return testing::SyntheticScanAmong(Corridor(), pose, 0.01, seed);
 }
 
 TEST(ScanMatcherCorridorTest, AScanThatFixesOnlyTheCrossDirectionDoesNotSlideAlongTheCorridor) {

@@ -61,10 +61,10 @@ inline double CastRay(const std::vector<Segment>& walls, const Eigen::Vector2d& 
   return best;
 }
 
-// A 360-beam, 1° scan taken at 'pose' in Room(), with Gaussian range noise of 'sigma_m'
-// (the simulator's lidar has 0.01 m).
-inline LaserScan SyntheticScan(const Pose2& pose, double sigma_m, std::uint64_t seed) {
-  const std::vector<Segment> walls = Room();
+// A 360-beam, 1° scan taken at 'pose' among 'walls', with Gaussian range noise of 'sigma_m'
+// (the simulator's lidar has 0.01 m); beams that hit nothing are no-returns at 12 m.
+inline LaserScan SyntheticScanAmong(const std::vector<Segment>& walls, const Pose2& pose, double sigma_m,
+                                    std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> noise(0.0, sigma_m);
   LaserScan scan;
@@ -78,6 +78,11 @@ inline LaserScan SyntheticScan(const Pose2& pose, double sigma_m, std::uint64_t 
     scan.ranges_m.push_back(static_cast<float>(std::isfinite(r) ? r + noise(rng) : scan.range_max_m));
   }
   return scan;
+}
+
+// The same in Room().
+inline LaserScan SyntheticScan(const Pose2& pose, double sigma_m, std::uint64_t seed) {
+  return SyntheticScanAmong(Room(), pose, sigma_m, seed);
 }
 
 // The map: scans from five poses spread over the room, inserted at their true poses.
