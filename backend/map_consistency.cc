@@ -60,10 +60,6 @@ class BlockMasks {
     return static_cast<std::size_t>(cell.y - min_.y) * static_cast<std::size_t>(width_) +
            static_cast<std::size_t>(cell.x - min_.x);
   }
-  // The same for a cell given relative to the box's corner.
-  std::size_t Index(const mapping::CellIndex& local, bool) const {
-    return static_cast<std::size_t>(local.y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(local.x);
-  }
   void MarkHit(std::size_t index, std::uint8_t bit) { hit_[index] |= bit; }
   void MarkSeen(std::size_t index, std::uint8_t bit) { seen_[index] |= bit; }
   std::uint8_t hit(std::size_t index) const { return hit_[index]; }
@@ -86,12 +82,9 @@ struct Endpoint {
 cv::Mat DistanceToWallsOf(const BlockMasks& masks, int block) {
   const auto bit = static_cast<std::uint8_t>(1u << block);
   cv::Mat free_of_walls(masks.height(), masks.width(), CV_8U);
-  for (int y = 0; y < masks.height(); ++y) {
-    auto* row = free_of_walls.ptr<std::uint8_t>(y);
-    for (int x = 0; x < masks.width(); ++x) {
-      row[x] = (masks.hit(masks.Index(mapping::CellIndex{x, y}, true)) & bit) ? 0 : 255;
-    }
-  }
+  // The masks are row-major over the box, as the image is.
+  auto* pixel = free_of_walls.ptr<std::uint8_t>();
+  for (std::size_t i = 0; i < free_of_walls.total(); ++i) pixel[i] = (masks.hit(i) & bit) ? 0 : 255;
   cv::Mat distance;
   cv::distanceTransform(free_of_walls, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   return distance;
