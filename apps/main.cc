@@ -11,8 +11,10 @@
 #include "apps/optimize_command.h"
 #include "apps/simulate_command.h"
 #include "apps/study_command.h"
+#include "frontend/file_io.h"
 
 int main(int argc, char** argv) {
+  contextslam::frontend::RemoveTemporariesOnSignal();
   CLI::App app{"contextslam: occupancy maps annotated with text landmarks, from CARMEN logs and ROS bags"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "contextslam 0.1.0");

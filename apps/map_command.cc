@@ -18,6 +18,7 @@
 #include "mapping/map_picture.h"
 #include "pipeline/log_frames.h"
 #include "pipeline/method.h"
+#include "pipeline/run_limits.h"
 #include "pipeline/session_report.h"
 #include "pipeline/slam_config.h"
 #include "pipeline/slam_session.h"
@@ -115,12 +116,23 @@ Files OutputFiles(const pipeline::SessionProduct& product, const mapping::GridIm
   return files;
 }
 
-// Writes 'files' under 'dir' (each to a temporary name, then renamed), report.json last, so a
-// folder with a report.json is a complete run.
+// What a run may leave in its folder: removed before a run writes there, so that a folder never
+// mixes two runs' files (an rbpf run over a fused one would leave filter/ and graph.g2o).
+constexpr const char* kRunFiles[] = {"report.json",  "map.pgm",   "map.yaml",        "trajectory.tum", "map.png",
+                                     "context.json", "graph.g2o", "cross_check.png", "filter"};
+
+// Writes 'files' under 'dir' (each to a temporary name, then renamed), after removing what an
+// earlier run left there, report.json first; the caller writes report.json last, so a folder
+// with a report.json is one complete run.
 std::optional<std::string> WriteOutputs(const std::filesystem::path& dir, const Files& files, bool has_filter_dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (!ec && has_filter_dir) std::filesystem::create_directories(dir / "filter", ec);
+  if (ec) return dir.string() + ": cannot create folder: " + ec.message();
+  for (const char* name : kRunFiles) {
+    std::filesystem::remove_all(dir / name, ec);
+    if (ec) return (dir / name).string() + ": cannot remove the earlier run's file: " + ec.message();
+  }
+  if (has_filter_dir) std::filesystem::create_directories(dir / "filter", ec);
   if (ec) return dir.string() + ": cannot create folder: " + ec.message();
   for (const auto& [name, content] : files) {
     auto written = frontend::WriteFileAtomically((dir / name).string(), content);
@@ -179,10 +191,20 @@ int RunMapCommand(const MapCommandOptions& options) {
   if (!method) return Fail("unknown method '" + options.method + "'");
   if (options.log_path.empty()) return Fail("LOG is required (see --help)");
   if (options.output_dir.empty()) return Fail("-o DIR is required (see --help)");
+  if (options.threads > config.value().limits.max_threads) {
+    return Fail("--threads " + std::to_string(options.threads) + " is beyond limits.max_threads (" +
+                std::to_string(config.value().limits.max_threads) + ")");
+  }
+  // Before the run, not after it: an output folder that cannot be written is found at once.
+  if (auto unwritable = frontend::PrepareOutputFolder(options.output_dir)) return Fail(unwritable->ToString());
 
   frontend::CarmenReadReport log_report;
   auto frames = pipeline::ReadLogFrames(options.log_path, config.value().log, &log_report, options.bag);
   if (!frames) return Fail(frames.error().ToString());
+  if (auto too_large = pipeline::CheckMapSize(options.log_path, frames.value(), config.value().grid.resolution_m,
+                                              config.value().insertion.max_usable_range_m, config.value().limits)) {
+    return Fail(too_large->ToString());
+  }
   const double read_s = SecondsSince(start);
 
   const auto mapping_start = Clock::now();

@@ -46,6 +46,9 @@ int RunOptimizeCommand(const OptimizeCommandOptions& options) {
   if (!loss) return Fail("--robust must be none, huber or cauchy, not '" + options.robust + "'");
   auto graph = backend::ReadG2o(options.graph_path);
   if (!graph) return Fail(graph.error().ToString());
+  if (graph.value().pose_edges.empty() && graph.value().landmark_edges.empty()) {
+    return Fail(options.graph_path + ": holds no edge: there is nothing to optimize");
+  }
 
   if (*loss != backend::RobustLoss::kNone) {  // g2o text has no robust flag: it is all or nothing here
     for (auto& e : graph.value().pose_edges) e.robust = true;

@@ -1,5 +1,6 @@
 #include "apps/simulate_command.h"
 
+#include <cmath>
 #include <iostream>
 
 #include "eval/random_engine.h"
@@ -28,10 +29,13 @@ CLI::App* AddSimulateCommand(CLI::App& app, SimulateCommandOptions* o) {
   sim->add_option("--render", o->render_png,
                   "Draw the world (walls, texts, signs, products, people, routes) to this PNG");
   sim->add_option("--route", o->route, "Route index")->check(CLI::NonNegativeNumber)->capture_default_str();
-  sim->add_option("--seed", o->seed, "Random seed (random landmarks and people, all noise)")->capture_default_str();
+  // 32 bits, as `map`'s seed: "-1" is an error, not 2^64 - 1.
+  sim->add_option("--seed", o->seed, "Random seed (random landmarks and people, all noise)")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{4294967295}))
+      ->capture_default_str();
   sim->add_option("--duration", o->duration_s,
                   "Robot time in seconds (default: drive the route once; longer runs drive it back and forth)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1e-3, 1e6, "DURATION in 0.001..1000000"));
   sim->add_flag("--no-context", o->no_context, "Write no CONTEXT lines");
   return sim;
 }
@@ -39,6 +43,7 @@ CLI::App* AddSimulateCommand(CLI::App& app, SimulateCommandOptions* o) {
 int RunSimulateCommand(const SimulateCommandOptions& options) {
   if (options.output_log.empty() && options.render_png.empty())
     return Fail("give -o LOG and/or --render PNG (see --help)");
+  if (options.duration_s && !std::isfinite(*options.duration_s)) return Fail("--duration must be a finite number");
   auto world_or_error = eval::LoadWorld(options.world_path);
   if (!world_or_error) return Fail(world_or_error.error().ToString());
   const eval::World& world = world_or_error.value();

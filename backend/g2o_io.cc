@@ -150,6 +150,7 @@ Result<PoseGraph> ParseG2o(const std::string& text, const std::string& file_name
       }
       if (!read.Finish()) return fail(read.error());
       if (!IsPositiveDefinite(e.information)) return fail("EDGE_SE2 information matrix is not positive definite");
+      if (e.from_id == e.to_id) return fail("EDGE_SE2 joins vertex " + std::to_string(e.from_id) + " to itself");
       const std::string what = "EDGE_SE2 " + std::to_string(e.from_id) + " " + std::to_string(e.to_id);
       references.push_back({e.from_id, Kind::kSe2, line_number, what});
       references.push_back({e.to_id, Kind::kSe2, line_number, what});
@@ -178,6 +179,7 @@ Result<PoseGraph> ParseG2o(const std::string& text, const std::string& file_name
       return fail("unknown tag '" + tag + "' (known: VERTEX_SE2, VERTEX_XY, EDGE_SE2, EDGE_SE2_XY, FIX)");
     }
   }
+  if (kinds.empty()) return InputError{file_name, 0, "holds no vertex (VERTEX_SE2 or VERTEX_XY)"};
   for (const Reference& r : references) {
     const auto it = kinds.find(r.id);
     if (it == kinds.end()) {

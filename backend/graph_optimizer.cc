@@ -59,7 +59,8 @@ std::optional<RobustLoss> ParseRobustLoss(const std::string& name) {
 
 std::string GraphOptimizerOptions::Validate() const {
   if (max_iterations < 0) return "max_iterations must not be negative";
-  if (!(robust_scale > 0.0)) return "robust_scale must be positive";
+  // Far outside this a loss's cost under- or overflows (a scale of 1e-300 gives a NaN cost).
+  if (!(robust_scale >= 1e-3 && robust_scale <= 1e3)) return "robust_scale must be in 0.001..1000";
   return "";
 }
 
@@ -85,9 +86,8 @@ frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions&
                                                     PoseGraph* graph) {
   assert(graph != nullptr);
   if (auto problem = FindGraphProblem(*graph)) return frontend::InputError{graph_name, 0, *problem};
-  if (options.max_iterations < 0) return frontend::InputError{graph_name, 0, "max iterations must not be negative"};
-  if (options.robust_loss != RobustLoss::kNone && !(options.robust_scale > 0.0)) {
-    return frontend::InputError{graph_name, 0, "the robust loss scale must be positive"};
+  if (const std::string invalid = options.Validate(); !invalid.empty()) {
+    return frontend::InputError{graph_name, 0, invalid};
   }
 
   // Parameter blocks: [x, y, yaw] per pose and [x, y] per landmark, copied out of the graph into

@@ -44,6 +44,7 @@ std::optional<std::string> FindGraphProblem(const PoseGraph& graph) {
     const std::string what = "EDGE_SE2 " + std::to_string(e.from_id) + " " + std::to_string(e.to_id);
     if (auto p = check(e.from_id, VertexKind::kSe2, what)) return p;
     if (auto p = check(e.to_id, VertexKind::kSe2, what)) return p;
+    if (e.from_id == e.to_id) return what + " joins a vertex to itself";
     if (!std::isfinite(e.dx_m) || !std::isfinite(e.dy_m) || !std::isfinite(e.dyaw_rad)) {
       return what + " has a non-finite measurement";
     }

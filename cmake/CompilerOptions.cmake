@@ -18,6 +18,10 @@ function(contextslam_target_options target)
     # 16-byte aligned on x86-64, so tell Eigen to use it as the libraries do.
     target_compile_definitions(${target} PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
   endif()
+  if(CONTEXTSLAM_FUZZ)
+    # Coverage for libFuzzer in every library; only the fuzz targets link its main.
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
 endfunction()
 
 # contextslam_add_benchmark(name source lib ...): a Google Benchmark executable, built only when

@@ -13,6 +13,24 @@
 namespace contextslam::eval {
 namespace {
 
+// Plausibility limits of a world: beyond them a number is a typo that would make the simulator
+// allocate without bound, run for hours or write a log `map` cannot read.
+constexpr int kMaxBeams = 100000;           // as many as a CARMEN laser line may hold
+constexpr int kMaxRandomObjects = 10000;    // random landmarks, random people
+constexpr int kMaxTextLength = 64;          // characters of a random landmark's text
+constexpr double kMaxOdometryAlpha = 10.0;  // noise ten times the motion
+constexpr double kMaxRangeM = 10000.0;      // sensor ranges
+constexpr double kMaxSigmaM = 100.0;        // noise of a range, metres
+
+// 'value' of the key 'name' of 'reader', failed on when beyond 'max_value'.
+double AtMost(const MapReader& reader, const std::string& key, double value, double max_value) {
+  if (value > max_value) {
+    Fail(reader.Has(key) ? reader.Node(key) : YAML::Node(),
+         "'" + reader.Name(key) + "' must be at most " + std::to_string(max_value) + ", got " + std::to_string(value));
+  }
+  return value;
+}
+
 std::string PointText(const Eigen::Vector2d& p) { return "(" + Format(p.x()) + ", " + Format(p.y()) + ")"; }
 
 WallBitmap ReadBitmap(const YAML::Node& node, const std::string& image, const std::string& base_dir,
@@ -183,9 +201,9 @@ void ReadSensors(const YAML::Node& node, SensorSettings* s) {
     const MapReader l(r.Node("lidar"), "sensors.lidar", {"fov", "beams", "max_range", "sigma", "rate"});
     s->lidar.fov_rad = l.Positive("fov", s->lidar.fov_rad);
     if (s->lidar.fov_rad > 2.0 * M_PI + 1e-9) Fail(l.Node("fov"), "'sensors.lidar.fov' must be at most 2 pi");
-    s->lidar.beams = l.Integer("beams", s->lidar.beams, 1);
-    s->lidar.max_range_m = l.Positive("max_range", s->lidar.max_range_m);
-    s->lidar.sigma_m = l.NonNegative("sigma", s->lidar.sigma_m);
+    s->lidar.beams = l.Integer("beams", s->lidar.beams, 1, kMaxBeams);
+    s->lidar.max_range_m = AtMost(l, "max_range", l.Positive("max_range", s->lidar.max_range_m), kMaxRangeM);
+    s->lidar.sigma_m = AtMost(l, "sigma", l.NonNegative("sigma", s->lidar.sigma_m), kMaxSigmaM);
     s->lidar.rate_hz = l.Positive("rate", s->lidar.rate_hz);
   }
   if (r.Has("odometry")) {
@@ -193,7 +211,9 @@ void ReadSensors(const YAML::Node& node, SensorSettings* s) {
     if (o.Has("alpha")) {
       const auto alpha = MapReader::Numbers(o.Node("alpha"), "sensors.odometry.alpha", 4);
       for (int i = 0; i < 4; ++i) {
-        if (alpha[i] < 0.0) Fail(o.Node("alpha"), "'sensors.odometry.alpha' values must not be negative");
+        if (!(alpha[i] >= 0.0 && alpha[i] <= kMaxOdometryAlpha)) {
+          Fail(o.Node("alpha"), "'sensors.odometry.alpha' values must be in 0.." + std::to_string(kMaxOdometryAlpha));
+        }
         s->odometry.alpha[i] = alpha[i];
       }
     }
@@ -201,10 +221,11 @@ void ReadSensors(const YAML::Node& node, SensorSettings* s) {
   if (r.Has("context")) {
     const MapReader c(r.Node("context"), "sensors.context",
                       {"max_range", "max_bearing", "sigma_r", "sigma_theta", "rate", "false_rate", "misread_rate"});
-    s->context.max_range_m = c.Positive("max_range", s->context.max_range_m);
+    s->context.max_range_m = AtMost(c, "max_range", c.Positive("max_range", s->context.max_range_m), kMaxRangeM);
     s->context.max_bearing_rad = c.Positive("max_bearing", s->context.max_bearing_rad);
-    s->context.sigma_r_m = c.NonNegative("sigma_r", s->context.sigma_r_m);
-    s->context.sigma_theta_rad = c.NonNegative("sigma_theta", s->context.sigma_theta_rad);
+    s->context.sigma_r_m = AtMost(c, "sigma_r", c.NonNegative("sigma_r", s->context.sigma_r_m), kMaxSigmaM);
+    s->context.sigma_theta_rad =
+        AtMost(c, "sigma_theta", c.NonNegative("sigma_theta", s->context.sigma_theta_rad), M_PI);
     s->context.rate_hz = c.Positive("rate", s->context.rate_hz);
     s->context.false_rate = c.Probability("false_rate", s->context.false_rate);
     s->context.misread_rate = c.Probability("misread_rate", s->context.misread_rate);
@@ -235,15 +256,15 @@ World ReadWorld(const YAML::Node& root, const std::string& base_dir) {
   if (r.Has("landmarks")) ReadLandmarks(r.Node("landmarks"), world.walls, &world);
   if (r.Has("random_landmarks")) {
     const MapReader l(r.Node("random_landmarks"), "random_landmarks", {"count", "length"});
-    world.random_landmarks.count = l.Integer("count", 0, 0);
-    world.random_landmarks.length = l.Integer("length", world.random_landmarks.length, 1);
+    world.random_landmarks.count = l.Integer("count", 0, 0, kMaxRandomObjects);
+    world.random_landmarks.length = l.Integer("length", world.random_landmarks.length, 1, kMaxTextLength);
   }
   if (r.Has("signs")) ReadSigns(r.Node("signs"), world.walls, &world);
   if (r.Has("products")) ReadProducts(r.Node("products"), world.walls, &world);
   if (r.Has("people")) ReadPeople(r.Node("people"), world.walls, &world);
   if (r.Has("random_people")) {
     const MapReader p(r.Node("random_people"), "random_people", {"count", "max_radius", "max_speed"});
-    world.random_people.count = p.Integer("count", 0, 0);
+    world.random_people.count = p.Integer("count", 0, 0, kMaxRandomObjects);
     world.random_people.max_radius_m = p.Positive("max_radius", world.random_people.max_radius_m);
     world.random_people.max_speed_mps = p.Positive("max_speed", world.random_people.max_speed_mps);
   }

@@ -64,12 +64,13 @@ double MapReader::Probability(const std::string& key, double fallback) const {
   return v;
 }
 
-int MapReader::Integer(const std::string& key, int fallback, int min_value) const {
+int MapReader::Integer(const std::string& key, int fallback, int min_value, int max_value) const {
   if (!Has(key)) return fallback;
   const YAML::Node n = Node(key);
   const double v = AsNumber(n, Name(key));
-  if (v != std::floor(v) || v < min_value || v > 1e9) {
-    Fail(n, "'" + Name(key) + "' must be an integer of at least " + std::to_string(min_value) + ", got " + Format(v));
+  if (v != std::floor(v) || v < min_value || v > max_value) {
+    Fail(n, "'" + Name(key) + "' must be an integer in " + std::to_string(min_value) + ".." +
+                std::to_string(max_value) + ", got " + Format(v));
   }
   return static_cast<int>(v);
 }

@@ -43,7 +43,7 @@ class MapReader {
   double Positive(const std::string& key, double fallback) const;
   double NonNegative(const std::string& key, double fallback) const;
   double Probability(const std::string& key, double fallback) const;
-  int Integer(const std::string& key, int fallback, int min_value) const;
+  int Integer(const std::string& key, int fallback, int min_value, int max_value = 1000000000) const;
   bool Bool(const std::string& key, bool fallback) const;
   std::string Text(const std::string& key) const;
 

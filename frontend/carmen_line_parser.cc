@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <stdexcept>
 #include <vector>
 
 #include "frontend/percent_encoding.h"
+#include "frontend/quoted_token.h"
 
 namespace contextslam::frontend {
 namespace {
@@ -17,10 +19,25 @@ namespace {
 // for it would be a way to crash the reader.
 constexpr long kMaxReadings = 100000;
 constexpr long kMaxContextDetections = 10000;
+// Magnitudes beyond which a number is a corrupt field, not a measurement: far beyond any real
+// log, and small enough that the arithmetic on them (map extents, cell indices, time steps)
+// stays exact and finite.
+constexpr double kMaxCoordinateM = 1e6;       // poses: 1000 km from the log's origin
+constexpr double kMaxHeadingRad = 1e4;        // unwrapped headings of long runs stay far below
+constexpr double kMaxRangeM = 1e5;            // laser ranges and maximum ranges
+constexpr double kMaxContextDistanceM = 1e3;  // a text read by a camera, from the robot
+constexpr double kMaxLaserOffsetM = 10.0;     // a laser mounted on the robot, from its centre
+constexpr double kMaxTimestampS = 1e11;       // about 3000 years after 1970
 
 struct LineError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+std::string Magnitude(double bound) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", bound);
+  return buffer;
+}
 
 std::vector<std::string_view> SplitFields(std::string_view line) {
   std::vector<std::string_view> fields;
@@ -40,6 +57,16 @@ bool IsMessageName(std::string_view word) {
     if (!((c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_')) return false;
   }
   return true;
+}
+
+// The message contextslam reads whose name begins with 'word' and is longer, or "": a line cut
+// short inside its first word ("FLA") is truncated, not a message of another type.
+std::string_view KnownNameStartingWith(std::string_view word) {
+  for (const std::string_view known :
+       {"ODOM", "FLASER", "RLASER", "ROBOTLASER1", "RAWLASER1", "TRUEPOS", "CONTEXT", "PARAM"}) {
+    if (known.size() > word.size() && known.substr(0, word.size()) == word) return known;
+  }
+  return {};
 }
 
 // Reads the fields of one message in order, naming each field in its errors.
@@ -81,11 +108,21 @@ class FieldCursor {
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (ec != std::errc() || end != token.data() + token.size()) {
       throw LineError(std::string(name_) + " field " + std::to_string(next_) + " (" + std::string(what) +
-                      ") is not a number: '" + std::string(token) + "'");
+                      ") is not a number: " + QuotedToken(token));
     }
     if (!std::isfinite(value)) {
       throw LineError(std::string(name_) + " field " + std::to_string(next_) + " (" + std::string(what) +
-                      ") is not finite: '" + std::string(token) + "'");
+                      ") is not finite: " + QuotedToken(token));
+    }
+    return value;
+  }
+
+  // A number of magnitude at most 'bound'.
+  double Bounded(std::string_view what, double bound) {
+    const double value = Double(what);
+    if (std::abs(value) > bound) {
+      throw LineError(std::string(name_) + " field " + std::to_string(next_) + " (" + std::string(what) + ") " +
+                      QuotedToken(fields_[next_ - 1]) + " is implausible: beyond " + Magnitude(bound));
     }
     return value;
   }
@@ -96,7 +133,7 @@ class FieldCursor {
     const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
     if (ec != std::errc() || end != token.data() + token.size()) {
       throw LineError(std::string(name_) + " field " + std::to_string(next_) + " (" + std::string(what) +
-                      ") is not an integer: '" + std::string(token) + "'");
+                      ") is not an integer: " + QuotedToken(token));
     }
     return value;
   }
@@ -119,9 +156,9 @@ class FieldCursor {
       double value = 0.0;
       const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
       const bool numeric = ec == std::errc() && end == token.data() + token.size();
-      if (!numeric || !std::isfinite(value) || value < 0.0) {
-        throw LineError(std::string(name_) + " reading " + std::to_string(i) + " is '" + std::string(token) +
-                        "': ranges must be finite, non-negative numbers");
+      if (!numeric || !std::isfinite(value) || value < 0.0 || value > kMaxRangeM) {
+        throw LineError(std::string(name_) + " reading " + std::to_string(i) + " is " + QuotedToken(token) +
+                        ": ranges must be finite, non-negative numbers up to " + Magnitude(kMaxRangeM));
       }
       ranges[static_cast<std::size_t>(i)] = static_cast<float>(value);
       ++next_;
@@ -130,17 +167,17 @@ class FieldCursor {
   }
 
   Pose2 Pose(std::string_view what) {
-    const double x = Double(what);
-    const double y = Double(what);
-    const double theta = Double(what);
+    const double x = Bounded(what, kMaxCoordinateM);
+    const double y = Bounded(what, kMaxCoordinateM);
+    const double theta = Bounded(what, kMaxHeadingRad);
     return {x, y, theta};
   }
 
   MessageStamp Stamp() {
     MessageStamp stamp;
-    stamp.timestamp_s = Double("ipc_timestamp");
+    stamp.timestamp_s = Bounded("ipc_timestamp", kMaxTimestampS);
     stamp.host = std::string(Token("ipc_hostname"));
-    stamp.logger_timestamp_s = Double("logger_timestamp");
+    stamp.logger_timestamp_s = Bounded("logger_timestamp", kMaxTimestampS);
     return stamp;
   }
 
@@ -199,18 +236,23 @@ CarmenLaser ParseOldLaser(FieldCursor& f, LaserMessageType type, const LaserRead
 // accuracy remission_mode num_readings [ranges] num_remissions [remissions]
 void ParseNewLaserBody(FieldCursor& f, CarmenLaser& m, const LaserReadingOptions& options) {
   m.laser_type = static_cast<int>(f.Integer("laser_type"));
-  m.scan.angle_min_rad = f.Double("start_angle");
+  m.scan.angle_min_rad = f.Bounded("start_angle", 2.0 * M_PI);
   f.Double("field_of_view");  // implied by start angle, resolution and count
-  m.scan.angle_increment_rad = f.Double("angular_resolution");
-  m.recorded_max_range_m = f.Double("maximum_range");
+  m.scan.angle_increment_rad = f.Bounded("angular_resolution", 2.0 * M_PI);
+  m.recorded_max_range_m = f.Bounded("maximum_range", kMaxRangeM);
   m.accuracy = f.Double("accuracy");
   m.remission_mode = static_cast<int>(f.Integer("remission_mode"));
   const long n = f.Count("num_readings", kMaxReadings);
   if (n == 0) throw LineError("laser line has no readings");
+  // A little over a full turn: resolutions are printed rounded.
+  if (std::abs(m.scan.angle_increment_rad) * static_cast<double>(n) > 2.0 * M_PI * 1.01) {
+    throw LineError("laser line's " + std::to_string(n) + " readings at angular resolution " +
+                    Magnitude(m.scan.angle_increment_rad) + " rad span more than a full turn");
+  }
   m.scan.ranges_m = f.Ranges(n);
   const long num_remissions = f.Count("num_remissions", kMaxReadings);
   m.remissions.resize(static_cast<std::size_t>(num_remissions));
-  for (auto& r : m.remissions) r = static_cast<float>(f.Double("remission"));
+  for (auto& r : m.remissions) r = static_cast<float>(f.Bounded("remission", 1e30));
   SetRangeLimits(m.scan, m.recorded_max_range_m, options);
 }
 
@@ -229,6 +271,11 @@ CarmenLaser ParseRobotLaser(FieldCursor& f, const LaserReadingOptions& options) 
   m.stamp = f.Stamp();
   m.scan.timestamp_s = m.stamp.timestamp_s;
   m.scan.laser_offset = m.robot_pose.Between(m.recorded_laser_pose);
+  if (std::hypot(m.scan.laser_offset.x_m, m.scan.laser_offset.y_m) > kMaxLaserOffsetM) {
+    throw LineError(
+        "ROBOTLASER1 laser pose is " + Magnitude(std::hypot(m.scan.laser_offset.x_m, m.scan.laser_offset.y_m)) +
+        " m from the robot pose: implausible for a laser on the robot (at most " + Magnitude(kMaxLaserOffsetM) + " m)");
+  }
   return m;
 }
 
@@ -261,11 +308,11 @@ CarmenContext ParseContext(FieldCursor& f) {
   for (auto& o : m.observations) {
     const std::string_view token = f.Token("text");
     auto text = PercentDecode(token);
-    if (!text) throw LineError("CONTEXT text '" + std::string(token) + "' has a bad %-escape");
+    if (!text) throw LineError("CONTEXT text " + QuotedToken(token) + " has a bad %-escape");
     o.text = std::move(*text);
-    o.position_m.x() = f.Double("x");
-    o.position_m.y() = f.Double("y");
-    o.position_m.z() = f.Double("z");
+    o.position_m.x() = f.Bounded("x", kMaxContextDistanceM);
+    o.position_m.y() = f.Bounded("y", kMaxContextDistanceM);
+    o.position_m.z() = f.Bounded("z", kMaxContextDistanceM);
   }
   m.stamp = f.Stamp();
   for (auto& o : m.observations) o.timestamp_s = m.stamp.timestamp_s;
@@ -301,7 +348,7 @@ std::variant<ParsedLine, std::string> ParseCarmenLine(std::string_view line, con
   }
   const std::string_view name = fields[0];
   if (!IsMessageName(name)) {
-    return "'" + std::string(name.substr(0, 40)) + "' is not a CARMEN message name";
+    return QuotedToken(name) + " is not a CARMEN message name";
   }
   parsed.name = std::string(name);
   parsed.kind = ParsedLine::Kind::kMessage;
@@ -324,6 +371,9 @@ std::variant<ParsedLine, std::string> ParseCarmenLine(std::string_view line, con
     } else if (name == "PARAM") {
       parsed.kind = ParsedLine::Kind::kParam;
       parsed.param = ParseParam(f);
+    } else if (const std::string_view known = KnownNameStartingWith(name); !known.empty()) {
+      return QuotedToken(name) + " is not a message name but the start of " + std::string(known) +
+             ": the line is truncated";
     } else {
       parsed.kind = ParsedLine::Kind::kUnusedType;
       return parsed;

@@ -71,6 +71,15 @@ void SetNoReturnRanges(std::vector<CarmenMessage>& messages) {
   }
 }
 
+// The odometry pose a message carries, if any (RAWLASER's is interpolated later).
+const Pose2* OdometryPose(const CarmenMessage& message) {
+  if (const auto* odometry = std::get_if<CarmenOdometry>(&message)) return &odometry->odometry.pose;
+  if (const auto* laser = std::get_if<CarmenLaser>(&message)) {
+    return laser->type == LaserMessageType::kRawLaser ? nullptr : &laser->robot_pose;
+  }
+  return nullptr;
+}
+
 }  // namespace
 
 Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name, const CarmenReadOptions& options) {
@@ -88,6 +97,7 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
   messages.reserve(line_estimate);
   lines.reserve(line_estimate);
   std::map<std::string, double> last_time_by_name;
+  std::map<std::string, Pose2> last_pose_by_name;  // of the messages kept
   double newest_time = -std::numeric_limits<double>::infinity();
 
   // Returns an error to stop with, or nothing when the line may be skipped.
@@ -149,6 +159,24 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
       double& largest = report.max_backward_jump_s[parsed.name];
       largest = std::max(largest, step);
     }
+    if (const Pose2* pose = OdometryPose(parsed.message)) {
+      const auto last_pose = last_pose_by_name.find(parsed.name);
+      if (last_pose != last_pose_by_name.end()) {
+        const double jump = std::hypot(pose->x_m - last_pose->second.x_m, pose->y_m - last_pose->second.y_m);
+        if (jump > options.max_odometry_jump_m) {
+          char meters[32];
+          std::snprintf(meters, sizeof meters, "%.6g", jump);
+          if (auto error =
+                  bad_line(line_number,
+                           parsed.name + " odometry pose jumps " + meters + " m from the previous one, beyond the " +
+                               Seconds(options.max_odometry_jump_m) + " m a robot can move between readings")) {
+            return *error;
+          }
+          continue;
+        }
+      }
+      last_pose_by_name[parsed.name] = *pose;
+    }
     last_time_by_name[parsed.name] = time;
     newest_time = std::max(newest_time, time);
     ++report.message_counts[parsed.name];
@@ -187,6 +215,7 @@ Result<CarmenLog> ReadCarmenLog(const std::string& path, const CarmenReadOptions
 std::string CarmenReadOptions::Validate() const {
   if (std::string invalid = laser.Validate(); !invalid.empty()) return "laser." + invalid;
   if (!(reorder_window_s >= 0.0)) return "reorder_window_s must not be negative";
+  if (!(max_odometry_jump_m > 0.0)) return "max_odometry_jump_m must be positive";
   return "";
 }
 

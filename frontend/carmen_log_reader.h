@@ -20,6 +20,10 @@ struct CarmenReadOptions {
   bool file_order = false;
   // Any message stamped earlier than the previous one of its kind is a bad line.
   bool strict = false;
+  // The farthest the robot may move between two consecutive odometry poses of one message type
+  // (ODOM, or the robot pose of a laser), metres: a longer step is a corrupt pose, a bad line.
+  // Real logs step a few decimetres (Intel, FR079, FR-Clinic: at most 0.33 m).
+  double max_odometry_jump_m = 10.0;
   // Skip bad lines (counted and listed in the report) instead of failing on the first.
   bool skip_bad_lines = false;
 

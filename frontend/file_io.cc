@@ -1,8 +1,12 @@
 #include "frontend/file_io.h"
 
+#include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -17,9 +21,55 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+constexpr const char* kTemporaryTag = ".tmp";
+
 std::string TemporaryNameFor(const std::string& path) {
   const std::filesystem::path p(path);
-  return (p.parent_path() / ("." + p.filename().string() + ".tmp" + std::to_string(getpid()))).string();
+  return (p.parent_path() / ("." + p.filename().string() + kTemporaryTag + std::to_string(getpid()))).string();
+}
+
+// The process id in a name TemporaryNameFor made (".NAME.tmpPID"), or 0.
+pid_t WriterOfTemporary(const std::string& name) {
+  if (name.empty() || name[0] != '.') return 0;
+  const std::size_t tag = name.rfind(kTemporaryTag);
+  if (tag == std::string::npos || tag + 4 == name.size()) return 0;
+  pid_t pid = 0;
+  for (std::size_t i = tag + 4; i < name.size(); ++i) {
+    if (name[i] < '0' || name[i] > '9' || pid > 100000000) return 0;
+    pid = pid * 10 + (name[i] - '0');
+  }
+  return pid;
+}
+
+// The temporary files of the writers open now, for the signal handler: fixed slots, so that the
+// handler reads them without allocating or locking. A slot is claimed by exchanging its flag.
+struct TemporarySlot {
+  std::atomic<bool> used{false};
+  char path[4096] = {};
+};
+std::array<TemporarySlot, 64> temporary_slots;
+
+int RegisterTemporary(const std::string& path) {
+  if (path.size() >= sizeof(TemporarySlot::path)) return -1;
+  for (std::size_t i = 0; i < temporary_slots.size(); ++i) {
+    TemporarySlot& slot = temporary_slots[i];
+    if (slot.used.load()) continue;
+    std::memcpy(slot.path, path.c_str(), path.size() + 1);
+    bool expected = false;
+    if (slot.used.compare_exchange_strong(expected, true)) return static_cast<int>(i);
+  }
+  return -1;  // more writers than slots: that file is only swept by the next run
+}
+
+void UnregisterTemporary(int slot) {
+  if (slot >= 0) temporary_slots[static_cast<std::size_t>(slot)].used.store(false);
+}
+
+extern "C" void RemoveTemporariesAndExit(int signal_number) {
+  for (TemporarySlot& slot : temporary_slots) {
+    if (slot.used.load()) unlink(slot.path);
+  }
+  _exit(128 + signal_number);
 }
 
 // The size the content will have once read: a gzip file's last four bytes hold its uncompressed
@@ -45,9 +95,52 @@ std::size_t ExpectedContentSize(const std::string& path) {
 
 }  // namespace
 
+std::optional<InputError> PrepareOutputFolder(const std::string& dir) {
+  std::error_code ec;
+  const std::filesystem::path folder = std::filesystem::absolute(dir, ec);
+  if (ec) return InputError{dir, 0, "cannot use as the output folder: " + ec.message()};
+  // A folder that does not exist yet is created when the run writes; its nearest existing
+  // ancestor must let it be.
+  std::filesystem::path existing = folder;
+  while (!std::filesystem::exists(existing, ec) && existing.has_parent_path() && existing != existing.parent_path()) {
+    if (ec) return InputError{dir, 0, "cannot use as the output folder: " + ec.message()};
+    existing = existing.parent_path();
+  }
+  if (!std::filesystem::is_directory(existing, ec)) {
+    return InputError{dir, 0, existing == folder ? "is a file, not a folder" : existing.string() + " is not a folder"};
+  }
+  // Tried, not asked of access(): root passes every permission check but not a read-only or
+  // virtual file system.
+  const std::string probe = TemporaryNameFor((existing / "probe").string());
+  if (mkdir(probe.c_str(), 0700) != 0) {
+    return InputError{dir, 0, "cannot write into " + existing.string() + ": " + std::strerror(errno)};
+  }
+  rmdir(probe.c_str());
+  if (existing != folder) return std::nullopt;
+  for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const pid_t writer = WriterOfTemporary(it->path().filename().string());
+    // A writer that no longer runs was killed before it could remove its file.
+    if (writer > 0 && writer != getpid() && kill(writer, 0) != 0 && errno == ESRCH) {
+      std::error_code ignored;
+      std::filesystem::remove(it->path(), ignored);
+    }
+  }
+  return std::nullopt;
+}
+
+void RemoveTemporariesOnSignal() {
+  struct sigaction action {};
+  action.sa_handler = RemoveTemporariesAndExit;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
 Result<std::string> ReadWholeFile(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) return InputError{path, 0, "no such file"};
+  if (!std::filesystem::exists(path, ec)) {
+    return InputError{path, 0, ec ? "cannot open: " + ec.message() : std::string("no such file")};
+  }
   if (std::filesystem::is_directory(path, ec)) return InputError{path, 0, "is a folder, not a file"};
   gzFile file = gzopen(path.c_str(), "rb");
   if (file == nullptr) return InputError{path, 0, std::string("cannot open: ") + std::strerror(errno)};
@@ -71,7 +164,8 @@ Result<std::string> ReadWholeFile(const std::string& path) {
   return content;
 }
 
-AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)), temporary_(TemporaryNameFor(path_)) {
+AtomicFileWriter::AtomicFileWriter(std::string path)
+    : path_(std::move(path)), temporary_(TemporaryNameFor(path_)), slot_(RegisterTemporary(temporary_)) {
   if (EndsWith(path_, ".gz")) {
     gz_ = gzopen(temporary_.c_str(), "wb6");
     ok_ = gz_ != nullptr;
@@ -85,6 +179,7 @@ AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)), t
 AtomicFileWriter::~AtomicFileWriter() {
   Close();
   if (!committed_) std::remove(temporary_.c_str());
+  UnregisterTemporary(slot_);
 }
 
 void AtomicFileWriter::Close() {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -20,6 +21,16 @@ Result<bool> WriteFileAtomically(const std::string& path, const std::string& con
 // The same for content written in pieces, so that a large file need not be held whole: Write()
 // appends to the temporary file, Commit() renames it into place. Destroyed without Commit(), it
 // leaves nothing.
+// Checks, before a run, that it will be able to write into the folder 'dir' (or create it: a
+// missing folder is left for the run to create, so that a failed run leaves nothing), and
+// removes the temporary files that writers killed before they finished (kill -9) left in it.
+// The error carries the system's reason (permission denied, read-only file system ...).
+std::optional<InputError> PrepareOutputFolder(const std::string& dir);
+
+// Removes the temporary files of every writer still open when SIGINT or SIGTERM arrives, then
+// ends the process with 130 or 143, as a shell reports those signals. Installed once by main().
+void RemoveTemporariesOnSignal();
+
 class AtomicFileWriter {
  public:
   explicit AtomicFileWriter(std::string path);
@@ -40,6 +51,7 @@ class AtomicFileWriter {
   std::FILE* file_ = nullptr;
   bool ok_ = false, committed_ = false;
   int error_ = 0;
+  int slot_ = -1;  // where the signal handler finds the temporary file
 };
 
 }  // namespace contextslam::frontend

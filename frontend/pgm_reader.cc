@@ -30,7 +30,10 @@ long NextNumber(const std::string& data, std::size_t& at) {
 Result<GreyImage> ReadPgm(const std::string& path) {
   auto content = ReadWholeFile(path);
   if (!content) return content.error();
-  const std::string& data = content.value();
+  return ParsePgm(content.value(), path);
+}
+
+Result<GreyImage> ParsePgm(const std::string& data, const std::string& path) {
   if (data.size() < 2 || data[0] != 'P' || (data[1] != '5' && data[1] != '2')) {
     return InputError{path, 0, "not a PGM image (P5 or P2)"};
   }
@@ -46,8 +49,16 @@ Result<GreyImage> ReadPgm(const std::string& path) {
   image.width = static_cast<int>(width);
   image.height = static_cast<int>(height);
   const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  image.pixels.resize(count);
   const bool wide = max_value > 255;
+  // Checked before allocating: a header may claim more pixels than the file holds. A binary pixel
+  // is one or two bytes, a text one at least two characters (a digit and a separator).
+  const std::size_t least_bytes = binary ? count * (wide ? 2 : 1) : 2 * count - 1;
+  if (data.size() - std::min(data.size(), at) < least_bytes) {
+    return InputError{path, 0,
+                      "PGM header claims " + std::to_string(width) + "x" + std::to_string(height) +
+                          " pixels, more than the file holds"};
+  }
+  image.pixels.resize(count);
   auto scale = [&](long v) { return static_cast<std::uint8_t>(v * 255 / max_value); };
   if (binary) {
     ++at;  // the single white-space byte after the maximum value

@@ -19,5 +19,7 @@ struct GreyImage {
 // Reads a PGM file (binary P5 or plain P2, '#' comments; 16-bit values scaled to 8 bits), as
 // map_server maps and world bitmaps are stored.
 Result<GreyImage> ReadPgm(const std::string& path);
+// The same on the file's bytes; 'path' stands for the file in errors.
+Result<GreyImage> ParsePgm(const std::string& data, const std::string& path);
 
 }  // namespace contextslam::frontend

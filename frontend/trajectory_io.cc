@@ -28,17 +28,20 @@ Result<std::vector<StampedPose>> ParseTum(std::string_view text, const std::stri
   while (lines.Next(&line)) {
     const std::size_t line_number = lines.line_number();
     if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string_view::npos) continue;
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.remove_suffix(1);
     double v[8];
     const char* p = line.data();
     const char* const stop = line.data() + line.size();
     for (int i = 0; i < 8; ++i) {
       while (p < stop && (*p == ' ' || *p == '\t')) ++p;
       const auto [next, ec] = std::from_chars(p, stop, v[i]);
-      if (ec != std::errc() || !std::isfinite(v[i])) {
+      if (ec != std::errc() || !std::isfinite(v[i]) || (next != stop && *next != ' ' && *next != '\t')) {
         return InputError{name, line_number, "TUM line needs 8 numbers: timestamp x y z qx qy qz qw"};
       }
       p = next;
     }
+    if (p != stop)
+      return InputError{name, line_number, "TUM line has more than 8 columns: timestamp x y z qx qy qz qw"};
     const double qx = v[4], qy = v[5], qz = v[6], qw = v[7];
     const double yaw = std::atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz));
     trajectory.push_back({v[0], Pose2(v[1], v[2], yaw)});

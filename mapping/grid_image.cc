@@ -54,7 +54,7 @@ std::string FormatMapYaml(const GridImage& image, const std::string& image_file,
 
 std::string GridImageOptions::Validate() const {
   if (!(free_threshold < occupied_threshold)) return "free_threshold must be below occupied_threshold";
-  if (margin_cells < 0) return "margin_cells must not be negative";
+  if (margin_cells < 0 || margin_cells > 10000) return "margin_cells must be in 0..10000";
   return "";
 }
 

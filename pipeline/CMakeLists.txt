@@ -6,6 +6,7 @@ target_sources(contextslam_pipeline PRIVATE
   final_stages.cc
   log_frames.cc
   method.cc
+  run_limits.cc
   session_report.cc
   slam_config.cc
   slam_session.cc

@@ -10,6 +10,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "frontend/file_io.h"
+
 namespace contextslam::pipeline {
 namespace {
 
@@ -24,6 +26,7 @@ void VisitInputFields(Config& c, Visitor& visit) {
   visit("log.laser.max_range_m", c.log.laser.max_range_m);
   visit("log.laser.min_range_m", c.log.laser.min_range_m);
   visit("log.reorder_window_s", c.log.reorder_window_s);
+  visit("log.max_odometry_jump_m", c.log.max_odometry_jump_m);
   visit("log.file_order", c.log.file_order);
   visit("log.strict", c.log.strict);
   visit("log.skip_bad_lines", c.log.skip_bad_lines);
@@ -198,12 +201,21 @@ void VisitFusedMapFields(Config& c, Visitor& visit) {
   visit("fused_map.consistency.beam_stride", c.fused_map.consistency.beam_stride);
 }
 
+// The plausibility limits of a run.
+template <typename Config, typename Visitor>
+void VisitLimitFields(Config& c, Visitor& visit) {
+  visit("limits.max_map_cells", c.limits.max_map_cells);
+  visit("limits.max_particles", c.limits.max_particles);
+  visit("limits.max_threads", c.limits.max_threads);
+}
+
 template <typename Config, typename Visitor>
 void VisitFields(Config& c, Visitor&& visit) {
   VisitInputFields(c, visit);
   VisitFilterFields(c, visit);
   VisitBackendFields(c, visit);
   VisitFusedMapFields(c, visit);
+  VisitLimitFields(c, visit);
 }
 
 std::vector<std::string> SplitPath(const std::string& path) {
@@ -281,6 +293,12 @@ KnownPaths KnownConfigPaths() {
   return known;
 }
 
+// Whether 'values' holds a key of section 'section'.
+bool HasKeyUnder(const std::map<std::string, YAML::Node>& values, const std::string& section) {
+  const auto after = values.lower_bound(section + ".");
+  return after != values.end() && after->first.compare(0, section.size() + 1, section + ".") == 0;
+}
+
 // Collects the value node of every field in 'map' (the section 'prefix', "" for the root) into
 // 'values'; an unknown key or section, or a section that is not a map, is an error.
 std::optional<frontend::InputError> CollectValues(const std::string& file, const YAML::Node& map,
@@ -290,6 +308,9 @@ std::optional<frontend::InputError> CollectValues(const std::string& file, const
     const std::size_t line = LineOf(entry.first);
     if (!entry.first.IsScalar()) return frontend::InputError{file, line, "configuration keys must be names"};
     const std::string path = prefix.empty() ? entry.first.Scalar() : prefix + "." + entry.first.Scalar();
+    if (values->count(path) || (known.sections.count(path) && HasKeyUnder(*values, path))) {
+      return frontend::InputError{file, line, "configuration key '" + path + "' is set twice"};
+    }
     if (known.fields.count(path)) {
       (*values)[path] = entry.second;
     } else if (known.sections.count(path)) {
@@ -327,6 +348,17 @@ std::size_t LineOfNamedKey(const std::string& reason, const std::map<std::string
 }  // namespace
 
 std::string SlamConfig::Validate() const {
+  std::string not_finite;
+  VisitFields(*this, [&](const std::string& path, const auto& field) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(field)>, double>) {
+      if (not_finite.empty() && !std::isfinite(field)) not_finite = path + " must be a finite number";
+    }
+  });
+  if (!not_finite.empty()) return not_finite;
+  if (std::string invalid = limits.Validate(); !invalid.empty()) return "limits." + invalid;
+  if (rbpf.particles > limits.max_particles) {
+    return "rbpf.particles must be at most limits.max_particles (" + std::to_string(limits.max_particles) + ")";
+  }
   if (std::string invalid = log.Validate(); !invalid.empty()) return "log." + invalid;
   if (std::string invalid = grid.Validate(); !invalid.empty()) return "grid." + invalid;
   if (std::string invalid = insertion.Validate(); !invalid.empty()) return "insertion." + invalid;
@@ -339,11 +371,16 @@ std::string SlamConfig::Validate() const {
 }
 
 frontend::Result<SlamConfig> LoadSlamConfig(const std::string& path, const SlamConfig& defaults) {
+  auto text = frontend::ReadWholeFile(path);
+  if (!text) return frontend::InputError{path, 0, "cannot open configuration file: " + text.error().reason};
+  return ParseSlamConfig(text.value(), path, defaults);
+}
+
+frontend::Result<SlamConfig> ParseSlamConfig(const std::string& text, const std::string& path,
+                                             const SlamConfig& defaults) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    return frontend::InputError{path, 0, "cannot open configuration file"};
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     return frontend::InputError{path, static_cast<std::size_t>(e.mark.line + 1), "not valid YAML: " + e.msg};
   }

@@ -14,6 +14,7 @@
 #include "mapping/rbpf.h"
 #include "mapping/scan_inserter.h"
 #include "mapping/scan_refinement.h"
+#include "pipeline/run_limits.h"
 
 namespace contextslam::pipeline {
 
@@ -41,9 +42,11 @@ struct SlamConfig {
   // from the command line.
   backend::FusionOptions backend;
   backend::FusedMapOptions fused_map;
+  RunLimits limits;
 
-  // Checks values that no configuration may hold (a zero resolution, a negative window ...), by
-  // the option structs' own Validate(). Empty when valid, else "<dotted key> <reason>", e.g.
+  // Checks values that no configuration may hold (a zero resolution, a negative window, a number
+  // that is not finite, more particles than limits.max_particles ...), by the option structs' own
+  // Validate(). Empty when valid, else "<dotted key> <reason>", e.g.
   // "rbpf.matcher.kernel_size must be in 0..5".
   std::string Validate() const;
 };
@@ -52,6 +55,9 @@ struct SlamConfig {
 // map, wrong types, unknown enum names (backend.solver.robust_loss: none, huber or cauchy) and
 // invalid values (SlamConfig::Validate) are errors naming the file, the line and the full dotted key.
 frontend::Result<SlamConfig> LoadSlamConfig(const std::string& path, const SlamConfig& defaults);
+// The same on the file's text; 'path' stands for the file in errors.
+frontend::Result<SlamConfig> ParseSlamConfig(const std::string& text, const std::string& path,
+                                             const SlamConfig& defaults);
 
 // Sets the field at 'key' (a dotted path, as in the YAML: "backend.context_closures") from the
 // text of a YAML scalar ("false", "0.3", "cauchy"). Returns the reason when the key is unknown or

@@ -6,6 +6,7 @@ contextslam_add_test(apps_e2e_tests
     eval_command_test.cc
     map_command_test.cc
     optimize_command_test.cc
+    simulate_command_test.cc
     study_command_test.cc
   LIBS contextslam::cli nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs
   LABELS slow)

@@ -283,5 +283,58 @@ TEST(MapCommandTest, HelpAndPrintConfig) {
   EXPECT_NE(RunContextslam("frobnicate").exit_code, 0);
 }
 
+// The output folder is checked before the log is read: a run that could not write its results
+// fails at once, with the system's reason.
+TEST(MapCommandTest, AnUnwritableOutputFolderFailsBeforeTheRun) {
+  testing::TempDir dir;
+  const std::string file = dir.Write("taken", "a file");
+  const RunResult run = RunContextslam("map " + dir.Write("garbage.log", "not a log\n") + " -o " + file + "/out");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_THAT(run.output, HasSubstr(file + "/out: " + file + " is not a folder"));
+  EXPECT_THAT(run.output, ::testing::Not(HasSubstr("garbage.log")));
+}
+
+// A folder reused by a run of another method keeps nothing of the earlier run.
+TEST(MapCommandTest, ARunIntoAReusedFolderLeavesNothingOfTheEarlierRun) {
+  testing::TempDir dir;
+  const std::string out = dir.File("out");
+  std::filesystem::create_directories(out + "/filter");
+  for (const std::string name : {"report.json", "graph.g2o", "cross_check.png", "context.json", "filter/map.pgm"}) {
+    dir.Write("out/" + name, "from an earlier run");
+  }
+  dir.Write("out/notes.txt", "the user's own");
+  const RunResult run = RunContextslam("map " + kSample + " -o " + out + " --method odometry");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  for (const std::string name : {"graph.g2o", "cross_check.png", "context.json", "filter"}) {
+    EXPECT_FALSE(std::filesystem::exists(out + "/" + name)) << name;
+  }
+  EXPECT_NE(frontend::ReadWholeFile(out + "/report.json").value(), "from an earlier run");
+  EXPECT_TRUE(std::filesystem::exists(out + "/notes.txt"));
+}
+
+// One absurd number in a log or on the command line is a clear error, not a run that exhausts
+// memory or writes a map nobody can open.
+TEST(MapCommandTest, AbsurdNumbersAreErrorsBeforeTheRun) {
+  testing::TempDir dir;
+  const std::string out = dir.File("out");
+  const RunResult threads = RunContextslam("map " + kSample + " -o " + out + " --threads 65537");
+  EXPECT_NE(threads.exit_code, 0);
+  EXPECT_THAT(threads.output, HasSubstr("--threads 65537 is beyond limits.max_threads"));
+  const RunResult fine = RunContextslam("map " + kSample + " -o " + out + " --resolution 1e-9");
+  EXPECT_NE(fine.exit_code, 0);
+  EXPECT_THAT(fine.output, HasSubstr("beyond limits.max_map_cells"));
+  const RunResult infinite = RunContextslam("map " + kSample + " -o " + out + " --resolution inf");
+  EXPECT_NE(infinite.exit_code, 0);
+  EXPECT_THAT(infinite.output, HasSubstr("grid.resolution_m must be a finite number"));
+  const std::string spike = dir.Write("spike.log",
+                                      "FLASER 2 1 1 0 0 0 0 0 0 1 h 1\n"
+                                      "FLASER 2 1 1 0 0 0 1000000 0 0 2 h 2\n"
+                                      "FLASER 2 1 1 0 0 0 0.1 0 0 3 h 3\n");
+  const RunResult jump = RunContextslam("map " + spike + " -o " + out + " --method rbpf");
+  EXPECT_NE(jump.exit_code, 0);
+  EXPECT_THAT(jump.output, HasSubstr(spike + ":2: FLASER odometry pose jumps 1e+06 m"));
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 }  // namespace
 }  // namespace contextslam::apps

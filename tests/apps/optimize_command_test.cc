@@ -84,5 +84,24 @@ TEST(OptimizeCommandTest, UnknownRobustLossIsRejected) {
   EXPECT_THAT(run.output, HasSubstr("tukey"));
 }
 
+// A graph without edges has nothing to optimize, and a robust scale of 1e-300 gives a NaN cost:
+// both are errors, not "iterations: -2" or "cost: -nan" with exit 0.
+TEST(OptimizeCommandTest, EdgelessGraphsAndAbsurdRobustScalesAreErrors) {
+  testing::TempDir dir;
+  const std::string output = dir.File("out.g2o");
+  const RunResult edgeless =
+      RunContextslam("optimize " + dir.Write("v.g2o", "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\n") + " -o " + output);
+  EXPECT_NE(edgeless.exit_code, 0);
+  EXPECT_THAT(edgeless.output, HasSubstr("holds no edge"));
+  const RunResult empty = RunContextslam("optimize " + dir.Write("e.g2o", "") + " -o " + output);
+  EXPECT_NE(empty.exit_code, 0);
+  EXPECT_THAT(empty.output, HasSubstr("holds no vertex"));
+  const RunResult scale = RunContextslam("optimize " + dir.Write("s.g2o", kNoisySquare) + " -o " + output +
+                                         " --robust cauchy --robust-scale 1e-300");
+  EXPECT_NE(scale.exit_code, 0);
+  EXPECT_THAT(scale.output, HasSubstr("robust_scale must be in 0.001..1000"));
+  EXPECT_FALSE(std::filesystem::exists(output));
+}
+
 }  // namespace
 }  // namespace contextslam::apps

@@ -117,6 +117,10 @@ TEST(G2oIoTest, BadLinesAreErrorsWithFileLineAndReason) {
   EXPECT_EQ(ErrorFor("VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 0 0 0\nEDGE_SE2_XY 0 1 1 0 1 0 1\n"),
             "bad.g2o:3: EDGE_SE2_XY 0 1 needs vertex 1 to be a VERTEX_XY");
   EXPECT_EQ(ErrorFor("VERTEX_SE2 0 0 0 0\nFIX 4\n"), "bad.g2o:2: FIX names vertex 4, which is not defined");
+  EXPECT_EQ(ErrorFor("VERTEX_SE2 0 0 0 0\nEDGE_SE2 0 0 1 0 0 1 0 0 1 0 1\n"),
+            "bad.g2o:2: EDGE_SE2 joins vertex 0 to itself");
+  EXPECT_EQ(ErrorFor(""), "bad.g2o: holds no vertex (VERTEX_SE2 or VERTEX_XY)");
+  EXPECT_EQ(ErrorFor("# only a comment\n"), "bad.g2o: holds no vertex (VERTEX_SE2 or VERTEX_XY)");
   // An edge may come before its vertices.
   EXPECT_EQ(ErrorFor("EDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\nVERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\n"), "(no error)");
 }

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 namespace contextslam::backend {
@@ -101,6 +102,23 @@ TEST(GraphOptimizerTest, InvalidGraphIsAnErrorAndLeavesItUntouched) {
   ASSERT_FALSE(summary.ok());
   EXPECT_EQ(summary.error().ToString(), "square: EDGE_SE2 3 42 names vertex 42, which does not exist");
   EXPECT_EQ(g.poses[1].x_m, 2.2);
+}
+
+// A self-loop would reach Ceres as one parameter block twice (a CHECK that aborts); a robust
+// scale far from 1 under- or overflows the cost. Both are errors before the solve.
+TEST(GraphOptimizerTest, SelfLoopsAndAbsurdRobustScalesAreErrors) {
+  PoseGraph g = SquareWithLandmark();
+  g.pose_edges.push_back({2, 2, 0.0, 0.0, 0.0, Eigen::Matrix3d::Identity()});
+  const auto self_loop = OptimizeGraph(GraphOptimizerOptions{}, "square", &g);
+  ASSERT_FALSE(self_loop.ok());
+  EXPECT_EQ(self_loop.error().ToString(), "square: EDGE_SE2 2 2 joins a vertex to itself");
+  PoseGraph square = SquareWithLandmark();
+  GraphOptimizerOptions tiny;
+  tiny.robust_loss = RobustLoss::kCauchy;
+  tiny.robust_scale = 1e-300;
+  const auto scaled = OptimizeGraph(tiny, "square", &square);
+  ASSERT_FALSE(scaled.ok());
+  EXPECT_THAT(scaled.error().reason, ::testing::HasSubstr("robust_scale must be in 0.001..1000"));
 }
 
 }  // namespace

@@ -146,7 +146,7 @@ TEST(StudySpecTest, RejectsInvalidFilesNamingTheKeyAndLine) {
        "unknown configuration key 'rbpf.particle'"},
       {head + "variants:\n  rbpf: {method: rbpf, set: {rbpf.particles: many}}\n", 5, "wrong type"},
       {head + "variants:\n  rbpf: {method: rbpf, set: {rbpf.particles: 0}}\n", 5, "rbpf.particles"},
-      {head + "repeats: 0\nvariants:\n  rbpf: {method: rbpf}\n", 4, "'repeats' must be an integer of at least 1"},
+      {head + "repeats: 0\nvariants:\n  rbpf: {method: rbpf}\n", 4, "'repeats' must be an integer in 1.."},
       {head + "false_rates: [0.1, 2]\nvariants:\n  rbpf: {method: rbpf}\n", 4, "'false_rates[1]' must be in [0, 1]"},
       {head + "context_noise: {values: [0.1], design: spiral}\nvariants:\n  rbpf: {method: rbpf}\n", 4,
        "unknown design 'spiral'"},

@@ -120,6 +120,15 @@ TEST(WorldLoaderTest, RejectsBadValuesWithTheirKey) {
       {{"start: [1.0, 1.0, 0.0]", "start: [0.1, 0.1, 0.0]"}, "'robot.start' (0.1, 0.1) is inside a wall"},
       {{"radius: 0.6", "radius: 0.0"}, "'people[0].radius' must be positive"},
       {{"origin: [0.0, 0.0]\n", ""}, "missing key 'origin'"},
+      // Plausibility limits: counts and noise a simulator would otherwise allocate or run for.
+      {{"beams: 271", "beams: 100000000"}, "'sensors.lidar.beams' must be an integer in 1..100000"},
+      {{"alpha: [0.05, 0.01, 0.05, 0.01]", "alpha: [1e9, 0.01, 0.05, 0.01]"},
+       "'sensors.odometry.alpha' values must be in 0..10"},
+      {{"random_landmarks: {count: 3,", "random_landmarks: {count: 1000000000,"}, "'random_landmarks.count' must be"},
+      {{"length: 6}", "length: 100000}"}, "'random_landmarks.length' must be an integer in 1..64"},
+      {{"random_people: {count: 2,", "random_people: {count: 100000,"}, "'random_people.count' must be"},
+      {{"sigma: 0.01,", "sigma: 1e308,"}, "'sensors.lidar.sigma' must be at most"},
+      {{"sigma_r: 0.015,", "sigma_r: 1e300,"}, "'sensors.context.sigma_r' must be at most"},
   };
   int i = 0;
   for (const auto& [edit, reason] : cases) {

@@ -200,5 +200,45 @@ TEST(CarmenLineParserTest, DetectsTheValueALogWritesForAMissingReturn) {
   EXPECT_EQ(detect({}), inf);
 }
 
+// A line cut short inside its first word is truncated, not a message of an unknown type that
+// the reader would skip without a word.
+TEST(CarmenLineParserTest, AMessageNameCutShortIsATruncatedLine) {
+  EXPECT_THAT(Bad("FLA"), HasSubstr("start of FLASER: the line is truncated"));
+  EXPECT_THAT(Bad("OD"), HasSubstr("start of ODOM"));
+  EXPECT_THAT(Bad("ROBOTLAS"), HasSubstr("start of ROBOTLASER1"));
+  EXPECT_EQ(Good("SONAR 1 2 3").kind, ParsedLine::Kind::kUnusedType);
+}
+
+// Numbers no log can hold are corrupt fields: each would otherwise size a map or a time step.
+TEST(CarmenLineParserTest, RejectsImplausibleMagnitudes) {
+  Good("ODOM 1e6 0 0 0 0 0 1 h 1");  // 1000 km is the bound
+  EXPECT_THAT(Bad("ODOM 1e7 0 0 0 0 0 1 h 1"), HasSubstr("(x y theta) '1e7' is implausible"));
+  EXPECT_THAT(Bad("ODOM 0 -2147483648 0 0 0 0 1 h 1"), HasSubstr("implausible"));
+  EXPECT_THAT(Bad("ODOM 0 0 1e308 0 0 0 1 h 1"), HasSubstr("implausible"));
+  EXPECT_THAT(Bad("ODOM 0 0 0 0 0 0 1e300 h 1"), HasSubstr("ipc_timestamp"));
+  EXPECT_THAT(Bad("FLASER 2 1 1e30 0 0 0 0 0 0 1 h 1"), HasSubstr("up to 100000"));
+  EXPECT_THAT(Bad("FLASER 2 1 1 0 0 0 1e30 0 0 1 h 1"), HasSubstr("implausible"));
+  EXPECT_THAT(Bad("CONTEXT 1 AISLE 1e30 0 0 1 h 1"), HasSubstr("(x) '1e30' is implausible"));
+  // ROBOTLASER1: angular resolution, maximum range, laser mounting.
+  const std::string tail = " 0 0 0 0 0 0 0 0 0 0 0 1 h 1";
+  EXPECT_THAT(Bad("ROBOTLASER1 0 -1.57 3.14 1e308 80 0.01 0 2 1 1 0" + tail), HasSubstr("angular_resolution"));
+  std::string hundred_ranges;
+  for (int i = 0; i < 100; ++i) hundred_ranges += "1 ";
+  EXPECT_THAT(Bad("ROBOTLASER1 0 -1.57 3.14 0.1 80 0.01 0 100 " + hundred_ranges + "0" + tail),
+              HasSubstr("span more than a full turn"));
+  EXPECT_THAT(Bad("ROBOTLASER1 0 -1.57 3.14 0.01 1e300 0.01 0 2 1 1 0" + tail), HasSubstr("maximum_range"));
+  EXPECT_THAT(Bad("ROBOTLASER1 0 -1.57 3.14 0.01 80 0.01 0 2 1 1 0 1e5 0 0 0 0 0 0 0 0 0 0 1 h 1"),
+              HasSubstr("implausible for a laser on the robot"));
+  Good("ROBOTLASER1 0 -1.57 3.14 0.01 80 0.01 0 2 1 1 0 0.1 0 0 0 0 0 0 0 0 0 0 1 h 1");
+}
+
+// A corrupt token of a megabyte is quoted cut, not whole.
+TEST(CarmenLineParserTest, QuotesLongTokensCut) {
+  const std::string token(1 << 20, '7');
+  const std::string reason = Bad("ODOM " + token + "x 0 0 0 0 0 1 h 1");
+  EXPECT_THAT(reason, HasSubstr("(1048577 characters)"));
+  EXPECT_LT(reason.size(), 300u);
+}
+
 }  // namespace
 }  // namespace contextslam::frontend

@@ -180,5 +180,39 @@ TEST(CarmenLogReaderTest, KeepsReturnsBeyondFortyMetresWhereTheLogSaysTheyAreRea
   EXPECT_TRUE(std::get<CarmenLaser>(capped.value().messages.back()).scan.IsNoReturn(0));
 }
 
+// A pose that jumps farther than a robot moves between two readings is a corrupt line, named by
+// its number; skipped, the next pose is compared with the last one kept.
+TEST(CarmenLogReaderTest, AnOdometryJumpIsABadLine) {
+  const std::string text = Odom(0, 1) + Odom(0.1, 2) + Odom(1e6, 3) + Odom(0.2, 4);
+  auto log = ParseCarmenLog(text, "jump.log", {});
+  ASSERT_FALSE(log.ok());
+  EXPECT_EQ(log.error().line, 3u);
+  EXPECT_THAT(log.error().reason,
+              HasSubstr("ODOM odometry pose jumps 1e+06 m from the previous one, beyond the 10.000 m"));
+
+  CarmenReadOptions skip;
+  skip.skip_bad_lines = true;
+  auto skipped = ParseCarmenLog(text, "jump.log", skip);
+  ASSERT_TRUE(skipped.ok());
+  ASSERT_EQ(skipped.value().report.bad_lines.size(), 1u);
+  EXPECT_EQ(skipped.value().report.bad_lines[0].line, 3u);
+  EXPECT_EQ(skipped.value().messages.size(), 3u);
+
+  // The bound is a setting; each message type is compared with its own previous pose.
+  CarmenReadOptions wide;
+  wide.max_odometry_jump_m = 2e6;
+  EXPECT_TRUE(ParseCarmenLog(text, "jump.log", wide).ok());
+  EXPECT_TRUE(ParseCarmenLog(Odom(0, 1) + "FLASER 2 1 2 0 0 0 8 0 0 2 h 2\n" + Odom(0.1, 3), "two.log", {}).ok());
+}
+
+// Old Mac line ends (a lone '\r') end lines: such a file is not one long line.
+TEST(CarmenLogReaderTest, ReadsCarriageReturnLineEnds) {
+  std::string text = Odom(0, 1) + Odom(0.1, 2);
+  for (char& c : text) c = c == '\n' ? '\r' : c;
+  auto log = ParseCarmenLog(text, "mac.log", {});
+  ASSERT_TRUE(log.ok()) << log.error().ToString();
+  EXPECT_EQ(log.value().messages.size(), 2u);
+}
+
 }  // namespace
 }  // namespace contextslam::frontend

@@ -1,5 +1,9 @@
 #include "frontend/file_io.h"
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
 
 #include <gmock/gmock.h>
@@ -65,6 +69,57 @@ TEST(FileIoTest, GzipRoundTripAndTruncatedGzipIsAnError) {
   const auto truncated = ReadWholeFile(path);
   ASSERT_FALSE(truncated.ok());
   EXPECT_EQ(truncated.error().file, path);
+}
+
+TEST(FileIoTest, PrepareOutputFolderSaysWhyARunCouldNotWriteThere) {
+  testing::TempDir dir;
+  EXPECT_FALSE(PrepareOutputFolder(dir.File("a/b")).has_value());
+  EXPECT_FALSE(std::filesystem::exists(dir.File("a")));  // created by the run, not before it
+  EXPECT_FALSE(PrepareOutputFolder(dir.path().string()).has_value());
+  const std::string file = dir.Write("file", "x");
+  const auto under_a_file = PrepareOutputFolder(file + "/out");
+  ASSERT_TRUE(under_a_file.has_value());
+  EXPECT_THAT(under_a_file->ToString(), ::testing::HasSubstr("file is not a folder"));
+  const auto is_a_file = PrepareOutputFolder(file);
+  ASSERT_TRUE(is_a_file.has_value());
+  EXPECT_THAT(is_a_file->ToString(), ::testing::HasSubstr("is a file, not a folder"));
+  // A virtual file system, whoever runs the test (root passes every permission check).
+  const auto virtual_folder = PrepareOutputFolder("/proc/contextslam-out");
+  ASSERT_TRUE(virtual_folder.has_value());
+  EXPECT_THAT(virtual_folder->ToString(), ::testing::HasSubstr("cannot write into /proc"));
+}
+
+// A writer killed with -9 cannot remove its temporary file; the next run in that folder does.
+TEST(FileIoTest, PrepareOutputFolderSweepsTemporariesOfWritersThatAreGone) {
+  testing::TempDir dir;
+  const std::string stale = dir.Write(".map.pgm.tmp99999999", "half");  // no such process
+  const std::string live = dir.Write(".map.pgm.tmp" + std::to_string(getppid()), "being written");
+  const std::string other = dir.Write(".notes.tmp", "not ours");
+  EXPECT_FALSE(PrepareOutputFolder(dir.path().string()).has_value());
+  EXPECT_FALSE(std::filesystem::exists(stale));
+  EXPECT_TRUE(std::filesystem::exists(live));
+  EXPECT_TRUE(std::filesystem::exists(other));
+}
+
+// SIGINT or SIGTERM during a write: the temporary file goes, the exit status says the signal.
+TEST(FileIoTest, ASignalDuringAWriteRemovesItsTemporaryFile) {
+  testing::TempDir dir;
+  for (const int signal_number : {SIGINT, SIGTERM}) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      RemoveTemporariesOnSignal();
+      AtomicFileWriter writer(dir.File("map.pgm"));
+      writer.Write("half a map");
+      raise(signal_number);
+      _exit(0);  // not reached
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 128 + signal_number);
+    EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
+  }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "frontend/trajectory_io.h"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 namespace contextslam::frontend {
@@ -27,6 +28,19 @@ TEST(TrajectoryIoTest, RejectsShortLinesWithTheirNumber) {
   auto read = ParseTum("1 2 3 4 5 6 7 8\n1 2 3\n", "t.tum");
   ASSERT_FALSE(read.ok());
   EXPECT_EQ(read.error().line, 2u);
+}
+
+TEST(TrajectoryIoTest, RejectsTrailingTextAndReadsCarriageReturnLineEnds) {
+  auto trailing = ParseTum("1 0 0 0 0 0 0 1 extra\n", "t.tum");
+  ASSERT_FALSE(trailing.ok());
+  EXPECT_THAT(trailing.error().ToString(), ::testing::HasSubstr("t.tum:1: TUM line has more than 8 columns"));
+  EXPECT_FALSE(ParseTum("1 0 0 0 0 0 0 1x\n", "t.tum").ok());
+  auto mac = ParseTum("1 0 0 0 0 0 0 1\r2 1 0 0 0 0 0 1\r", "mac.tum");
+  ASSERT_TRUE(mac.ok()) << mac.error().ToString();
+  EXPECT_EQ(mac.value().size(), 2u);
+  auto windows = ParseTum("1 0 0 0 0 0 0 1\r\n2 1 0 0 0 0 0 1\r\n", "dos.tum");
+  ASSERT_TRUE(windows.ok());
+  EXPECT_EQ(windows.value().size(), 2u);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 contextslam_add_test(pipeline_tests
   SOURCES
+    run_limits_test.cc
     slam_config_test.cc
   LIBS contextslam::pipeline)
 

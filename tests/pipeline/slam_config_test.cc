@@ -1,5 +1,7 @@
 #include "pipeline/slam_config.h"
 
+#include <limits>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -60,7 +62,7 @@ TEST(SlamConfigTest, PrintsNestedKeysWithShortestNumbers) {
   EXPECT_THAT(yaml, Not(HasSubstr("0000000")));
   EXPECT_THAT(yaml, Not(HasSubstr("9999999")));
   // What the session sets itself is not configurable.
-  EXPECT_THAT(yaml, Not(HasSubstr("threads")));
+  EXPECT_THAT(yaml, Not(::testing::ContainsRegex("(^|\n) *threads:")));
   EXPECT_THAT(yaml, Not(HasSubstr("seed")));
   EXPECT_THAT(yaml, Not(HasSubstr("use_context")));
   EXPECT_THAT(yaml, Not(HasSubstr("context_noise")));
@@ -352,6 +354,54 @@ TEST(SlamConfigTest, ReadsAndChecksTheScanClosuresWidenedWindow) {
       LoadSlamConfig(dir.Write("c.yaml", "backend:\n  scan_closures:\n    wide_candidates: 0\n"), SlamConfig{});
   ASSERT_FALSE(no_cells.ok());
   EXPECT_THAT(no_cells.error().reason, HasSubstr("backend.scan_closures.wide_candidates must be at least 1"));
+}
+
+// Every number of a configuration is finite: `.inf` or `.nan` would pass many range checks.
+TEST(SlamConfigTest, RejectsNumbersThatAreNotFinite) {
+  testing::TempDir dir;
+  for (const std::string value : {".inf", "-.inf", ".nan"}) {
+    auto loaded = LoadSlamConfig(dir.Write("c.yaml", "grid:\n  resolution_m: " + value + "\n"), SlamConfig{});
+    ASSERT_FALSE(loaded.ok()) << value;
+    EXPECT_EQ(loaded.error().line, 2u);
+    EXPECT_THAT(loaded.error().reason, HasSubstr("grid.resolution_m must be a finite number"));
+  }
+  SlamConfig c;
+  c.backend.context.drift_per_m = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(c.Validate(), "backend.context.drift_per_m must be a finite number");
+}
+
+// A key or a section given twice is an error, not "the first one wins".
+TEST(SlamConfigTest, RejectsKeysAndSectionsSetTwice) {
+  testing::TempDir dir;
+  auto key = LoadSlamConfig(dir.Write("k.yaml", "rbpf:\n  particles: 10\n  particles: 20\n"), SlamConfig{});
+  ASSERT_FALSE(key.ok());
+  EXPECT_EQ(key.error().line, 3u);
+  EXPECT_THAT(key.error().reason, HasSubstr("'rbpf.particles' is set twice"));
+  auto section = LoadSlamConfig(
+      dir.Write("s.yaml", "rbpf:\n  particles: 10\ngrid:\n  resolution_m: 0.1\nrbpf:\n  linear_update_m: 0.5\n"),
+      SlamConfig{});
+  ASSERT_FALSE(section.ok());
+  EXPECT_EQ(section.error().line, 5u);
+  auto complex_key = LoadSlamConfig(dir.Write("c.yaml", "? [a, b]\n: 1\n"), SlamConfig{});
+  ASSERT_FALSE(complex_key.ok());
+  EXPECT_THAT(complex_key.error().reason, HasSubstr("must be names"));
+}
+
+// The plausibility limits are settings too, and what they bound is checked against them.
+TEST(SlamConfigTest, LimitsBoundParticlesAndTheMapPictureMargin) {
+  testing::TempDir dir;
+  auto particles = LoadSlamConfig(dir.Write("p.yaml", "rbpf:\n  particles: 100000000\n"), SlamConfig{});
+  ASSERT_FALSE(particles.ok());
+  EXPECT_THAT(particles.error().reason, HasSubstr("rbpf.particles must be at most limits.max_particles (10000)"));
+  auto raised =
+      LoadSlamConfig(dir.Write("r.yaml", "rbpf:\n  particles: 20000\nlimits:\n  max_particles: 20000\n"), SlamConfig{});
+  EXPECT_TRUE(raised.ok());
+  auto margin = LoadSlamConfig(dir.Write("m.yaml", "map_image:\n  margin_cells: 1000000000\n"), SlamConfig{});
+  ASSERT_FALSE(margin.ok());
+  EXPECT_THAT(margin.error().reason, HasSubstr("map_image.margin_cells must be in 0..10000"));
+  auto zero = LoadSlamConfig(dir.Write("z.yaml", "limits:\n  max_threads: 0\n"), SlamConfig{});
+  ASSERT_FALSE(zero.ok());
+  EXPECT_THAT(zero.error().reason, HasSubstr("limits.max_threads must be at least 1"));
 }
 
 }  // namespace
