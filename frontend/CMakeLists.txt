@@ -9,6 +9,7 @@ target_sources(contextslam_frontend PRIVATE
   file_io.cc
   log_format.cc
   log_summary.cc
+  odometry_jumps.cc
   odometry_repair.cc
   odometry_track.cc
   percent_encoding.cc

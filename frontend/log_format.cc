@@ -4,6 +4,8 @@
 #include <cstring>
 #include <memory>
 
+#include "frontend/odometry_jumps.h"
+
 namespace contextslam::frontend {
 
 Result<LogFormat> DetectLogFormat(const std::string& path) {
@@ -22,7 +24,12 @@ Result<LogFormat> DetectLogFormat(const std::string& path) {
 Result<CarmenLog> ReadLog(const std::string& path, const CarmenReadOptions& options, const BagTopicOptions& topics) {
   const Result<LogFormat> format = DetectLogFormat(path);
   if (!format) return format.error();
-  if (format.value() == LogFormat::kRosBag) return ReadRosBag(path, options, topics);
+  if (format.value() == LogFormat::kRosBag) {
+    Result<CarmenLog> log = ReadRosBag(path, options, topics);
+    if (!log) return log;
+    if (auto jump = RejectOdometryJumps(path, options, &log.value())) return *jump;
+    return log;
+  }
   return ReadCarmenLog(path, options);
 }
 

@@ -390,5 +390,30 @@ TEST(LogFormatTest, TellsABagFromACarmenLogByContentNotName) {
   EXPECT_THAT(DetectLogFormat(dir.File("missing.bag")).error().ToString(), HasSubstr("cannot open"));
 }
 
+// The CARMEN reader's odometry bound holds for bags too: a pose 1000 km off is an error naming
+// the file and the message's time, or, lenient, a listed skip.
+TEST(RosBagReaderTest, AnOdometryJumpIsAnErrorOrASkip) {
+  TempDir dir;
+  const std::string path = dir.File("jump.bag");
+  {
+    TestBag bag(path);
+    bag.WriteRobot();
+    bag.Write("/odom", 2.5, OdometryMessage(2.5, 1e6, 0.0, 0.2, 0.5));
+    bag.Write("/odom", 3.0, OdometryMessage(3.0, 1.5, 0.0, 0.2, 0.5));
+  }
+  const auto strict = ReadLog(path, {}, {});
+  ASSERT_FALSE(strict.ok());
+  EXPECT_THAT(strict.error().ToString(), AllOf(HasSubstr(path), HasSubstr("ODOM odometry pose at 2.500000 s jumps"),
+                                               HasSubstr("max_odometry_jump_m")));
+  CarmenReadOptions lenient;
+  lenient.skip_bad_lines = true;
+  const auto skipped = ReadLog(path, lenient, {});
+  ASSERT_TRUE(skipped.ok()) << skipped.error().ToString();
+  EXPECT_EQ(skipped.value().report.bad_lines.size(), 1u);
+  for (const CarmenMessage& m : skipped.value().messages) {
+    if (const auto* o = std::get_if<CarmenOdometry>(&m)) EXPECT_LT(o->odometry.pose.x_m, 10.0);
+  }
+}
+
 }  // namespace
 }  // namespace contextslam::frontend
