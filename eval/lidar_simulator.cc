@@ -63,10 +63,12 @@ LidarSimulator::LidarSimulator(const LidarSettings& settings) : settings_(settin
 }
 
 void LidarSimulator::TrueRanges(const WallBitmap& walls, const std::vector<Circle>& legs,
-                                const frontend::Pose2& laser_pose, std::vector<double>* ranges_m) const {
+                                const frontend::Pose2& laser_pose, std::vector<double>* ranges_m,
+                                std::vector<int>* hit_legs) const {
   const int n = settings_.beams;
   const double max_range = settings_.max_range_m;
   ranges_m->assign(static_cast<std::size_t>(n), kNoHit);
+  if (hit_legs) hit_legs->assign(static_cast<std::size_t>(n), kNoLeg);
   const Eigen::Vector2d origin = laser_pose.Translation();
   for (int i = 0; i < n; ++i) {
     const double angle = laser_pose.theta_rad + angle_min_rad_ + i * angle_increment_rad_;
@@ -74,7 +76,8 @@ void LidarSimulator::TrueRanges(const WallBitmap& walls, const std::vector<Circl
   }
   // Legs: only the beams whose angle falls within a leg's angular extent can hit it.
   const double two_pi = 2.0 * M_PI;
-  for (const Circle& leg : legs) {
+  for (std::size_t leg_index = 0; leg_index < legs.size(); ++leg_index) {
+    const Circle& leg = legs[leg_index];
     const Eigen::Vector2d rel = leg.center_m - origin;
     const double d = rel.norm();
     if (d <= leg.radius_m || d - leg.radius_m > max_range) continue;
@@ -88,7 +91,10 @@ void LidarSimulator::TrueRanges(const WallBitmap& walls, const std::vector<Circl
         if (start <= 0.0 && start + 2.0 * half_width >= 0.0) {
           const double angle = laser_pose.theta_rad + angle_min_rad_;
           const double r = CastRayOnCircle(origin, {std::cos(angle), std::sin(angle)}, leg);
-          (*ranges_m)[0] = std::min((*ranges_m)[0], r <= max_range ? r : kNoHit);
+          if (r <= max_range && r < (*ranges_m)[0]) {
+            (*ranges_m)[0] = r;
+            if (hit_legs) (*hit_legs)[0] = static_cast<int>(leg_index);
+          }
         }
         continue;
       }
@@ -97,7 +103,10 @@ void LidarSimulator::TrueRanges(const WallBitmap& walls, const std::vector<Circl
       for (int i = first; i <= last; ++i) {
         const double angle = laser_pose.theta_rad + angle_min_rad_ + i * angle_increment_rad_;
         const double r = CastRayOnCircle(origin, {std::cos(angle), std::sin(angle)}, leg);
-        if (r <= max_range && r < (*ranges_m)[i]) (*ranges_m)[i] = r;
+        if (r <= max_range && r < (*ranges_m)[i]) {
+          (*ranges_m)[i] = r;
+          if (hit_legs) (*hit_legs)[i] = static_cast<int>(leg_index);
+        }
       }
     }
   }
@@ -105,9 +114,9 @@ void LidarSimulator::TrueRanges(const WallBitmap& walls, const std::vector<Circl
 
 frontend::LaserScan LidarSimulator::Scan(const WallBitmap& walls, const std::vector<Circle>& legs,
                                          const frontend::Pose2& laser_pose, double timestamp_s,
-                                         std::mt19937_64& rng) const {
+                                         std::mt19937_64& rng, std::vector<int>* hit_legs) const {
   std::vector<double> ranges;
-  TrueRanges(walls, legs, laser_pose, &ranges);
+  TrueRanges(walls, legs, laser_pose, &ranges, hit_legs);
   frontend::LaserScan scan;
   scan.timestamp_s = timestamp_s;
   scan.angle_min_rad = angle_min_rad_;

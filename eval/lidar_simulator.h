@@ -15,6 +15,9 @@ namespace contextslam::eval {
 
 constexpr double kNoHit = std::numeric_limits<double>::infinity();
 
+// What TrueRanges reports for a beam that hit no leg.
+constexpr int kNoLeg = -1;
+
 // Ranges are reported in whole millimetres, as real lidars do (and so logs stay small).
 constexpr double kRangeResolutionM = 0.001;
 
@@ -48,13 +51,16 @@ class LidarSimulator {
   const LidarSettings& settings() const { return settings_; }
 
   // The noise-free distances of every beam for a laser at 'laser_pose' (world frame), kNoHit
-  // where nothing is within max range. 'legs' are extra circular obstacles.
+  // where nothing is within max range. 'legs' are extra circular obstacles. When 'hit_legs' is
+  // given, it gets per beam the index into 'legs' of the leg the beam ended on, kNoLeg for a
+  // wall or a no-return (the ground truth a leg detector is trained and scored on).
   void TrueRanges(const WallBitmap& walls, const std::vector<Circle>& legs, const frontend::Pose2& laser_pose,
-                  std::vector<double>* ranges_m) const;
+                  std::vector<double>* ranges_m, std::vector<int>* hit_legs = nullptr) const;
 
-  // One noisy scan (laser frame) taken at 'laser_pose' at 'timestamp_s'.
+  // One noisy scan (laser frame) taken at 'laser_pose' at 'timestamp_s'; 'hit_legs' as in
+  // TrueRanges. Asking for it draws no extra noise: the scan is the same either way.
   frontend::LaserScan Scan(const WallBitmap& walls, const std::vector<Circle>& legs, const frontend::Pose2& laser_pose,
-                           double timestamp_s, std::mt19937_64& rng) const;
+                           double timestamp_s, std::mt19937_64& rng, std::vector<int>* hit_legs = nullptr) const;
 
  private:
   LidarSettings settings_;

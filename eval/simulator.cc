@@ -70,6 +70,7 @@ frontend::Result<Simulation> Simulate(const World& world, const SimulatorOptions
 
   const double end_s = std::min(options.duration_s.value_or(options.max_duration_s), options.max_duration_s);
   std::vector<Circle> legs;
+  std::vector<int> hit_legs;
   VelocityCommand command;
   for (std::size_t k = 0;; ++k) {
     const double t = static_cast<double>(k) * options.step_s;
@@ -89,7 +90,14 @@ frontend::Result<Simulation> Simulate(const World& world, const SimulatorOptions
       frontend::CarmenLaser m;
       m.type = frontend::LaserMessageType::kRobotLaser1;
       m.stamp = stamp;
-      m.scan = lidar.Scan(world.walls, legs, truth, t, lidar_rng);
+      m.scan = lidar.Scan(world.walls, legs, truth, t, lidar_rng, options.leg_labels ? &hit_legs : nullptr);
+      if (options.leg_labels) {
+        // People::Legs lists two legs per person, in person order.
+        std::vector<LegHit>& hits = sim.leg_hits.emplace_back(hit_legs.size());
+        for (std::size_t i = 0; i < hit_legs.size(); ++i) {
+          if (hit_legs[i] != kNoLeg) hits[i] = {hit_legs[i] / 2, hit_legs[i] % 2};
+        }
+      }
       m.robot_pose = odom;
       m.recorded_laser_pose = odom;
       m.recorded_max_range_m = world.sensors.lidar.max_range_m;

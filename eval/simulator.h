@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "eval/world.h"
 #include "frontend/carmen_log.h"
@@ -20,6 +21,7 @@ struct SimulatorOptions {
   double odometry_rate_hz = 20.0;        // ODOM messages per second
   double max_duration_s = 4.0 * 3600.0;  // safety stop for a route that is never finished
   bool context = true;                   // write CONTEXT lines
+  bool leg_labels = false;               // fill Simulation::leg_hits (the log is the same either way)
   std::string host = "contextslam-sim";
 };
 
@@ -36,9 +38,18 @@ struct SimulationSummary {
   bool route_finished = false;
 };
 
+// Which leg a beam ended on: person 'person' (an index into the world's people) and its leg 0
+// or 1. Walls and no-returns have person == -1.
+struct LegHit {
+  int person = -1;
+  int leg = -1;
+};
+
 struct Simulation {
   frontend::CarmenLog log;
   SimulationSummary summary;
+  // With SimulatorOptions::leg_labels: per scan (in log order), per beam, what the beam hit.
+  std::vector<std::vector<LegHit>> leg_hits;
 };
 
 // Drives the robot along route 'options.route' of 'world' (eval/route_follower.h) among its
