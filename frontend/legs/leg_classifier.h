@@ -16,9 +16,11 @@ class RTrees;
 namespace contextslam::frontend::legs {
 
 struct ForestOptions {
-  int trees = 60;
-  int max_depth = 12;
-  int min_sample_count = 5;
+  // Sized so the shipped model stays near 1 MB; deeper or more trees gained nothing held out
+  // (docs/legs.md).
+  int trees = 40;
+  int max_depth = 10;
+  int min_sample_count = 10;
   // Features tried at each split; 0: the square root of their number (OpenCV's default).
   int active_var_count = 0;
   std::uint64_t seed = 1;  // training is deterministic for a seed

@@ -51,9 +51,15 @@ std::vector<ScanCluster> ClusterScan(const LaserScan& scan, const ClusterOptions
       const Eigen::Vector2d& previous = current.points_m.back();
       const double gap = (p - previous).norm();
       const double allowed = std::max(options.min_gap_m, options.gap_beams * previous.norm() * increment);
-      const bool joins =
-          gap <= allowed || (current.size() >= 2 && ContinuesLine(current.points_m[current.size() - 2], previous, p,
-                                                                  p.normalized(), options));
+      bool joins = gap <= allowed;
+      if (!joins && current.size() >= 2) {
+        joins = ContinuesLine(current.points_m[current.size() - 2], previous, p, p.normalized(), options);
+      } else if (!joins && i + 1 < scan.size() && scan.IsValid(i + 1) && !scan.IsNoReturn(i + 1)) {
+        // A run of one point has no line yet: the next point must continue the line through
+        // the two (a grazing wall's far end, where its points lie farthest apart).
+        const Eigen::Vector2d next = BeamPoint(scan, i + 1);
+        joins = ContinuesLine(previous, p, next, next.normalized(), options);
+      }
       if (!joins) close();
     }
     if (current.points_m.empty()) current.first_beam = i;

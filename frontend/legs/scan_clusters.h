@@ -27,7 +27,8 @@ struct ClusterOptions {
   double gap_beams = 2.5;
   // A wall seen at a grazing angle has points far apart; a point is still on it when its range
   // is within this of where the line through the two previous points crosses its beam (plus
-  // continuation_ratio of the spacing of those two points, for their noise).
+  // continuation_ratio of the spacing of those two points, for their noise). After a single
+  // point, the next point is tested against the line through that point and this one.
   double continuation_tolerance_m = 0.04;
   double continuation_ratio = 0.1;
   // Shorter runs are dropped (the features need three points).
