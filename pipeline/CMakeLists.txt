@@ -11,6 +11,6 @@ target_sources(contextslam_pipeline PRIVATE
   slam_session.cc
 )
 target_link_libraries(contextslam_pipeline
-  PUBLIC contextslam::backend nlohmann_json::nlohmann_json
+  PUBLIC contextslam::backend contextslam::legs nlohmann_json::nlohmann_json
   PRIVATE ${CONTEXTSLAM_YAML_TARGET})
 contextslam_target_options(contextslam_pipeline)

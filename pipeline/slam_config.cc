@@ -36,6 +36,9 @@ void VisitInputFields(Config& c, Visitor& visit) {
   visit("insertion.max_usable_range_m", c.insertion.max_usable_range_m);
   visit("insertion.no_return_clear_range_m", c.insertion.no_return_clear_range_m);
   visit("insertion.min_static_weight", c.insertion.min_static_weight);
+  visit("legs.enabled", c.legs.enabled);
+  visit("legs.model", c.legs.model);
+  visit("legs.threshold", c.legs.threshold);
   visit("map_image.occupied_threshold", c.map_image.occupied_threshold);
   visit("map_image.free_threshold", c.map_image.free_threshold);
   visit("map_image.margin_cells", c.map_image.margin_cells);
@@ -232,6 +235,8 @@ std::string FormatDouble(double value) {
 std::string YamlScalar(double value) { return FormatDouble(value); }
 std::string YamlScalar(int value) { return std::to_string(value); }
 std::string YamlScalar(bool value) { return value ? "true" : "false"; }
+// A JSON string is a YAML double-quoted scalar.
+std::string YamlScalar(const std::string& value) { return nlohmann::json(value).dump(); }
 std::string YamlScalar(backend::RobustLoss value) { return backend::RobustLossName(value); }
 
 nlohmann::json JsonValue(backend::RobustLoss value) { return backend::RobustLossName(value); }
@@ -326,11 +331,21 @@ std::size_t LineOfNamedKey(const std::string& reason, const std::map<std::string
 
 }  // namespace
 
+std::string LegFilterOptions::Validate() const {
+  if (!(threshold > 0.0 && threshold <= 1.0)) return "threshold must be in (0, 1]";
+  return "";
+}
+
 std::string SlamConfig::Validate() const {
   if (std::string invalid = log.Validate(); !invalid.empty()) return "log." + invalid;
   if (std::string invalid = grid.Validate(); !invalid.empty()) return "grid." + invalid;
   if (std::string invalid = insertion.Validate(); !invalid.empty()) return "insertion." + invalid;
   if (std::string invalid = map_image.Validate(); !invalid.empty()) return "map_image." + invalid;
+  if (std::string invalid = legs.Validate(); !invalid.empty()) return "legs." + invalid;
+  // Leg beams get weights below min_static_weight; at 0 nothing is below it.
+  if (legs.enabled && !(insertion.min_static_weight > 0.0)) {
+    return "legs.enabled needs insertion.min_static_weight above 0 (leg beams are dropped by it)";
+  }
   if (std::string invalid = rbpf.Validate(); !invalid.empty()) return "rbpf." + invalid;
   if (std::string invalid = refinement.Validate(); !invalid.empty()) return "refinement." + invalid;
   if (std::string invalid = backend.Validate(); !invalid.empty()) return "backend." + invalid;

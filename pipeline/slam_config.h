@@ -17,6 +17,18 @@
 
 namespace contextslam::pipeline {
 
+// Leg detection (Section 3.3, frontend/legs/): beams on people's legs get static weights below
+// insertion.min_static_weight, so that the filter, its tracking, the backend and the fused map
+// neither match nor insert them.
+struct LegFilterOptions {
+  bool enabled = false;
+  std::string model;       // the forest (OpenCV YAML); "" is the shipped one (DefaultLegModelPath)
+  double threshold = 0.5;  // leg confidence from which a cluster's beams are dropped
+
+  // Empty when valid, else "<field> <reason>".
+  std::string Validate() const;
+};
+
 // Every tunable of `contextslam map`, grouped by the class that uses it. The defaults are the
 // option structs' own (measured in docs/tuning.md); a YAML file given with --config overrides any
 // of them. The YAML nests like these members: `backend: {solver: {max_iterations: 100}}` sets
@@ -29,6 +41,7 @@ struct SlamConfig {
   mapping::OccupancyGridOptions grid;
   mapping::ScanInsertionOptions insertion;
   mapping::GridImageOptions map_image;
+  LegFilterOptions legs;
   // The filter's own grid and insertion options are taken from 'grid' and 'insertion' above;
   // seed and threads come from the command line, use_context from the method; the matcher's
   // min_static_weight is insertion.min_static_weight (LoadSlamConfig and Rbpf copy it).

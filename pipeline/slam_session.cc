@@ -7,6 +7,8 @@
 #include <utility>
 
 #include "backend/online_fusion.h"
+#include "frontend/legs/default_model.h"
+#include "frontend/legs/leg_detector.h"
 #include "frontend/odometry_repair.h"
 #include "mapping/dead_reckoning_mapper.h"
 #include "mapping/rbpf.h"
@@ -75,10 +77,23 @@ struct SlamSession::State {
   std::optional<mapping::OccupancyGrid> fused_grid;
   std::size_t fused_grid_revision = 0;
   std::size_t fused_grid_keyframes = 0;
+  // legs.enabled: gives every scan its static weights before anything reads it.
+  std::optional<frontend::legs::LegDetector> legs;
+  std::optional<frontend::InputError> legs_error;  // the leg model could not be read
   bool finished = false;
 };
 
 SlamSession::SlamSession(const SessionOptions& options) : options_(options), state_(std::make_unique<State>()) {
+  if (options_.config.legs.enabled) {
+    auto model = frontend::legs::LoadLegModel(options_.config.legs.model);
+    if (model) {
+      frontend::legs::LegDetectorOptions detector;
+      detector.threshold = options_.config.legs.threshold;
+      state_->legs.emplace(*model.value(), detector);
+    } else {
+      state_->legs_error = model.error();
+    }
+  }
   if (RunsFilter(options_.method)) {
     state_->filter = std::make_unique<mapping::Rbpf>(FilterOptions(options_));
     if (options_.method == Method::kFused && options_.online_graph) {
@@ -101,6 +116,11 @@ void SlamSession::AddFrame(frontend::SensorFrame&& frame) {
   State& s = *state_;
   assert(!s.finished && "no frames after Finish()");
   s.frames.push_back(std::move(frame));
+  if (s.legs) {
+    frontend::LaserScan& scan = s.frames.back().scan;
+    scan.static_weights = frontend::legs::StaticWeights(scan, s.legs->Detect(scan), s.legs->options().threshold,
+                                                        options_.config.insertion.min_static_weight);
+  }
   if (options_.config.mirror_unsigned_reversing) s.mirror.Apply(&s.frames.back());
   const frontend::SensorFrame& repaired = s.frames.back();
   if (s.dead_reckoning) {
@@ -181,6 +201,7 @@ frontend::Result<SessionProduct> SlamSession::Finish(const SessionOptions& optio
   State& s = *state_;
   assert(!s.finished && "Finish() once");
   s.finished = true;
+  if (s.legs_error) return *s.legs_error;
   if (s.frames.empty()) return frontend::InputError{"session", 0, "no laser scan to map"};
   if (s.online_error) return *s.online_error;
   SessionProduct product;

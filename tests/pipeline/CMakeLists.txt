@@ -1,5 +1,6 @@
 contextslam_add_test(pipeline_tests
   SOURCES
+    leg_filter_test.cc
     slam_config_test.cc
   LIBS contextslam::pipeline)
 

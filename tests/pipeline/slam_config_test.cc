@@ -169,6 +169,30 @@ TEST(SlamConfigTest, RejectsWrongTypesAndInvalidValues) {
   EXPECT_THAT(syntax.error().reason, HasSubstr("not valid YAML"));
 }
 
+TEST(SlamConfigTest, ReadsAndChecksTheLegFilter) {
+  testing::TempDir dir;
+  auto loaded = LoadSlamConfig(
+      dir.Write("l.yaml", "legs:\n  enabled: true\n  model: \"my legs.yml\"\n  threshold: 0.7\n"), SlamConfig{});
+  ASSERT_TRUE(loaded.ok()) << loaded.error().ToString();
+  EXPECT_TRUE(loaded.value().legs.enabled);
+  EXPECT_EQ(loaded.value().legs.model, "my legs.yml");
+  EXPECT_DOUBLE_EQ(loaded.value().legs.threshold, 0.7);
+  // The model path survives printing and reading back, spaces and all.
+  auto again = LoadSlamConfig(dir.Write("again.yaml", SlamConfigToYaml(loaded.value())), SlamConfig{});
+  ASSERT_TRUE(again.ok()) << again.error().ToString();
+  EXPECT_EQ(again.value().legs.model, "my legs.yml");
+  auto type = LoadSlamConfig(dir.Write("t.yaml", "legs:\n  threshold: high\n"), SlamConfig{});
+  ASSERT_FALSE(type.ok());
+  EXPECT_EQ(type.error().line, 2u);
+  EXPECT_THAT(type.error().reason, HasSubstr("'legs.threshold' has a value of the wrong type: 'high'"));
+  auto enabled = LoadSlamConfig(dir.Write("e.yaml", "legs:\n  enabled: sometimes\n"), SlamConfig{});
+  ASSERT_FALSE(enabled.ok());
+  EXPECT_THAT(enabled.error().reason, HasSubstr("'legs.enabled' has a value of the wrong type"));
+  auto unknown = LoadSlamConfig(dir.Write("u.yaml", "legs:\n  treshold: 0.5\n"), SlamConfig{});
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_THAT(unknown.error().reason, HasSubstr("unknown configuration key 'legs.treshold'"));
+}
+
 TEST(SlamConfigTest, AnUnknownRobustLossIsAnErrorNotAFallback) {
   testing::TempDir dir;
   auto loss = LoadSlamConfig(dir.Write("l.yaml", "backend:\n  solver:\n    robust_loss: tukey\n"), SlamConfig{});
@@ -236,6 +260,10 @@ const BadValue kBadValues[] = {
     {"fused_map:\n  refinement:\n    recovery_below: 1.5\n", "fused_map.refinement.recovery_below"},
     {"fused_map:\n  refinement:\n    recovery_search:\n      window_rad: -1\n",
      "fused_map.refinement.recovery_search.window_rad"},
+    {"legs:\n  threshold: 0\n", "legs.threshold"},
+    {"legs:\n  threshold: 1.5\n", "legs.threshold"},
+    {"legs:\n  threshold: -0.2\n", "legs.threshold"},
+    {"legs:\n  enabled: true\ninsertion:\n  min_static_weight: 0\n", "legs.enabled"},
 };
 
 TEST(SlamConfigTest, EachBadValueIsRejectedByItsFullKey) {
