@@ -4,6 +4,8 @@ add_library(contextslam::eval ALIAS contextslam_eval)
 target_sources(contextslam_eval PRIVATE
   child_process.cc
   context_camera.cc
+  leg_dataset.cc
+  map_wall_fit.cc
   lidar_simulator.cc
   odometry_noise.cc
   plot_axes.cc

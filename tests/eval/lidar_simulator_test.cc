@@ -1,5 +1,6 @@
 #include "eval/lidar_simulator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -73,6 +74,34 @@ TEST(LidarSimulatorTest, BeamsSeeLegsInFrontOfWalls) {
   // Beam 0 is 90° to the right of the heading +y, so it points along +x: the inner wall at
   // x = 5 is 3 m away.
   EXPECT_NEAR(ranges[0], 3.0, 1e-9);
+}
+
+TEST(LidarSimulatorTest, TellsWhichLegEachBeamHit) {
+  LidarSettings settings;
+  settings.fov_rad = M_PI;
+  settings.beams = 181;
+  const LidarSimulator lidar(settings);
+  const WallBitmap walls = testing::TinyWalls();
+  const frontend::Pose2 pose(2.0, 1.0, M_PI / 2);
+  // Leg 0 straight ahead, leg 1 behind it (hidden), leg 2 ten degrees to the left.
+  const std::vector<Circle> legs = {{{2.0, 2.5}, 0.06}, {{2.0, 3.5}, 0.06}, {{2.0 - 1.5 * std::sin(0.1745), 1.0 + 1.5 * std::cos(0.1745)}, 0.06}};
+  std::vector<double> ranges;
+  std::vector<int> hits;
+  lidar.TrueRanges(walls, legs, pose, &ranges, &hits);
+  ASSERT_EQ(hits.size(), 181u);
+  EXPECT_EQ(hits[89], 0);
+  EXPECT_EQ(hits[90], 0);
+  EXPECT_EQ(hits[91], 0);
+  EXPECT_EQ(hits[100], 2);
+  EXPECT_EQ(hits[95], kNoLeg);
+  EXPECT_EQ(hits[0], kNoLeg);
+  EXPECT_EQ(std::count(hits.begin(), hits.end(), 1), 0);  // occluded by leg 0
+  // Asking for the labels changes no range and draws no extra noise.
+  std::mt19937_64 a(3), b(3);
+  const frontend::LaserScan with = lidar.Scan(walls, legs, pose, 0.0, a, &hits);
+  const frontend::LaserScan without = lidar.Scan(walls, legs, pose, 0.0, b);
+  EXPECT_EQ(with.ranges_m, without.ranges_m);
+  EXPECT_EQ(a(), b());
 }
 
 TEST(LidarSimulatorTest, WritesNoReturnAboveMaxRange) {

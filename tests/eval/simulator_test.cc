@@ -50,6 +50,36 @@ TEST(SimulatorTest, SameSeedGivesTheSameLogByteForByte) {
   EXPECT_NE(frontend::FormatCarmenLog(c.value().log), frontend::FormatCarmenLog(a.value().log));
 }
 
+TEST(SimulatorTest, LegLabelsLeaveTheLogUnchangedAndMarkBeamsOnLegs) {
+  const World world = LoadTinyWorld("leg_labels");
+  SimulatorOptions options;
+  options.seed = 5;
+  options.duration_s = 20.0;
+  auto plain = Simulate(world, options);
+  options.leg_labels = true;
+  auto labelled = Simulate(world, options);
+  ASSERT_TRUE(plain.ok() && labelled.ok());
+  EXPECT_EQ(frontend::FormatCarmenLog(labelled.value().log), frontend::FormatCarmenLog(plain.value().log));
+  EXPECT_TRUE(plain.value().leg_hits.empty());
+  ASSERT_EQ(labelled.value().leg_hits.size(), labelled.value().summary.scans);
+  // Beams on legs end at a leg of the labelled person: never farther than the walls allow and
+  // of a person the world has; some scans see people.
+  std::size_t on_legs = 0;
+  for (const auto& scan : labelled.value().leg_hits) {
+    ASSERT_EQ(scan.size(), static_cast<std::size_t>(world.sensors.lidar.beams));
+    for (const LegHit& hit : scan) {
+      if (hit.person < 0) {
+        EXPECT_EQ(hit.leg, -1);
+        continue;
+      }
+      ++on_legs;
+      EXPECT_LT(hit.person, static_cast<int>(labelled.value().summary.people));
+      EXPECT_TRUE(hit.leg == 0 || hit.leg == 1);
+    }
+  }
+  EXPECT_GT(on_legs, 100u);
+}
+
 TEST(SimulatorTest, LogReadsBackThroughTheCarmenReader) {
   World world = LoadTinyWorld("read_back");
   world.sensors.lidar.max_range_m = 3.0;  // so that some beams have no return
