@@ -6,16 +6,18 @@ target_sources(contextslam_cli PRIVATE
   convert_command.cc
   eval_command.cc
   info_command.cc
+  legs_command.cc
   map_command.cc
   online_bench.cc
   optimize_command.cc
   progress_bar.cc
   simulate_command.cc
   study_command.cc
+  train_legs_command.cc
 )
 target_link_libraries(contextslam_cli
   PUBLIC contextslam::pipeline contextslam::eval CLI11::CLI11 nlohmann_json::nlohmann_json
-  PRIVATE ${CONTEXTSLAM_YAML_TARGET})
+  PRIVATE ${CONTEXTSLAM_YAML_TARGET} opencv_core opencv_imgproc)
 contextslam_target_options(contextslam_cli)
 
 add_executable(contextslam main.cc)

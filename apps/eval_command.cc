@@ -5,7 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "eval/map_wall_fit.h"
 #include "eval/trajectory_metrics.h"
+#include "eval/world_loader.h"
 #include "frontend/carmen_log_reader.h"
 #include "frontend/file_io.h"
 #include "frontend/sensor_frames.h"
@@ -98,6 +100,26 @@ int EvaluateTruth(const EvalCommandOptions& options, const std::vector<frontend:
   return 0;
 }
 
+int EvaluateMapWalls(const EvalCommandOptions& options) {
+  auto world = eval::LoadWorld(options.world_path);
+  if (!world) return Fail(world.error().ToString());
+  auto fit = eval::FitMapFileToWalls(options.trajectory_path, world.value(), options.wall_tolerance_m);
+  if (!fit) return Fail(fit.error().ToString());
+  const eval::MapWallFit& f = fit.value();
+  if (options.json) {
+    const nlohmann::json out = {{"map", options.trajectory_path},   {"world", options.world_path},
+                                {"tolerance_m", options.wall_tolerance_m}, {"occupied_cells", f.occupied},
+                                {"off_wall_cells", f.off_walls}, {"off_wall_share", f.OffWallShare()}};
+    std::cout << out.dump() << "\n";
+    return 0;
+  }
+  std::cout << "occupied cells: " << f.occupied << ", farther than " << options.wall_tolerance_m
+            << " m from every true wall: " << f.off_walls << " (" << Fixed(100.0 * f.OffWallShare(), 2) << " %)\n"
+            << "after moving the map by (" << Fixed(f.alignment.x_m, 3) << " m, " << Fixed(f.alignment.y_m, 3) << " m, "
+            << Fixed(f.alignment.theta_rad * 180.0 / M_PI, 2) << " deg), the best fit to the walls\n";
+  return 0;
+}
+
 }  // namespace
 
 CLI::App* AddEvalCommand(CLI::App& app, EvalCommandOptions* o) {
@@ -109,15 +131,25 @@ CLI::App* AddEvalCommand(CLI::App& app, EvalCommandOptions* o) {
   CLI::Option* relations = eval->add_option("--relations", o->relations_path,
                                             "Freiburg relations file (timestamp1 timestamp2 x y z roll pitch yaw)");
   CLI::Option* truth = eval->add_option("--truth", o->truth_log_path, "CARMEN log with TRUEPOS ground truth");
+  CLI::Option* world = eval->add_option(
+      "--world", o->world_path,
+      "Simulated world: TRAJ is then a map.yaml (of a log simulated in it), and the share of its occupied "
+      "cells off the true walls is printed");
+  eval->add_option("--wall-tolerance", o->wall_tolerance_m, "With --world: how far from a wall a cell is off it, m")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   relations->excludes(truth);
   truth->excludes(relations);
+  world->excludes(relations);
+  world->excludes(truth);
   eval->add_flag("--json", o->json, "Print the figures as one JSON object");
   return eval;
 }
 
 int RunEvalCommand(const EvalCommandOptions& options) {
+  if (!options.world_path.empty()) return EvaluateMapWalls(options);
   if (options.relations_path.empty() == options.truth_log_path.empty()) {
-    return Fail("give exactly one of --relations FILE or --truth LOG (see --help)");
+    return Fail("give exactly one of --relations FILE, --truth LOG or --world WORLD (see --help)");
   }
   auto text = frontend::ReadWholeFile(options.trajectory_path);
   if (!text) return Fail(text.error().ToString());

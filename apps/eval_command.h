@@ -12,6 +12,8 @@ struct EvalCommandOptions {
   std::string trajectory_path;  // TUM trajectory (e.g. trajectory.tum written by `map`)
   std::string relations_path;   // --relations: Freiburg .relations file
   std::string truth_log_path;   // --truth: CARMEN log with TRUEPOS messages
+  std::string world_path;       // --world: TRAJ is a map.yaml, compared with the world's walls
+  double wall_tolerance_m = 0.1;
   bool json = false;            // print the figures as one JSON object
 };
 

@@ -7,10 +7,12 @@
 #include "apps/convert_command.h"
 #include "apps/eval_command.h"
 #include "apps/info_command.h"
+#include "apps/legs_command.h"
 #include "apps/map_command.h"
 #include "apps/optimize_command.h"
 #include "apps/simulate_command.h"
 #include "apps/study_command.h"
+#include "apps/train_legs_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"contextslam: occupancy maps annotated with text landmarks, from CARMEN logs and ROS bags"};
@@ -33,6 +35,10 @@ int main(int argc, char** argv) {
   CLI::App* convert = contextslam::apps::AddConvertCommand(app, &convert_options);
   contextslam::apps::InfoCommandOptions info_options;
   CLI::App* info = contextslam::apps::AddInfoCommand(app, &info_options);
+  contextslam::apps::TrainLegsCommandOptions train_legs_options;
+  CLI::App* train_legs = contextslam::apps::AddTrainLegsCommand(app, &train_legs_options);
+  contextslam::apps::LegsCommandOptions legs_options;
+  CLI::App* legs = contextslam::apps::AddLegsCommand(app, &legs_options);
 
   try {
     app.parse(argc, argv);
@@ -46,6 +52,8 @@ int main(int argc, char** argv) {
   if (optimize->parsed()) return contextslam::apps::RunOptimizeCommand(optimize_options);
   if (convert->parsed()) return contextslam::apps::RunConvertCommand(convert_options);
   if (info->parsed()) return contextslam::apps::RunInfoCommand(info_options);
+  if (train_legs->parsed()) return contextslam::apps::RunTrainLegsCommand(train_legs_options);
+  if (legs->parsed()) return contextslam::apps::RunLegsCommand(legs_options);
   if (study->parsed()) {
     return contextslam::apps::RunStudyCommand(study_options, study->get_subcommand("merge")->parsed());
   }

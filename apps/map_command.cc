@@ -13,6 +13,7 @@
 #include "apps/progress_bar.h"
 #include "backend/g2o_io.h"
 #include "frontend/file_io.h"
+#include "frontend/legs/default_model.h"
 #include "frontend/trajectory_io.h"
 #include "mapping/grid_image.h"
 #include "mapping/map_picture.h"
@@ -178,6 +179,10 @@ int RunMapCommand(const MapCommandOptions& options) {
   const std::optional<pipeline::Method> method = pipeline::ParseMethod(options.method);
   if (!method) return Fail("unknown method '" + options.method + "'");
   if (options.log_path.empty()) return Fail("LOG is required (see --help)");
+  if (config.value().legs.enabled) {  // a bad model stops the run before the log is read
+    auto model = frontend::legs::LoadLegModel(config.value().legs.model);
+    if (!model) return Fail(model.error().ToString());
+  }
   if (options.output_dir.empty()) return Fail("-o DIR is required (see --help)");
 
   frontend::CarmenReadReport log_report;

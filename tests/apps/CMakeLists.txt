@@ -4,6 +4,7 @@ contextslam_add_test(apps_e2e_tests
     bench_command_test.cc
     convert_command_test.cc
     eval_command_test.cc
+    legs_command_test.cc
     map_command_test.cc
     optimize_command_test.cc
     study_command_test.cc
