@@ -107,9 +107,9 @@ int EvaluateMapWalls(const EvalCommandOptions& options) {
   if (!fit) return Fail(fit.error().ToString());
   const eval::MapWallFit& f = fit.value();
   if (options.json) {
-    const nlohmann::json out = {{"map", options.trajectory_path},   {"world", options.world_path},
+    const nlohmann::json out = {{"map", options.trajectory_path},          {"world", options.world_path},
                                 {"tolerance_m", options.wall_tolerance_m}, {"occupied_cells", f.occupied},
-                                {"off_wall_cells", f.off_walls}, {"off_wall_share", f.OffWallShare()}};
+                                {"off_wall_cells", f.off_walls},           {"off_wall_share", f.OffWallShare()}};
     std::cout << out.dump() << "\n";
     return 0;
   }

@@ -14,7 +14,7 @@ struct EvalCommandOptions {
   std::string truth_log_path;   // --truth: CARMEN log with TRUEPOS messages
   std::string world_path;       // --world: TRAJ is a map.yaml, compared with the world's walls
   double wall_tolerance_m = 0.1;
-  bool json = false;            // print the figures as one JSON object
+  bool json = false;  // print the figures as one JSON object
 };
 
 // Adds the `eval` subcommand to 'app'; when it is chosen, RunEvalCommand(*options) runs it.

@@ -31,8 +31,10 @@ double Round3(double value) { return std::round(value * 1000.0) / 1000.0; }
 nlohmann::json DetectionLine(double timestamp_s, const legs::LegDetections& detections) {
   nlohmann::json people = nlohmann::json::array();
   for (const legs::PersonDetection& p : detections.people) {
-    people.push_back({{"x", Round3(p.center_m.x())}, {"y", Round3(p.center_m.y())},
-                      {"confidence", Round3(p.confidence)}, {"legs", p.legs.size()}});
+    people.push_back({{"x", Round3(p.center_m.x())},
+                      {"y", Round3(p.center_m.y())},
+                      {"confidence", Round3(p.confidence)},
+                      {"legs", p.legs.size()}});
   }
   return {{"timestamp", timestamp_s}, {"people", people}};
 }
@@ -131,11 +133,11 @@ int RunLegsCommand(const LegsCommandOptions& options) {
   const std::filesystem::path dir(options.output_dir);
   auto written = frontend::WriteFileAtomically((dir / "detections.jsonl").string(), lines);
   if (!written) return Fail(written.error().ToString());
-  written = frontend::WriteFileAtomically(
-      (dir / "scans.png").string(), frontend::EncodePng(sheet.data, sheet.cols, sheet.rows, 3, sheet.step, true));
+  written = frontend::WriteFileAtomically((dir / "scans.png").string(),
+                                          frontend::EncodePng(sheet.data, sheet.cols, sheet.rows, 3, sheet.step, true));
   if (!written) return Fail(written.error().ToString());
-  std::cout << "contextslam legs: " << total << " scans, " << people << " people in " << with_people
-            << " scans -> " << (dir / "detections.jsonl").string() << ", " << (dir / "scans.png").string() << "\n";
+  std::cout << "contextslam legs: " << total << " scans, " << people << " people in " << with_people << " scans -> "
+            << (dir / "detections.jsonl").string() << ", " << (dir / "scans.png").string() << "\n";
   return 0;
 }
 

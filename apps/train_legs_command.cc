@@ -21,8 +21,7 @@ int Fail(const std::string& reason) {
 
 // Every route of every world in 'paths' with every seed of 'seeds', labelled.
 frontend::Result<std::vector<eval::LabelledScan>> Collect(const std::vector<std::string>& paths,
-                                                          const std::vector<std::uint64_t>& seeds,
-                                                          std::size_t stride) {
+                                                          const std::vector<std::uint64_t>& seeds, std::size_t stride) {
   std::vector<eval::LabelledScan> all;
   for (const std::string& path : paths) {
     auto world = eval::LoadWorld(path);
@@ -38,7 +37,8 @@ frontend::Result<std::vector<eval::LabelledScan>> Collect(const std::vector<std:
   return all;
 }
 
-void PrintRow(const std::string& name, const std::vector<eval::LabelledScan>& scans, const legs::LegDetector& detector) {
+void PrintRow(const std::string& name, const std::vector<eval::LabelledScan>& scans,
+              const legs::LegDetector& detector) {
   const eval::DetectionCounts c = eval::ScoreDetector(detector, scans);
   const std::size_t clusters = c.true_positives + c.false_positives + c.false_negatives + c.true_negatives;
   std::printf("%-40s %7zu %9zu %7zu %6zu %6zu %9.3f %6.3f\n", name.c_str(), scans.size(), clusters,
@@ -54,8 +54,8 @@ std::string Seeds(const std::vector<std::uint64_t>& seeds) {
 }  // namespace
 
 CLI::App* AddTrainLegsCommand(CLI::App& app, TrainLegsCommandOptions* o) {
-  CLI::App* cmd = app.add_subcommand(
-      "train-legs", "Train the leg detector's random forest on scans simulated in the given worlds");
+  CLI::App* cmd =
+      app.add_subcommand("train-legs", "Train the leg detector's random forest on scans simulated in the given worlds");
   cmd->add_option("WORLD", o->worlds, "World files to train on (every route, with --seeds)")
       ->required()
       ->check(CLI::ExistingFile);

@@ -113,8 +113,8 @@ void LidarSimulator::TrueRanges(const WallBitmap& walls, const std::vector<Circl
 }
 
 frontend::LaserScan LidarSimulator::Scan(const WallBitmap& walls, const std::vector<Circle>& legs,
-                                         const frontend::Pose2& laser_pose, double timestamp_s,
-                                         std::mt19937_64& rng, std::vector<int>* hit_legs) const {
+                                         const frontend::Pose2& laser_pose, double timestamp_s, std::mt19937_64& rng,
+                                         std::vector<int>* hit_legs) const {
   std::vector<double> ranges;
   TrueRanges(walls, legs, laser_pose, &ranges, hit_legs);
   frontend::LaserScan scan;

@@ -80,8 +80,8 @@ MapWallFit FitMapToWalls(const frontend::GreyImage& map, double resolution_m, co
   double best_x = 0.0, best_y = 0.0, best_theta = 0.0;
   std::size_t best = OffWalls(cells, motion(0, 0, 0), mask);
   const double deg = M_PI / 180.0;
-  for (const auto& [span_m, step_m, span_rad, step_rad] :
-       {std::array<double, 4>{0.5, 0.05, 2.0 * deg, 0.25 * deg}, std::array<double, 4>{0.05, 0.01, 0.25 * deg, 0.05 * deg}}) {
+  for (const auto& [span_m, step_m, span_rad, step_rad] : {std::array<double, 4>{0.5, 0.05, 2.0 * deg, 0.25 * deg},
+                                                           std::array<double, 4>{0.05, 0.01, 0.25 * deg, 0.05 * deg}}) {
     const double cx = best_x, cy = best_y, ct = best_theta;
     for (double t = ct - span_rad; t <= ct + span_rad + 1e-12; t += step_rad) {
       for (double y = cy - span_m; y <= cy + span_m + 1e-12; y += step_m) {
@@ -112,8 +112,7 @@ frontend::Result<MapWallFit> FitMapFileToWalls(const std::string& map_yaml, cons
   if (!root["image"] || !root["resolution"] || !root["origin"] || root["origin"].size() < 2) {
     return frontend::InputError{map_yaml, 0, "not a map description (needs image, resolution and origin)"};
   }
-  const std::filesystem::path image =
-      std::filesystem::path(map_yaml).parent_path() / root["image"].as<std::string>();
+  const std::filesystem::path image = std::filesystem::path(map_yaml).parent_path() / root["image"].as<std::string>();
   auto pgm = frontend::ReadPgm(image.string());
   if (!pgm) return pgm.error();
   const Eigen::Vector2d origin(root["origin"][0].as<double>(), root["origin"][1].as<double>());

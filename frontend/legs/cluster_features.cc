@@ -23,9 +23,9 @@ double Jump(const LaserScan& scan, std::size_t beam, int step, double range) {
 }  // namespace
 
 const std::vector<std::string>& FeatureNames() {
-  static const std::vector<std::string> names = {
-      "points", "width",  "length",   "linearity",   "circularity", "radius", "mean_curvature",
-      "boundary_regularity", "spread", "distance", "jump_before", "jump_after"};
+  static const std::vector<std::string> names = {"points",      "width",    "length",         "linearity",
+                                                 "circularity", "radius",   "mean_curvature", "boundary_regularity",
+                                                 "spread",      "distance", "jump_before",    "jump_after"};
   return names;
 }
 
@@ -86,7 +86,8 @@ ClusterFeatures ComputeFeatures(const LaserScan& scan, const ScanCluster& cluste
   f[kLength] = static_cast<float>(length);
   if (n > 1) {
     const double mean = step_sum / static_cast<double>(n - 1);
-    f[kBoundaryRegularity] = static_cast<float>(std::sqrt(std::max(0.0, step_sq / static_cast<double>(n - 1) - mean * mean)));
+    f[kBoundaryRegularity] =
+        static_cast<float>(std::sqrt(std::max(0.0, step_sq / static_cast<double>(n - 1) - mean * mean)));
   }
 
   Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();

@@ -34,8 +34,8 @@ struct LegDetectorOptions {
 struct LegCandidate {
   ScanCluster cluster;
   ClusterFeatures features{};
-  double probability = 0.0;  // the forest's
-  double confidence = 0.0;   // after pair boosting
+  double probability = 0.0;                            // the forest's
+  double confidence = 0.0;                             // after pair boosting
   Eigen::Vector2d center_m = Eigen::Vector2d::Zero();  // laser frame: the leg's axis, estimated
 };
 

@@ -11,8 +11,8 @@ namespace contextslam::frontend::legs {
 
 // A run of neighbouring beams that hit one surface (a leg, a stretch of wall, a box).
 struct ScanCluster {
-  std::size_t first_beam = 0;  // inclusive
-  std::size_t last_beam = 0;   // inclusive
+  std::size_t first_beam = 0;             // inclusive
+  std::size_t last_beam = 0;              // inclusive
   std::vector<Eigen::Vector2d> points_m;  // laser frame, one per beam first_beam..last_beam
 
   std::size_t size() const { return points_m.size(); }

@@ -42,7 +42,7 @@ TEST(LegsCommandTest, WritesOneDetectionLinePerScanAndAPicture) {
     }
     ++count;
   }
-  EXPECT_EQ(count, 300u);  // 30 s at 10 Hz (plus the scan at 0 s, minus the last partial tick)
+  EXPECT_EQ(count, 301u);  // 30 s at 10 Hz, from 0 s to 30 s
   EXPECT_GT(people, 10u);  // three walkers in a small store
   EXPECT_GT(std::filesystem::file_size(out + "/scans.png"), 1000u);
 }
@@ -66,17 +66,17 @@ TEST(LegsCommandTest, AMissingOrCorruptModelIsAClearError) {
 TEST(TrainLegsCommandTest, TrainsAModelThatLoadsAndPrintsTheTable) {
   testing::TempDir dir;
   const std::string model = dir.File("legs.yml");
-  const RunResult run = RunContextslam("train-legs " + kWorld + " -o " + model +
-                                       " --seeds 5 --test-seeds 6 --scan-stride 20 --trees 10");
+  const RunResult run =
+      RunContextslam("train-legs " + kWorld + " -o " + model + " --seeds 5 --test-seeds 6 --scan-stride 20 --trees 10");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("precision"));
   EXPECT_THAT(run.output, HasSubstr("held-out seeds 6"));
   // The same data and seed give the same model, byte for byte.
   const std::string again = dir.File("again.yml");
-  ASSERT_EQ(RunContextslam("train-legs " + kWorld + " -o " + again +
-                           " --seeds 5 --test-seeds 6 --scan-stride 20 --trees 10")
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      RunContextslam("train-legs " + kWorld + " -o " + again + " --seeds 5 --test-seeds 6 --scan-stride 20 --trees 10")
+          .exit_code,
+      0);
   EXPECT_EQ(frontend::ReadWholeFile(again).value(), frontend::ReadWholeFile(model).value());
   const std::string log = dir.File("walkers.clf");
   ASSERT_EQ(RunContextslam("simulate " + kWorld + " -o " + log + " --duration 5 --seed 3").exit_code, 0);

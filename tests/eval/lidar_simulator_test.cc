@@ -84,7 +84,8 @@ TEST(LidarSimulatorTest, TellsWhichLegEachBeamHit) {
   const WallBitmap walls = testing::TinyWalls();
   const frontend::Pose2 pose(2.0, 1.0, M_PI / 2);
   // Leg 0 straight ahead, leg 1 behind it (hidden), leg 2 ten degrees to the left.
-  const std::vector<Circle> legs = {{{2.0, 2.5}, 0.06}, {{2.0, 3.5}, 0.06}, {{2.0 - 1.5 * std::sin(0.1745), 1.0 + 1.5 * std::cos(0.1745)}, 0.06}};
+  const std::vector<Circle> legs = {
+      {{2.0, 2.5}, 0.06}, {{2.0, 3.5}, 0.06}, {{2.0 - 1.5 * std::sin(0.1745), 1.0 + 1.5 * std::cos(0.1745)}, 0.06}};
   std::vector<double> ranges;
   std::vector<int> hits;
   lidar.TrueRanges(walls, legs, pose, &ranges, &hits);

@@ -12,8 +12,8 @@
 namespace contextslam::frontend::legs {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::CastScan;
+using ::testing::HasSubstr;
 
 const std::string kShippedModel = std::string(CONTEXTSLAM_SOURCE_DIR) + "/data/models/legs.yml";
 
@@ -30,8 +30,8 @@ TEST(LegDetectorTest, TheShippedModelCallsALegPairLegsAndAWallNot) {
   ASSERT_TRUE(model.ok()) << model.error().ToString();
   const LegDetector detector(*model.value());
   // A person 1.8 m ahead (legs 0.3 m apart), a wall 4 m ahead and a side wall 1 m to the right.
-  const LaserScan scan = CastScan({{{4.0, -0.5}, {4.0, 3.0}}, {{0.5, -1.0}, {4.0, -1.0}}},
-                                  {{{1.8, 0.15}, 0.06}, {{1.8, -0.15}, 0.06}});
+  const LaserScan scan =
+      CastScan({{{4.0, -0.5}, {4.0, 3.0}}, {{0.5, -1.0}, {4.0, -1.0}}}, {{{1.8, 0.15}, 0.06}, {{1.8, -0.15}, 0.06}});
   const LegDetections d = detector.Detect(scan);
   int legs = 0, others = 0;
   for (const LegCandidate& c : d.candidates) {
