@@ -39,6 +39,7 @@ void VisitInputFields(Config& c, Visitor& visit) {
   visit("legs.enabled", c.legs.enabled);
   visit("legs.model", c.legs.model);
   visit("legs.threshold", c.legs.threshold);
+  visit("legs.drop_fragments", c.legs.drop_fragments);
   visit("map_image.occupied_threshold", c.map_image.occupied_threshold);
   visit("map_image.free_threshold", c.map_image.free_threshold);
   visit("map_image.margin_cells", c.map_image.margin_cells);

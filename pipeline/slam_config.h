@@ -24,6 +24,8 @@ struct LegFilterOptions {
   bool enabled = false;
   std::string model;       // the forest (OpenCV YAML); "" is the shipped one (DefaultLegModelPath)
   double threshold = 0.5;  // leg confidence from which a cluster's beams are dropped
+  // Also drop lone one- or two-beam returns, legs too far to classify (LegDetectorOptions).
+  bool drop_fragments = true;
 
   // Empty when valid, else "<field> <reason>".
   std::string Validate() const;

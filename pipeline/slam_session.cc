@@ -89,6 +89,7 @@ SlamSession::SlamSession(const SessionOptions& options) : options_(options), sta
     if (model) {
       frontend::legs::LegDetectorOptions detector;
       detector.threshold = options_.config.legs.threshold;
+      detector.drop_fragments = options_.config.legs.drop_fragments;
       state_->legs.emplace(*model.value(), detector);
     } else {
       state_->legs_error = model.error();
