@@ -172,11 +172,15 @@ TEST(SlamConfigTest, RejectsWrongTypesAndInvalidValues) {
 TEST(SlamConfigTest, ReadsAndChecksTheLegFilter) {
   testing::TempDir dir;
   auto loaded = LoadSlamConfig(
-      dir.Write("l.yaml", "legs:\n  enabled: true\n  model: \"my legs.yml\"\n  threshold: 0.7\n"), SlamConfig{});
+      dir.Write("l.yaml",
+                "legs:\n  enabled: true\n  model: \"my legs.yml\"\n  threshold: 0.7\n  drop_fragments: false\n"),
+      SlamConfig{});
   ASSERT_TRUE(loaded.ok()) << loaded.error().ToString();
   EXPECT_TRUE(loaded.value().legs.enabled);
   EXPECT_EQ(loaded.value().legs.model, "my legs.yml");
   EXPECT_DOUBLE_EQ(loaded.value().legs.threshold, 0.7);
+  EXPECT_FALSE(loaded.value().legs.drop_fragments);
+  EXPECT_FALSE(SlamConfig{}.legs.enabled);
   // The model path survives printing and reading back, spaces and all.
   auto again = LoadSlamConfig(dir.Write("again.yaml", SlamConfigToYaml(loaded.value())), SlamConfig{});
   ASSERT_TRUE(again.ok()) << again.error().ToString();
