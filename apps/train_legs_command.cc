@@ -83,6 +83,14 @@ int RunTrainLegsCommand(const TrainLegsCommandOptions& options) {
       if (seed == train) return Fail("seed " + std::to_string(seed) + " is both a training and a test seed");
     }
   }
+  for (const std::string& test : options.test_worlds) {
+    for (const std::string& world : options.worlds) {
+      std::error_code error;
+      if (std::filesystem::equivalent(test, world, error)) {
+        return Fail(test + " is both a training and a test world");
+      }
+    }
+  }
   auto train = Collect(options.worlds, options.seeds, options.scan_stride);
   if (!train) return Fail(train.error().ToString());
   std::vector<legs::ClusterFeatures> features;

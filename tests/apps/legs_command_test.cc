@@ -84,6 +84,10 @@ TEST(TrainLegsCommandTest, TrainsAModelThatLoadsAndPrintsTheTable) {
   EXPECT_EQ(legs.exit_code, 0) << legs.output;
   // A seed both trained on and held out is refused.
   EXPECT_NE(RunContextslam("train-legs " + kWorld + " -o " + model + " --seeds 5 --test-seeds 5").exit_code, 0);
+  // So is a world both trained on and held out.
+  const RunResult same = RunContextslam("train-legs " + kWorld + " --test-world " + kWorld + " -o " + model);
+  EXPECT_NE(same.exit_code, 0);
+  EXPECT_THAT(same.output, HasSubstr("both a training and a test world"));
 }
 
 }  // namespace
