@@ -14,3 +14,4 @@ contextslam_add_test(eval_study_run_test SOURCES study_run_test.cc LIBS contexts
 contextslam_add_test(eval_study_summary_test SOURCES study_summary_test.cc LIBS contextslam::eval)
 contextslam_add_test(eval_child_process_test SOURCES child_process_test.cc LIBS contextslam::eval)
 contextslam_add_test(eval_leg_dataset_test SOURCES leg_dataset_test.cc LIBS contextslam::eval)
+contextslam_add_test(eval_map_wall_fit_test SOURCES map_wall_fit_test.cc LIBS contextslam::eval)
