@@ -39,7 +39,9 @@ std::vector<double> LoopTies::TravelFrom(const std::vector<double>& travel, std:
     return false;
   };
   while (!open.empty()) {
-    const auto [d, i] = open.top();
+    // Not a structured binding: lambdas capture those only from C++20 on.
+    const double d = open.top().first;
+    const std::size_t i = open.top().second;
     open.pop();
     if (d > distance[i]) continue;
     auto relax = [&](std::size_t j, double length) {
