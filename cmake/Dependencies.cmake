@@ -49,6 +49,22 @@ else()
   set(CONTEXTSLAM_YAML_TARGET yaml-cpp)
 endif()
 
+# Perception from camera images: Tesseract OCR (with Leptonica, its image library) through
+# pkg-config, as Debian ships no CMake configuration for it; AprilTag's own configuration;
+# OpenCV's freetype module renders test signs with the fonts of Debian's font packages.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(CONTEXTSLAM_TESSERACT QUIET IMPORTED_TARGET tesseract lept)
+endif()
+if(NOT CONTEXTSLAM_TESSERACT_FOUND)
+  message(FATAL_ERROR "contextslam needs Tesseract and Leptonica: install the Debian packages "
+                      "'libtesseract-dev' 'libleptonica-dev' 'tesseract-ocr-eng' and 'pkg-config'.")
+endif()
+contextslam_require(apriltag libapriltag-dev CONFIG)
+if(NOT TARGET opencv_freetype)
+  message(FATAL_ERROR "contextslam needs OpenCV's freetype module: install the Debian package 'libopencv-contrib-dev'.")
+endif()
+
 if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
   contextslam_require(GTest googletest)
 endif()

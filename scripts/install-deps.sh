@@ -13,6 +13,9 @@ packages=(
   # headers of the messages read and written.
   librosbag-storage-dev libroscpp-core-dev libsensor-msgs-dev libnav-msgs-dev libtf2-msgs-dev
   libgeometry-msgs-dev libstd-msgs-dev libbz2-dev libroslz4-dev
+  # Perception: OCR with its English model, AprilTags, and the fonts the test signs are drawn in.
+  libtesseract-dev libleptonica-dev tesseract-ocr-eng libapriltag-dev libopencv-contrib-dev
+  fonts-dejavu-core fonts-liberation fonts-freefont-ttf
   "$@"
 )
 
