@@ -26,3 +26,4 @@ target_link_libraries(contextslam_frontend
   PRIVATE ZLIB::ZLIB PNG::PNG Threads::Threads contextslam_ros_bag)
 contextslam_target_options(contextslam_frontend)
 contextslam_add_benchmark(bench_ros_bag bench_ros_bag.cc contextslam::frontend)
+add_subdirectory(perception)

@@ -1,0 +1,100 @@
+#include "frontend/perception/context_identifier.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace contextslam::frontend::perception {
+namespace {
+
+// 'text' without the punctuation OCR tends to add at a word's ends ("CEREAL." or "|TEA").
+std::string StripPunctuation(const std::string& text) {
+  std::size_t first = 0, last = text.size();
+  auto is_punct = [](char c) { return std::ispunct(static_cast<unsigned char>(c)) != 0; };
+  while (first < last && is_punct(text[first])) ++first;
+  while (last > first && is_punct(text[last - 1])) --last;
+  return text.substr(first, last - first);
+}
+
+double Overlap(const cv::Rect& a, const cv::Rect& b) {
+  const double intersection = (a & b).area();
+  const double united = a.area() + b.area() - intersection;
+  return united > 0 ? intersection / united : 0.0;
+}
+
+}  // namespace
+
+std::optional<double> MedianDepthInBox(const cv::Mat& depth_mm, const cv::Rect& box,
+                                       const ContextIdentifierOptions& options) {
+  const cv::Rect inside = box & cv::Rect(0, 0, depth_mm.cols, depth_mm.rows);
+  std::vector<double> depths;
+  for (int row = inside.y; row < inside.y + inside.height; ++row) {
+    const auto* values = depth_mm.ptr<std::uint16_t>(row);
+    for (int column = inside.x; column < inside.x + inside.width; ++column) {
+      const double depth_m = values[column] / 1000.0;
+      if (depth_m >= options.min_depth_m && depth_m <= options.max_depth_m) depths.push_back(depth_m);
+    }
+  }
+  if (depths.empty()) return std::nullopt;
+  auto middle = depths.begin() + static_cast<std::ptrdiff_t>(depths.size() / 2);
+  std::nth_element(depths.begin(), middle, depths.end());
+  return *middle;
+}
+
+ContextIdentifier::ContextIdentifier(TextReader* reader, const WordDictionary* dictionary,
+                                     ContextIdentifierOptions options)
+    : reader_(reader), dictionary_(dictionary), options_(options) {}
+
+std::vector<ContextDetection> ContextIdentifier::Identify(const cv::Mat& colour, const cv::Mat* depth_mm,
+                                                          const CameraModel* camera) const {
+  std::vector<ContextDetection> candidates;
+  auto consider = [&](const std::string& raw, double confidence, const cv::Rect& box) {
+    const std::string cleaned = StripPunctuation(raw);
+    if (cleaned.empty()) return false;
+    std::optional<std::string> text = cleaned;
+    if (dictionary_ != nullptr) text = dictionary_->Match(cleaned);
+    if (!text) return false;
+    candidates.push_back({*text, raw, confidence, box, std::nullopt});
+    return true;
+  };
+  for (const TextLineReading& line : reader_->Read(colour)) {
+    if (line.words.size() > 1 && dictionary_ != nullptr && consider(line.Text(), line.Confidence(), line.Box())) {
+      continue;
+    }
+    for (const WordReading& word : line.words) consider(word.text, word.confidence, word.box);
+  }
+  // The most confident of overlapping detections of one text stands for them all.
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const ContextDetection& a, const ContextDetection& b) { return a.confidence > b.confidence; });
+  std::vector<ContextDetection> kept;
+  for (ContextDetection& candidate : candidates) {
+    const bool duplicate = std::any_of(kept.begin(), kept.end(), [&](const ContextDetection& other) {
+      return other.text == candidate.text && Overlap(other.box, candidate.box) > options_.duplicate_overlap;
+    });
+    if (!duplicate) kept.push_back(std::move(candidate));
+  }
+  if (depth_mm != nullptr && camera != nullptr && !depth_mm->empty()) {
+    for (ContextDetection& detection : kept) {
+      const auto depth_m = MedianDepthInBox(*depth_mm, detection.box, options_);
+      if (!depth_m) continue;
+      // Pixel centres are at integer coordinates, as in the intrinsics.
+      const double u = detection.box.x + (detection.box.width - 1) / 2.0;
+      const double v = detection.box.y + (detection.box.height - 1) / 2.0;
+      detection.position_m = camera->BackProject(u, v, *depth_m);
+    }
+  }
+  // Reading order, top to bottom then left to right, so output does not depend on confidence ties.
+  std::sort(kept.begin(), kept.end(), [](const ContextDetection& a, const ContextDetection& b) {
+    return std::pair(a.box.y, a.box.x) < std::pair(b.box.y, b.box.x);
+  });
+  return kept;
+}
+
+std::vector<ContextObservation> ToObservations(const std::vector<ContextDetection>& detections, double timestamp_s) {
+  std::vector<ContextObservation> observations;
+  for (const ContextDetection& detection : detections) {
+    if (detection.position_m) observations.push_back({timestamp_s, detection.text, *detection.position_m});
+  }
+  return observations;
+}
+
+}  // namespace contextslam::frontend::perception
