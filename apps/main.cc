@@ -4,13 +4,16 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/bench_command.h"
+#include "apps/bench_vision_command.h"
 #include "apps/convert_command.h"
 #include "apps/eval_command.h"
 #include "apps/info_command.h"
 #include "apps/map_command.h"
+#include "apps/ocr_command.h"
 #include "apps/optimize_command.h"
 #include "apps/simulate_command.h"
 #include "apps/study_command.h"
+#include "apps/tags_command.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"contextslam: occupancy maps annotated with text landmarks, from CARMEN logs and ROS bags"};
@@ -33,6 +36,12 @@ int main(int argc, char** argv) {
   CLI::App* convert = contextslam::apps::AddConvertCommand(app, &convert_options);
   contextslam::apps::InfoCommandOptions info_options;
   CLI::App* info = contextslam::apps::AddInfoCommand(app, &info_options);
+  contextslam::apps::OcrCommandOptions ocr_options;
+  CLI::App* ocr = contextslam::apps::AddOcrCommand(app, &ocr_options);
+  contextslam::apps::TagsCommandOptions tags_options;
+  CLI::App* tags = contextslam::apps::AddTagsCommand(app, &tags_options);
+  contextslam::apps::BenchVisionCommandOptions bench_vision_options;
+  CLI::App* bench_vision = contextslam::apps::AddBenchVisionCommand(app, &bench_vision_options);
 
   try {
     app.parse(argc, argv);
@@ -46,6 +55,9 @@ int main(int argc, char** argv) {
   if (optimize->parsed()) return contextslam::apps::RunOptimizeCommand(optimize_options);
   if (convert->parsed()) return contextslam::apps::RunConvertCommand(convert_options);
   if (info->parsed()) return contextslam::apps::RunInfoCommand(info_options);
+  if (ocr->parsed()) return contextslam::apps::RunOcrCommand(ocr_options);
+  if (tags->parsed()) return contextslam::apps::RunTagsCommand(tags_options);
+  if (bench_vision->parsed()) return contextslam::apps::RunBenchVisionCommand(bench_vision_options);
   if (study->parsed()) {
     return contextslam::apps::RunStudyCommand(study_options, study->get_subcommand("merge")->parsed());
   }
