@@ -13,3 +13,10 @@ if(TARGET apps_e2e_tests)  # not built when CONTEXTSLAM_SLOW_TESTS leaves it out
   target_compile_definitions(apps_e2e_tests PRIVATE CONTEXTSLAM_BINARY="$<TARGET_FILE:contextslam>")
   add_dependencies(apps_e2e_tests contextslam)
 endif()
+
+# The camera commands (ocr, tags) end to end, on generated images.
+contextslam_add_test(apps_vision_tests
+  SOURCES ocr_command_test.cc tags_command_test.cc
+  LIBS contextslam::eval_vision contextslam::frontend nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
+target_compile_definitions(apps_vision_tests PRIVATE CONTEXTSLAM_BINARY="$<TARGET_FILE:contextslam>")
+add_dependencies(apps_vision_tests contextslam)

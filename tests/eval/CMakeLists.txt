@@ -13,3 +13,5 @@ contextslam_add_test(eval_study_results_test SOURCES study_results_test.cc LIBS 
 contextslam_add_test(eval_study_run_test SOURCES study_run_test.cc LIBS contextslam::eval)
 contextslam_add_test(eval_study_summary_test SOURCES study_summary_test.cc LIBS contextslam::eval)
 contextslam_add_test(eval_child_process_test SOURCES child_process_test.cc LIBS contextslam::eval)
+contextslam_add_test(eval_vision_images_test SOURCES sign_images_test.cc tag_images_test.cc
+                     LIBS contextslam::eval_vision opencv_imgproc)

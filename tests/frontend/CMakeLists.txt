@@ -33,3 +33,4 @@ contextslam_add_test(frontend_real_bags_tests
   SOURCES real_ros_bags_test.cc
   LIBS contextslam::frontend
   LABELS slow)
+add_subdirectory(perception)
