@@ -51,7 +51,7 @@ void Print(const perception::ContextDetection& d) {
 // The reader, dictionary and identifier one run uses.
 struct Identification {
   std::unique_ptr<perception::TextReader> reader;
-  std::optional<perception::WordDictionary> dictionary;
+  std::unique_ptr<perception::WordDictionary> dictionary;  // the identifier holds its address
   std::unique_ptr<perception::ContextIdentifier> identifier;
 };
 
@@ -61,13 +61,13 @@ frontend::Result<Identification> MakeIdentification(const OcrCommandOptions& opt
     auto dictionary = perception::ReadWordDictionary(
         options.dictionary.empty() ? std::string(CONTEXTSLAM_DEFAULT_DICTIONARY) : options.dictionary);
     if (!dictionary) return dictionary.error();
-    out.dictionary = std::move(dictionary).value();
+    out.dictionary = std::make_unique<perception::WordDictionary>(std::move(dictionary).value());
   }
   auto reader = perception::TextReader::Create({});
   if (!reader) return reader.error();
   out.reader = std::move(reader).value();
   out.identifier = std::make_unique<perception::ContextIdentifier>(
-      out.reader.get(), out.dictionary ? &*out.dictionary : nullptr);
+      out.reader.get(), out.dictionary.get());
   return out;
 }
 

@@ -48,5 +48,5 @@ target_sources(contextslam_eval_vision PRIVATE
 )
 target_link_libraries(contextslam_eval_vision
   PUBLIC contextslam::perception Eigen3::Eigen opencv_core
-  PRIVATE opencv_imgproc opencv_freetype apriltag::apriltag)
+  PRIVATE opencv_imgproc opencv_freetype apriltag::apriltag apriltag::apriltag-utils)
 contextslam_target_options(contextslam_eval_vision)

@@ -109,8 +109,9 @@ SignImage RenderSignImage(std::uint64_t seed, const SignImageOptions& options) {
     const cv::Size size = font->getTextSize(entries[i], kCanvasFontPx, -1, &baseline);
     const cv::Point origin((canvas_size.width - size.width) / 2, margin / 2 + static_cast<int>(i + 1) * line_pitch -
                                                                      line_pitch / 4);
-    cv::Mat line_mask(canvas_size, CV_8UC1, cv::Scalar(0));
-    font->putText(line_mask, entries[i], origin, kCanvasFontPx, cv::Scalar(255), -1, cv::LINE_AA, true);
+    cv::Mat line_colour(canvas_size, CV_8UC3, cv::Scalar::all(0)), line_mask;  // freetype draws on BGR only
+    font->putText(line_colour, entries[i], origin, kCanvasFontPx, cv::Scalar::all(255), -1, cv::LINE_AA, true);
+    cv::cvtColor(line_colour, line_mask, cv::COLOR_BGR2GRAY);
     ink_boxes.push_back(InkBox(line_mask));
     ink |= line_mask;
   }
@@ -168,8 +169,13 @@ SignImage RenderSignImage(std::uint64_t seed, const SignImageOptions& options) {
   const double light = Uniform(rng, 200, 250), dark = Uniform(rng, 10, 70);
   const cv::Scalar panel = cv::Scalar::all(out.light_on_dark ? dark : light);
   const cv::Scalar text = cv::Scalar::all(out.light_on_dark ? light : dark);
-  cv::Mat sign(canvas_size, CV_8UC3, panel);
-  sign.setTo(text, ink);
+  // The anti-aliased ink blends text into the panel colour.
+  cv::Mat alpha, alpha3, sign;
+  ink.convertTo(alpha, CV_32FC1, 1.0 / 255);
+  cv::cvtColor(alpha, alpha3, cv::COLOR_GRAY2BGR);
+  cv::Mat panel_f(canvas_size, CV_32FC3, panel), text_f(canvas_size, CV_32FC3, text);
+  cv::Mat blended_sign = text_f.mul(alpha3) + panel_f.mul(cv::Scalar::all(1.0) - alpha3);
+  blended_sign.convertTo(sign, CV_8UC3);
   // Tint the sign a little, as printed signs are rarely pure grey.
   cv::add(sign, cv::Scalar(Uniform(rng, -15, 15), Uniform(rng, -15, 15), Uniform(rng, -15, 15)), sign);
   cv::Mat warped, coverage;

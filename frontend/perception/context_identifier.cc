@@ -47,20 +47,33 @@ ContextIdentifier::ContextIdentifier(TextReader* reader, const WordDictionary* d
 std::vector<ContextDetection> ContextIdentifier::Identify(const cv::Mat& colour, const cv::Mat* depth_mm,
                                                           const CameraModel* camera) const {
   std::vector<ContextDetection> candidates;
-  auto consider = [&](const std::string& raw, double confidence, const cv::Rect& box) {
-    const std::string cleaned = StripPunctuation(raw);
-    if (cleaned.empty()) return false;
-    std::optional<std::string> text = cleaned;
-    if (dictionary_ != nullptr) text = dictionary_->Match(cleaned);
-    if (!text) return false;
-    candidates.push_back({*text, raw, confidence, box, std::nullopt});
-    return true;
-  };
-  for (const TextLineReading& line : reader_->Read(colour)) {
-    if (line.words.size() > 1 && dictionary_ != nullptr && consider(line.Text(), line.Confidence(), line.Box())) {
-      continue;
+  for (TextLineReading line : reader_->Read(colour)) {
+    // Marks read from shelf edges ("_", "|") are not part of any entry.
+    line.words.erase(std::remove_if(line.words.begin(), line.words.end(),
+                                    [](const WordReading& w) { return StripPunctuation(w.text).empty(); }),
+                     line.words.end());
+    const std::size_t n = line.words.size();
+    std::vector<bool> used(n, false);
+    // Longest runs first, so "ICE CREAM" wins over a lone "ICE"; one word when no dictionary.
+    for (std::size_t length = dictionary_ == nullptr ? 1 : n; length >= 1; --length) {
+      for (std::size_t first = 0; first + length <= n; ++first) {
+        if (std::any_of(used.begin() + first, used.begin() + first + length, [](bool u) { return u; })) continue;
+        TextLineReading run;
+        run.words.assign(line.words.begin() + first, line.words.begin() + first + length);
+        const cv::Rect box = run.Box();
+        const double confidence = run.Confidence();
+        if (confidence < options_.min_confidence_exact || box.height < options_.min_box_height_px) continue;
+        const std::string raw = run.Text();
+        const std::string cleaned = StripPunctuation(raw);
+        if (cleaned.empty()) continue;
+        const std::optional<DictionaryMatch> match =
+            dictionary_ == nullptr ? DictionaryMatch{cleaned, 0} : dictionary_->Find(cleaned);
+        if (!match) continue;
+        if (match->distance > 0 && confidence < options_.min_confidence_corrected) continue;
+        candidates.push_back({match->entry, raw, confidence, box, std::nullopt});
+        std::fill(used.begin() + first, used.begin() + first + length, true);
+      }
     }
-    for (const WordReading& word : line.words) consider(word.text, word.confidence, word.box);
   }
   // The most confident of overlapping detections of one text stands for them all.
   std::stable_sort(candidates.begin(), candidates.end(),

@@ -27,6 +27,14 @@ struct ContextDetection {
 };
 
 struct ContextIdentifierOptions {
+  // Readings the engine is less sure of are dropped. Clutter read as text mostly scores below
+  // 0.5 and printed words above 0.9, but the language model gives rare spellings ("PIZZA") far
+  // less, so a reading that is exactly an entry needs less than one the dictionary corrects
+  // (tuned on generated signs, docs/perception.md).
+  double min_confidence_exact = 0.1;
+  double min_confidence_corrected = 0.5;
+  // Boxes lower than this (pixels) are not text anyone could read from a sign.
+  int min_box_height_px = 12;
   // Depth readings outside this range (metres) are not used.
   double min_depth_m = 0.1;
   double max_depth_m = 20.0;
@@ -40,9 +48,9 @@ struct ContextIdentifierOptions {
 std::optional<double> MedianDepthInBox(const cv::Mat& depth_mm, const cv::Rect& box,
                                        const ContextIdentifierOptions& options);
 
-// Finds context in camera images: reads lines with 'reader', keeps a line when the dictionary
-// matches it whole (a phrase such as "ICE CREAM"), else each word that the dictionary
-// matches, and places each with the depth image. Without a dictionary every word is kept.
+// Finds context in camera images: reads lines with 'reader', keeps the longest runs of
+// adjacent words in a line that the dictionary matches (a phrase such as "ICE CREAM", or one
+// word), and places each with the depth image. Without a dictionary every word is kept.
 class ContextIdentifier {
  public:
   ContextIdentifier(TextReader* reader, const WordDictionary* dictionary, ContextIdentifierOptions options = {});

@@ -1,6 +1,7 @@
 #include "frontend/perception/tag_detector.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 #include <opencv2/imgproc.hpp>
 
@@ -62,8 +63,10 @@ std::vector<TagDetection> TagDetector::Detect(const cv::Mat& image, const Camera
         for (int c = 0; c < 3; ++c) result.rotation(r, c) = MATD_EL(pose.R, r, c);
         result.translation_m[r] = MATD_EL(pose.t, r, 0);
       }
-      matd_destroy(pose.R);
-      matd_destroy(pose.t);
+      // Debian's libapriltag does not export matd_destroy; a matd_t is one calloc'd block
+      // (header and data), which is all matd_destroy frees.
+      std::free(pose.R);
+      std::free(pose.t);
       detection.pose = result;
     }
     detections.push_back(detection);

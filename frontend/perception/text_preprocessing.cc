@@ -3,6 +3,36 @@
 #include <opencv2/imgproc.hpp>
 
 namespace contextslam::frontend::perception {
+namespace {
+
+// 'binary' (ink black on white) without the ink components that cannot be characters.
+cv::Mat KeepCharacterComponents(const cv::Mat& binary, const TextPreprocessingOptions& options) {
+  cv::Mat labels, stats, centroids;
+  const cv::Mat ink = binary == 0;
+  const int count = cv::connectedComponentsWithStats(ink, labels, stats, centroids, 8, CV_32S);
+  const double max_height = options.max_component_height * binary.rows;
+  std::vector<std::uint8_t> drop(static_cast<std::size_t>(count), 0);
+  for (int i = 1; i < count; ++i) {
+    const double area = stats.at<int>(i, cv::CC_STAT_AREA);
+    const double height = stats.at<int>(i, cv::CC_STAT_HEIGHT);
+    const double width = stats.at<int>(i, cv::CC_STAT_WIDTH);
+    const double fill = area / (height * width);
+    drop[static_cast<std::size_t>(i)] = area < options.min_component_px || height > max_height ||
+                                        fill < options.min_component_fill ||
+                                        width > options.max_component_elongation * height;
+  }
+  cv::Mat out = binary.clone();
+  for (int row = 0; row < out.rows; ++row) {
+    const int* label = labels.ptr<int>(row);
+    std::uint8_t* pixel = out.ptr<std::uint8_t>(row);
+    for (int column = 0; column < out.cols; ++column) {
+      if (drop[static_cast<std::size_t>(label[column])]) pixel[column] = 255;
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 std::vector<PreprocessedImage> PreprocessForText(const cv::Mat& image, const TextPreprocessingOptions& options) {
   cv::Mat grey;
@@ -13,6 +43,7 @@ std::vector<PreprocessedImage> PreprocessForText(const cv::Mat& image, const Tex
   } else {
     grey = image;
   }
+  if (options.median_px > 1) cv::medianBlur(grey, grey, options.median_px | 1);
   if (options.upscale != 1.0) {
     cv::resize(grey, grey, cv::Size(), options.upscale, options.upscale, cv::INTER_CUBIC);
   }
@@ -27,12 +58,12 @@ std::vector<PreprocessedImage> PreprocessForText(const cv::Mat& image, const Tex
   cv::Mat dark_text;
   cv::adaptiveThreshold(grey, dark_text, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY, window,
                         options.threshold_offset);
-  out.push_back({dark_text, options.upscale});
+  out.push_back({KeepCharacterComponents(dark_text, options), options.upscale});
   if (options.both_polarities) {
     cv::Mat inverted = 255 - grey, light_text;
     cv::adaptiveThreshold(inverted, light_text, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY, window,
                           options.threshold_offset);
-    out.push_back({light_text, options.upscale});
+    out.push_back({KeepCharacterComponents(light_text, options), options.upscale});
   }
   return out;
 }

@@ -7,6 +7,9 @@
 namespace contextslam::frontend::perception {
 
 struct TextPreprocessingOptions {
+  // A median filter of this side (pixels, odd; 0: off) first removes sensor noise, which the
+  // local threshold would turn into specks that slow Tesseract down by orders of magnitude.
+  int median_px = 3;
   // Images are scaled up by this factor before binarisation: Tesseract reads text best when
   // capitals are 20-40 px high, and a 640 x 480 frame's signs are often smaller.
   double upscale = 2.0;
@@ -17,7 +20,16 @@ struct TextPreprocessingOptions {
   // Adaptive (local mean) threshold: window side in pixels of the upscaled image, and the
   // offset below the local mean that counts as ink.
   int threshold_window_px = 51;
-  double threshold_offset = 10.0;
+  double threshold_offset = 20.0;
+  // Ink components that cannot be characters are removed: smaller than this many pixels (of
+  // the upscaled image; specks), taller than this fraction of the image, filling less than
+  // this fraction of their bounding box (the outline of a sign or a shelf, which makes
+  // Tesseract's layout analysis take the text inside for a picture), or longer than this many
+  // times their height (edges of shelves, which Tesseract joins to the word above).
+  int min_component_px = 24;
+  double max_component_height = 0.25;
+  double min_component_fill = 0.12;
+  double max_component_elongation = 10.0;
   // Also read the inverted image, for light text on a dark sign.
   bool both_polarities = true;
 };

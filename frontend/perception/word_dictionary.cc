@@ -10,9 +10,12 @@
 namespace contextslam::frontend::perception {
 namespace {
 
-std::string Upper(std::string_view text) {
-  std::string out(text);
-  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+// Upper case without spaces: OCR often drops or adds the space of a phrase ("ICECREAM").
+std::string Fold(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    if (c != ' ') out += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  }
   return out;
 }
 
@@ -40,11 +43,17 @@ int EditDistance(std::string_view a, std::string_view b) {
 
 WordDictionary::WordDictionary(std::vector<std::string> entries, WordDictionaryOptions options)
     : entries_(std::move(entries)), options_(options) {
-  for (const std::string& entry : entries_) folded_.push_back(Upper(entry));
+  for (const std::string& entry : entries_) folded_.push_back(Fold(entry));
 }
 
 std::optional<std::string> WordDictionary::Match(std::string_view reading) const {
-  const std::string folded = Upper(reading);
+  auto found = Find(reading);
+  if (!found) return std::nullopt;
+  return std::move(found->entry);
+}
+
+std::optional<DictionaryMatch> WordDictionary::Find(std::string_view reading) const {
+  const std::string folded = Fold(reading);
   if (folded.empty()) return std::nullopt;
   const int allowed = static_cast<int>(folded.size()) >= options_.min_length_for_edits ? options_.max_distance : 0;
   int best = std::numeric_limits<int>::max();
@@ -59,7 +68,7 @@ std::optional<std::string> WordDictionary::Match(std::string_view reading) const
     }
   }
   if (best > allowed || best_count != 1) return std::nullopt;
-  return entries_[best_index];
+  return DictionaryMatch{entries_[best_index], best};
 }
 
 Result<WordDictionary> ReadWordDictionary(const std::string& path, WordDictionaryOptions options) {

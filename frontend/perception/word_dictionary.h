@@ -17,6 +17,12 @@ struct WordDictionaryOptions {
   int min_length_for_edits = 4;
 };
 
+// An entry a reading stands for, and how many edits away the reading was.
+struct DictionaryMatch {
+  std::string entry;
+  int distance = 0;
+};
+
 // The words (or short phrases) a camera may read, Section 3.2 of the paper: OCR output is kept
 // only when it matches an entry, and is then replaced by the entry's spelling.
 class WordDictionary {
@@ -24,15 +30,17 @@ class WordDictionary {
   explicit WordDictionary(std::vector<std::string> entries, WordDictionaryOptions options = {});
 
   // The entry 'reading' stands for: the one entry within options.max_distance edits of it,
-  // case-insensitive, preferring an exact match. Empty when none is, or when two entries are
+  // ignoring case and spaces, preferring an exact match. Empty when none is, or when two entries are
   // equally close (the reading is ambiguous).
   std::optional<std::string> Match(std::string_view reading) const;
+  // The same with the edit distance.
+  std::optional<DictionaryMatch> Find(std::string_view reading) const;
 
   const std::vector<std::string>& entries() const { return entries_; }
 
  private:
   std::vector<std::string> entries_;
-  std::vector<std::string> folded_;  // entries_ in upper case
+  std::vector<std::string> folded_;  // entries_ in upper case without spaces
   WordDictionaryOptions options_;
 };
 
