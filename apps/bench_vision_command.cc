@@ -82,8 +82,9 @@ int RunBenchVisionCommand(const BenchVisionCommandOptions& options) {
     Row("images", std::to_string(r.images));
     Row("entries drawn", std::to_string(r.truths));
     Row("detections", std::to_string(r.detections));
-    Row("recall", Fixed(r.recall(), 3), "target >= 0.95");
-    Row("precision", Fixed(r.precision(), 3), "target >= 0.98");
+    Row("right detections", std::to_string(r.true_positives));
+    Row("recall", Fixed(r.recall(), 4), "target >= 0.95");
+    Row("precision", Fixed(r.precision(), 4), "target >= 0.98");
     Row("median time per image (ms)", Fixed(r.median_seconds * 1000, 1));
     if (options.failures) {
       for (const auto& failure : r.failures) std::cout << "    " << failure << "\n";

@@ -14,6 +14,11 @@ namespace {
 
 apriltag_detector_t* Detector(void* p) { return static_cast<apriltag_detector_t*>(p); }
 
+// libapriltag puts pixel centres at half-integer coordinates (pixel i spans [i, i+1)); OpenCV
+// and camera intrinsics put them at integers. Measured: generated tags whose true corners are
+// known come out 0.5 px right of and below them in both axes (docs/perception.md).
+constexpr double kAprilTagPixelOffset = 0.5;
+
 }  // namespace
 
 TagDetector::TagDetector(TagDetectorOptions options) : options_(options) {
@@ -52,10 +57,15 @@ std::vector<TagDetection> TagDetector::Detect(const cv::Mat& image, const Camera
     detection.id = d->id;
     detection.hamming = d->hamming;
     detection.decision_margin = d->decision_margin;
-    detection.centre_px = {d->c[0], d->c[1]};
-    for (int k = 0; k < 4; ++k) detection.corners_px[k] = {d->p[k][0], d->p[k][1]};
+    detection.centre_px = {d->c[0] - kAprilTagPixelOffset, d->c[1] - kAprilTagPixelOffset};
+    for (int k = 0; k < 4; ++k) {
+      detection.corners_px[k] = {d->p[k][0] - kAprilTagPixelOffset, d->p[k][1] - kAprilTagPixelOffset};
+    }
     if (camera != nullptr && tag_size_m > 0) {
-      apriltag_detection_info_t info{d, tag_size_m, camera->fx, camera->fy, camera->cx, camera->cy};
+      // The principal point in libapriltag's pixel coordinates.
+      apriltag_detection_info_t info{d,          tag_size_m,
+                                     camera->fx, camera->fy,
+                                     camera->cx + kAprilTagPixelOffset, camera->cy + kAprilTagPixelOffset};
       apriltag_pose_t pose{nullptr, nullptr};
       TagPose result;
       result.object_space_error = estimate_tag_pose(&info, &pose);

@@ -26,8 +26,9 @@ struct TagDetection {
   int hamming = 0;               // bits corrected
   double decision_margin = 0.0;  // how clearly the bits were read; low values are unreliable
   Eigen::Vector2d centre_px = Eigen::Vector2d::Zero();
-  // Corners in pixels, in libapriltag's order: counter-clockwise around the tag as seen in the
-  // image (bottom-left, bottom-right, top-right, top-left of the upright tag).
+  // Corners in pixels (pixel centres at integer coordinates, as in the intrinsics), in
+  // libapriltag's order: counter-clockwise around the tag as seen in the image (bottom-left,
+  // bottom-right, top-right, top-left of the upright tag).
   std::array<Eigen::Vector2d, 4> corners_px;
   std::optional<TagPose> pose;  // with intrinsics and a tag size
 };

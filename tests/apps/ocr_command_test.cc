@@ -90,6 +90,7 @@ TEST(OcrCommandTest, MissingOrCorruptInputsFailWithTheFileAndReason) {
 
 // A short simulated log without context, two camera frames with depth and one without: the
 // merged log has a CONTEXT line at each frame's time, and the map built from it has the words.
+// (The signs are ones the reader reads: this checks the merge, the benchmark the reading.)
 TEST(OcrCommandTest, FramesMergeIntoALogThatMapReads) {
   testing::TempDir dir;
   const std::string world = std::string(CONTEXTSLAM_SOURCE_DIR) + "/eval/worlds/store-like.yaml";
@@ -98,7 +99,7 @@ TEST(OcrCommandTest, FramesMergeIntoALogThatMapReads) {
   const std::string frames = dir.File("frames");
   std::filesystem::create_directories(frames);
   std::ofstream(frames + "/intrinsics.yaml") << kIntrinsics;
-  const eval::SignImage first = Sign(33, {"COFFEE", "PASTA"}), second = Sign(34, {"SOUP"});
+  const eval::SignImage first = Sign(33, {"COFFEE", "PASTA"}), second = Sign(36, {"SOUP"});
   ASSERT_TRUE(cv::imwrite(frames + "/4.5.png", first.image));
   ASSERT_TRUE(cv::imwrite(frames + "/4.5.depth.png", Depth(first, 1500)));
   ASSERT_TRUE(cv::imwrite(frames + "/8.25.png", second.image));

@@ -10,7 +10,8 @@ namespace contextslam::frontend::perception {
 namespace {
 
 // Tag 7 drawn straight from its 10 x 10 cells, 12 px a cell, at (100, 60): the black square
-// covers pixels 112..207 and 72..167, so its corners lie on those pixels' outer edges.
+// covers pixels 112..207 and 72..167, so its corners lie on those pixels' outer edges (pixel
+// centres at integers, as in the intrinsics: libapriltag's own coordinates are 0.5 px off).
 TEST(TagDetectorTest, FindsAnUprightTagAtItsCorners) {
   cv::Mat image(300, 320, CV_8UC1, cv::Scalar(255));
   cv::Mat cells;
@@ -24,7 +25,7 @@ TEST(TagDetectorTest, FindsAnUprightTagAtItsCorners) {
   const std::array<Eigen::Vector2d, 4> expected{Eigen::Vector2d(left, bottom), Eigen::Vector2d(right, bottom),
                                                 Eigen::Vector2d(right, top), Eigen::Vector2d(left, top)};
   for (int k = 0; k < 4; ++k) {
-    EXPECT_LT((tags[0].corners_px[k] - expected[k]).norm(), 1.0)
+    EXPECT_LT((tags[0].corners_px[k] - expected[k]).norm(), 0.25)
         << "corner " << k << " at " << tags[0].corners_px[k].transpose() << ", expected " << expected[k].transpose();
   }
 }
@@ -39,7 +40,7 @@ TEST(TagDetectorTest, FindsTiltedBlurredTagsWithinAPixelAndTheirPose) {
     const auto found = detector.Detect(tag.image, &camera, options.tag_size_m);
     ASSERT_EQ(found.size(), 1u) << "seed " << seed;
     EXPECT_EQ(found[0].id, tag.id);
-    for (int k = 0; k < 4; ++k) EXPECT_LT((found[0].corners_px[k] - tag.corners_px[k]).norm(), 1.0) << seed;
+    for (int k = 0; k < 4; ++k) EXPECT_LT((found[0].corners_px[k] - tag.corners_px[k]).norm(), 0.5) << seed;
     ASSERT_TRUE(found[0].pose);
     EXPECT_LT((found[0].pose->translation_m - tag.translation_m).norm(), 0.03 * tag.translation_m.norm()) << seed;
     const Eigen::AngleAxisd rotation_error(found[0].pose->rotation.transpose() * tag.rotation);
