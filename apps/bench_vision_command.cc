@@ -35,7 +35,8 @@ bool WriteExamples(const std::string& folder, const eval::SignImageOptions& sign
   for (int i = 0; i < 4; ++i) {
     ok &= cv::imwrite(folder + "/sign-" + std::to_string(sign_seed + i) + ".png",
                       eval::RenderSignImage(sign_seed + i, signs).image);
-    ok &= cv::imwrite(folder + "/tag-" + std::to_string(tag_seed + i) + ".png", eval::RenderTagImage(tag_seed + i, tags).image);
+    ok &= cv::imwrite(folder + "/tag-" + std::to_string(tag_seed + i) + ".png",
+                      eval::RenderTagImage(tag_seed + i, tags).image);
   }
   return ok;
 }

@@ -12,8 +12,8 @@ struct BenchVisionCommandOptions {
   std::uint64_t ocr_seed = 1000000;  // tuning used seeds below 1000
   int tag_images = 200;
   std::uint64_t tag_seed = 2000000;
-  std::string dictionary;  // default: the shipped store words
-  bool failures = false;   // list every miss and false detection
+  std::string dictionary;      // default: the shipped store words
+  bool failures = false;       // list every miss and false detection
   std::string write_examples;  // folder to write the first few generated images into
 };
 

@@ -39,8 +39,8 @@ nlohmann::json ToJson(const perception::ContextDetection& d) {
 
 void Print(const perception::ContextDetection& d) {
   std::cout << d.text << "  (read \"" << d.raw << "\", confidence " << std::fixed << std::setprecision(2)
-            << d.confidence << ")  box [" << d.box.x << ", " << d.box.y << ", " << d.box.width << ", "
-            << d.box.height << "]";
+            << d.confidence << ")  box [" << d.box.x << ", " << d.box.y << ", " << d.box.width << ", " << d.box.height
+            << "]";
   if (d.position_m) {
     std::cout << std::setprecision(3) << "  at [" << d.position_m->x() << ", " << d.position_m->y() << ", "
               << d.position_m->z() << "] m";
@@ -66,8 +66,7 @@ frontend::Result<Identification> MakeIdentification(const OcrCommandOptions& opt
   auto reader = perception::TextReader::Create({});
   if (!reader) return reader.error();
   out.reader = std::move(reader).value();
-  out.identifier = std::make_unique<perception::ContextIdentifier>(
-      out.reader.get(), out.dictionary.get());
+  out.identifier = std::make_unique<perception::ContextIdentifier>(out.reader.get(), out.dictionary.get());
   return out;
 }
 
@@ -93,7 +92,7 @@ int RunOnImage(const OcrCommandOptions& options) {
     depth = read.value();
   }
   const auto detections = identification.value().identifier->Identify(colour.value(), depth ? &*depth : nullptr,
-                                                                       camera ? &*camera : nullptr);
+                                                                      camera ? &*camera : nullptr);
   for (const auto& detection : detections) {
     if (options.json) {
       std::cout << ToJson(detection).dump() << "\n";
@@ -148,8 +147,8 @@ int RunOnFrames(const OcrCommandOptions& options) {
   perception::MergeContextFrames(merged, std::move(contexts));
   const auto written = frontend::WriteCarmenLog(options.output, merged);
   if (!written) return Fail(written.error().ToString());
-  std::cout << "contextslam ocr: " << frames.value().size() << " frames (" << with_depth << " with depth), "
-            << detected << " detections, " << placed << " placed in the robot frame -> " << options.output << "\n";
+  std::cout << "contextslam ocr: " << frames.value().size() << " frames (" << with_depth << " with depth), " << detected
+            << " detections, " << placed << " placed in the robot frame -> " << options.output << "\n";
   return 0;
 }
 

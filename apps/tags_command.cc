@@ -23,11 +23,12 @@ int Fail(const std::string& reason) {
 nlohmann::json ToJson(const perception::TagDetection& d) {
   nlohmann::json corners = nlohmann::json::array();
   for (const auto& c : d.corners_px) corners.push_back({c.x(), c.y()});
-  nlohmann::json out{{"id", d.id}, {"corners", corners}, {"decision_margin", d.decision_margin},
-                     {"hamming", d.hamming}};
+  nlohmann::json out{
+      {"id", d.id}, {"corners", corners}, {"decision_margin", d.decision_margin}, {"hamming", d.hamming}};
   if (d.pose) {
     nlohmann::json rotation = nlohmann::json::array();
-    for (int r = 0; r < 3; ++r) rotation.push_back({d.pose->rotation(r, 0), d.pose->rotation(r, 1), d.pose->rotation(r, 2)});
+    for (int r = 0; r < 3; ++r)
+      rotation.push_back({d.pose->rotation(r, 0), d.pose->rotation(r, 1), d.pose->rotation(r, 2)});
     out["pose"] = {{"rotation", rotation},
                    {"translation_m", {d.pose->translation_m.x(), d.pose->translation_m.y(), d.pose->translation_m.z()}},
                    {"error", d.pose->object_space_error}};
@@ -36,8 +37,7 @@ nlohmann::json ToJson(const perception::TagDetection& d) {
 }
 
 void Print(const perception::TagDetection& d) {
-  std::cout << "tag " << d.id << std::fixed << std::setprecision(1) << "  margin " << d.decision_margin
-            << "  corners";
+  std::cout << "tag " << d.id << std::fixed << std::setprecision(1) << "  margin " << d.decision_margin << "  corners";
   for (const auto& c : d.corners_px) std::cout << " [" << c.x() << ", " << c.y() << "]";
   if (d.pose) {
     std::cout << std::setprecision(3) << "  at [" << d.pose->translation_m.x() << ", " << d.pose->translation_m.y()

@@ -29,7 +29,9 @@ constexpr const char* kFontPaths[] = {
 // Font size (em height) on the flat sign; the warp scales it to the drawn cap height.
 constexpr int kCanvasFontPx = 64;
 
-double Uniform(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+double Uniform(std::mt19937_64& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
 int UniformInt(std::mt19937_64& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
 
 // The bounding box of the non-zero pixels of 'mask', or an empty rectangle.
@@ -107,8 +109,8 @@ SignImage RenderSignImage(std::uint64_t seed, const SignImageOptions& options) {
   for (std::size_t i = 0; i < entries.size(); ++i) {
     int baseline = 0;
     const cv::Size size = font->getTextSize(entries[i], kCanvasFontPx, -1, &baseline);
-    const cv::Point origin((canvas_size.width - size.width) / 2, margin / 2 + static_cast<int>(i + 1) * line_pitch -
-                                                                     line_pitch / 4);
+    const cv::Point origin((canvas_size.width - size.width) / 2,
+                           margin / 2 + static_cast<int>(i + 1) * line_pitch - line_pitch / 4);
     cv::Mat line_colour(canvas_size, CV_8UC3, cv::Scalar::all(0)), line_mask;  // freetype draws on BGR only
     font->putText(line_colour, entries[i], origin, kCanvasFontPx, cv::Scalar::all(255), -1, cv::LINE_AA, true);
     cv::cvtColor(line_colour, line_mask, cv::COLOR_BGR2GRAY);
@@ -125,16 +127,15 @@ SignImage RenderSignImage(std::uint64_t seed, const SignImageOptions& options) {
   out.yaw_rad = Uniform(rng, -options.max_yaw_rad, options.max_yaw_rad);
   const double pitch = Uniform(rng, -options.max_pitch_rad, options.max_pitch_rad);
   const double roll = Uniform(rng, -options.max_roll_rad, options.max_roll_rad);
-  const cv::Matx33d rotation = cv::Matx33d(std::cos(out.yaw_rad), 0, std::sin(out.yaw_rad), 0, 1, 0,
-                                           -std::sin(out.yaw_rad), 0, std::cos(out.yaw_rad)) *
-                               cv::Matx33d(1, 0, 0, 0, std::cos(pitch), -std::sin(pitch), 0, std::sin(pitch),
-                                           std::cos(pitch)) *
-                               cv::Matx33d(std::cos(roll), -std::sin(roll), 0, std::sin(roll), std::cos(roll), 0, 0,
-                                           0, 1);
+  const cv::Matx33d rotation =
+      cv::Matx33d(std::cos(out.yaw_rad), 0, std::sin(out.yaw_rad), 0, 1, 0, -std::sin(out.yaw_rad), 0,
+                  std::cos(out.yaw_rad)) *
+      cv::Matx33d(1, 0, 0, 0, std::cos(pitch), -std::sin(pitch), 0, std::sin(pitch), std::cos(pitch)) *
+      cv::Matx33d(std::cos(roll), -std::sin(roll), 0, std::sin(roll), std::cos(roll), 0, 0, 0, 1);
   const double focal_px = 600.0, distance = focal_px;  // the sign's centre at unit magnification
-  auto project = [&](double x, double y) {  // canvas pixel → image pixel, about the image centre
-    const cv::Vec3d p = rotation * cv::Vec3d((x - canvas_size.width / 2.0) * scale,
-                                             (y - canvas_size.height / 2.0) * scale, 0.0);
+  auto project = [&](double x, double y) {             // canvas pixel → image pixel, about the image centre
+    const cv::Vec3d p =
+        rotation * cv::Vec3d((x - canvas_size.width / 2.0) * scale, (y - canvas_size.height / 2.0) * scale, 0.0);
     return cv::Point2f(static_cast<float>(focal_px * p[0] / (distance + p[2])),
                        static_cast<float>(focal_px * p[1] / (distance + p[2])));
   };
@@ -151,9 +152,8 @@ SignImage RenderSignImage(std::uint64_t seed, const SignImageOptions& options) {
   }
   const cv::Rect2f extent(min_x, min_y, max_x - min_x, max_y - min_y);
   const double free_x = options.width - extent.width, free_y = options.height - extent.height;
-  const cv::Point2f shift(
-      static_cast<float>((free_x > 0 ? Uniform(rng, 0, free_x) : free_x / 2) - extent.x),
-      static_cast<float>((free_y > 0 ? Uniform(rng, 0, free_y) : free_y / 2) - extent.y));
+  const cv::Point2f shift(static_cast<float>((free_x > 0 ? Uniform(rng, 0, free_x) : free_x / 2) - extent.x),
+                          static_cast<float>((free_y > 0 ? Uniform(rng, 0, free_y) : free_y / 2) - extent.y));
   for (cv::Point2f& corner : image_corners) corner += shift;
   const cv::Mat homography = cv::getPerspectiveTransform(canvas_corners.data(), image_corners.data());
 
@@ -197,9 +197,9 @@ SignImage RenderSignImage(std::uint64_t seed, const SignImageOptions& options) {
   for (int row = 0; row < options.height; ++row) {
     auto* values = lighting.ptr<float>(row);
     for (int column = 0; column < options.width; ++column) {
-      const double along = ((column - options.width / 2.0) * std::cos(angle) + (row - options.height / 2.0) *
-                                                                                    std::sin(angle)) /
-                           std::hypot(options.width, options.height);
+      const double along =
+          ((column - options.width / 2.0) * std::cos(angle) + (row - options.height / 2.0) * std::sin(angle)) /
+          std::hypot(options.width, options.height);
       values[column] = static_cast<float>(1.0 - falloff * (0.5 + along));
     }
   }

@@ -37,8 +37,8 @@ struct SignImageOptions {
 // One entry drawn on a sign, and where its ink lies in the image.
 struct SignText {
   std::string text;
-  cv::Rect box;                          // bounding box of the warped ink, pixels
-  std::array<cv::Point2f, 4> corners;    // the ink box's corners, warped (TL, TR, BR, BL)
+  cv::Rect box;                        // bounding box of the warped ink, pixels
+  std::array<cv::Point2f, 4> corners;  // the ink box's corners, warped (TL, TR, BR, BL)
 };
 
 struct SignImage {

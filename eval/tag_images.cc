@@ -16,7 +16,9 @@ namespace {
 constexpr int kSupersampling = 4;
 constexpr int kCellPx = 32;  // texture pixels per cell
 
-double Uniform(std::mt19937_64& rng, double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+double Uniform(std::mt19937_64& rng, double lo, double hi) {
+  return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
 
 }  // namespace
 

@@ -118,7 +118,8 @@ TagBenchmarkResult RunTagBenchmark(const TagBenchmarkOptions& options) {
     }
   }
   result.median_corner_error_px = Median(corner_errors);
-  result.max_corner_error_px = corner_errors.empty() ? 0.0 : *std::max_element(corner_errors.begin(), corner_errors.end());
+  result.max_corner_error_px =
+      corner_errors.empty() ? 0.0 : *std::max_element(corner_errors.begin(), corner_errors.end());
   result.median_translation_error_m = Median(translation_errors);
   result.median_translation_error_fraction = Median(translation_fractions);
   result.median_rotation_error_deg = Median(rotation_errors);

@@ -24,9 +24,9 @@ struct OcrBenchmarkOptions {
 
 struct OcrBenchmarkResult {
   int images = 0;
-  int truths = 0;           // entries drawn
-  int detections = 0;       // detections after the dictionary filter
-  int true_positives = 0;   // detections of a drawn entry's text over its box
+  int truths = 0;               // entries drawn
+  int detections = 0;           // detections after the dictionary filter
+  int true_positives = 0;       // detections of a drawn entry's text over its box
   double median_seconds = 0.0;  // per image, reading and filtering
   double recall() const { return truths > 0 ? static_cast<double>(true_positives) / truths : 0.0; }
   double precision() const { return detections > 0 ? static_cast<double>(true_positives) / detections : 0.0; }
@@ -51,8 +51,8 @@ struct TagBenchmarkOptions {
 
 struct TagBenchmarkResult {
   int images = 0;
-  int found = 0;        // images whose tag was detected with the right id
-  int wrong_ids = 0;    // detections of an id that is not in the image
+  int found = 0;                                                   // images whose tag was detected with the right id
+  int wrong_ids = 0;                                               // detections of an id that is not in the image
   double median_corner_error_px = 0.0, max_corner_error_px = 0.0;  // over the corners of found tags
   double median_translation_error_m = 0.0;
   double median_translation_error_fraction = 0.0;  // of the distance

@@ -17,8 +17,8 @@ namespace contextslam::frontend::perception {
 // A piece of context found in one image (Section 3.2): the dictionary entry it stands for, what
 // the OCR engine read, and where it is.
 struct ContextDetection {
-  std::string text;  // the dictionary's spelling (the reading itself without a dictionary)
-  std::string raw;   // as read
+  std::string text;         // the dictionary's spelling (the reading itself without a dictionary)
+  std::string raw;          // as read
   double confidence = 0.0;  // 0..1, the engine's
   cv::Rect box;             // pixels of the colour image
   // The box centre back-projected with the median depth inside the box, in the robot frame;

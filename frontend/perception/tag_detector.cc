@@ -63,9 +63,8 @@ std::vector<TagDetection> TagDetector::Detect(const cv::Mat& image, const Camera
     }
     if (camera != nullptr && tag_size_m > 0) {
       // The principal point in libapriltag's pixel coordinates.
-      apriltag_detection_info_t info{d,          tag_size_m,
-                                     camera->fx, camera->fy,
-                                     camera->cx + kAprilTagPixelOffset, camera->cy + kAprilTagPixelOffset};
+      apriltag_detection_info_t info{
+          d, tag_size_m, camera->fx, camera->fy, camera->cx + kAprilTagPixelOffset, camera->cy + kAprilTagPixelOffset};
       apriltag_pose_t pose{nullptr, nullptr};
       TagPose result;
       result.object_space_error = estimate_tag_pose(&info, &pose);

@@ -54,8 +54,9 @@ Result<std::unique_ptr<TextReader>> TextReader::Create(const TextReaderOptions& 
   const std::string tessdata = FindTessdata(options);
   const std::string model = (std::filesystem::path(tessdata) / (options.language + ".traineddata")).string();
   if (!std::filesystem::exists(model)) {
-    return InputError{model, 0, "no Tesseract model: install the Debian package 'tesseract-ocr-" + options.language +
-                                    "' or set TESSDATA_PREFIX to the folder that holds it"};
+    return InputError{model, 0,
+                      "no Tesseract model: install the Debian package 'tesseract-ocr-" + options.language +
+                          "' or set TESSDATA_PREFIX to the folder that holds it"};
   }
   // Tesseract's progress and resolution notes would go to stderr on every image.
   reader->api_->SetVariable("debug_file", "/dev/null");

@@ -25,8 +25,8 @@ struct WordReading {
 // A line of words as the engine grouped them (a sign's entry such as "ICE CREAM").
 struct TextLineReading {
   std::vector<WordReading> words;
-  std::string Text() const;  // the words joined by single spaces
-  cv::Rect Box() const;      // the union of the words' boxes
+  std::string Text() const;   // the words joined by single spaces
+  cv::Rect Box() const;       // the union of the words' boxes
   double Confidence() const;  // the lowest of the words'
 };
 

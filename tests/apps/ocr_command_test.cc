@@ -21,8 +21,9 @@ namespace {
 using ::testing::HasSubstr;
 using testing::RunContextslam;
 
-constexpr const char* kIntrinsics = "fx: 500\nfy: 500\ncx: 319.5\ncy: 239.5\nwidth: 640\nheight: 480\n"
-                                    "mounting: {x: 0.2, y: 0.0, z: 1.0}\n";
+constexpr const char* kIntrinsics =
+    "fx: 500\nfy: 500\ncx: 319.5\ncy: 239.5\nwidth: 640\nheight: 480\n"
+    "mounting: {x: 0.2, y: 0.0, z: 1.0}\n";
 
 eval::SignImage Sign(std::uint64_t seed, std::vector<std::string> entries) {
   eval::SignImageOptions options;

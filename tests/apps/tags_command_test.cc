@@ -22,7 +22,8 @@ TEST(TagsCommandTest, PrintsTheTagsIdCornersAndPoseAsJson) {
   ASSERT_TRUE(cv::imwrite(dir.File("tag.png"), tag.image));
   const std::string intrinsics =
       dir.Write("k.yaml", "fx: 500\nfy: 500\ncx: 319.5\ncy: 239.5\nwidth: 640\nheight: 480\n");
-  const auto run = RunContextslam("tags " + dir.File("tag.png") + " --tag-size 0.1 --intrinsics " + intrinsics + " --json");
+  const auto run =
+      RunContextslam("tags " + dir.File("tag.png") + " --tag-size 0.1 --intrinsics " + intrinsics + " --json");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const auto json = nlohmann::json::parse(run.output);
   EXPECT_EQ(json["id"], tag.id);

@@ -43,8 +43,10 @@ TEST(TagImagesTest, CornersProjectThePoseAndSitOnTheBlackSquaresEdge) {
       // 3 px inside a corner (towards the centre) is the black ring, 3 px outside the white one.
       const Eigen::Vector2d inward = (centre - tag.corners_px[k]).normalized();
       const Eigen::Vector2d in = tag.corners_px[k] + 3 * inward, out = tag.corners_px[k] - 3 * inward;
-      const int dark = tag.image.at<std::uint8_t>(static_cast<int>(std::lround(in.y())), static_cast<int>(std::lround(in.x())));
-      const int light = tag.image.at<std::uint8_t>(static_cast<int>(std::lround(out.y())), static_cast<int>(std::lround(out.x())));
+      const int dark =
+          tag.image.at<std::uint8_t>(static_cast<int>(std::lround(in.y())), static_cast<int>(std::lround(in.x())));
+      const int light =
+          tag.image.at<std::uint8_t>(static_cast<int>(std::lround(out.y())), static_cast<int>(std::lround(out.x())));
       EXPECT_GT(light - dark, 60) << "seed " << seed << " corner " << k;
     }
     // Counter-clockwise in the image (y down): the signed area is negative.

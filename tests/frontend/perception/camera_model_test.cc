@@ -51,9 +51,9 @@ TEST(CameraModelTest, AMountTurnedLeftLooksAlongTheRobotsY) {
 
 TEST(CameraModelTest, ReadsFlatKeysWithAMount) {
   testing::TempDir dir;
-  const auto read = ReadCameraModel(dir.Write(
-      "k.yaml", "fx: 525\nfy: 526\ncx: 319.5\ncy: 239.5\nwidth: 640\nheight: 480\n"
-                "mounting: {x: 0.1, z: 1.2, yaw: 0.5}\n"));
+  const auto read = ReadCameraModel(dir.Write("k.yaml",
+                                              "fx: 525\nfy: 526\ncx: 319.5\ncy: 239.5\nwidth: 640\nheight: 480\n"
+                                              "mounting: {x: 0.1, z: 1.2, yaw: 0.5}\n"));
   ASSERT_TRUE(read.ok()) << read.error().ToString();
   EXPECT_EQ(read.value().intrinsics.fx, 525);
   EXPECT_EQ(read.value().intrinsics.fy, 526);
@@ -64,9 +64,10 @@ TEST(CameraModelTest, ReadsFlatKeysWithAMount) {
 
 TEST(CameraModelTest, ReadsTheRosCameraInfoLayout) {
   testing::TempDir dir;
-  const auto read = ReadCameraModel(
-      dir.Write("k.yaml", "image_width: 640\nimage_height: 480\ncamera_name: rgb\n"
-                          "camera_matrix: {rows: 3, cols: 3, data: [525, 0, 320, 0, 524, 240, 0, 0, 1]}\n"));
+  const auto read =
+      ReadCameraModel(dir.Write("k.yaml",
+                                "image_width: 640\nimage_height: 480\ncamera_name: rgb\n"
+                                "camera_matrix: {rows: 3, cols: 3, data: [525, 0, 320, 0, 524, 240, 0, 0, 1]}\n"));
   ASSERT_TRUE(read.ok()) << read.error().ToString();
   EXPECT_EQ(read.value().intrinsics.fx, 525);
   EXPECT_EQ(read.value().intrinsics.fy, 524);

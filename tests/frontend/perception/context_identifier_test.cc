@@ -17,8 +17,8 @@ TEST(MedianDepthInBoxTest, TakesTheMedianOfValidReadingsInsideTheBox) {
   const auto median = MedianDepthInBox(depth, cv::Rect(2, 2, 3, 3), {});
   ASSERT_TRUE(median);
   EXPECT_DOUBLE_EQ(*median, 1.5);
-  EXPECT_FALSE(MedianDepthInBox(depth, cv::Rect(6, 0, 2, 2), {}));         // only holes
-  EXPECT_FALSE(MedianDepthInBox(depth, cv::Rect(20, 20, 5, 5), {}));       // outside the image
+  EXPECT_FALSE(MedianDepthInBox(depth, cv::Rect(6, 0, 2, 2), {}));              // only holes
+  EXPECT_FALSE(MedianDepthInBox(depth, cv::Rect(20, 20, 5, 5), {}));            // outside the image
   EXPECT_DOUBLE_EQ(*MedianDepthInBox(depth, cv::Rect(7, 7, 10, 10), {}), 4.0);  // clipped
 }
 
@@ -45,7 +45,8 @@ TEST(ContextIdentifierTest, PlacesEachWordAtItsBoxCentreAndDepthInTheRobotFrame)
   const auto detections = identifier.Identify(sign.image, &depth, &camera);
   ASSERT_EQ(detections.size(), sign.texts.size());
   for (const auto& d : detections) {
-    const auto truth = std::find_if(sign.texts.begin(), sign.texts.end(), [&](const auto& t) { return t.text == d.text; });
+    const auto truth =
+        std::find_if(sign.texts.begin(), sign.texts.end(), [&](const auto& t) { return t.text == d.text; });
     ASSERT_NE(truth, sign.texts.end()) << d.text;
     ASSERT_TRUE(d.position_m) << d.text;
     const double u = truth->box.x + (truth->box.width - 1) / 2.0, v = truth->box.y + (truth->box.height - 1) / 2.0;

@@ -74,7 +74,8 @@ TEST(TextReaderTest, AMissingModelFolderIsAClearError) {
   options.tessdata_dir = "/nonexistent/tessdata";
   const auto reader = TextReader::Create(options);
   ASSERT_FALSE(reader.ok());
-  EXPECT_THAT(reader.error().ToString(), ::testing::HasSubstr("/nonexistent/tessdata/eng.traineddata: no Tesseract model"));
+  EXPECT_THAT(reader.error().ToString(),
+              ::testing::HasSubstr("/nonexistent/tessdata/eng.traineddata: no Tesseract model"));
 }
 
 }  // namespace

@@ -37,7 +37,7 @@ TEST(WordDictionaryTest, RejectsNoise) {
 }
 
 TEST(WordDictionaryTest, RejectsAReadingEquallyCloseToTwoEntries) {
-  EXPECT_EQ(kStore.Match("SAUCZ"), std::nullopt);  // SAUCE and SAUCY
+  EXPECT_EQ(kStore.Match("SAUCZ"), std::nullopt);                      // SAUCE and SAUCY
   EXPECT_THAT(kStore.Match("SAUCE"), Optional(std::string("SAUCE")));  // exact wins
 }
 
