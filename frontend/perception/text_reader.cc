@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include <allheaders.h>  // Leptonica
 #include <tesseract/baseapi.h>
 #include <tesseract/resultiterator.h>
 
@@ -58,8 +59,10 @@ Result<std::unique_ptr<TextReader>> TextReader::Create(const TextReaderOptions& 
                       "no Tesseract model: install the Debian package 'tesseract-ocr-" + options.language +
                           "' or set TESSDATA_PREFIX to the folder that holds it"};
   }
-  // Tesseract's progress and resolution notes would go to stderr on every image.
+  // Tesseract's progress notes and Leptonica's about boxes it clips would go to stderr on
+  // every image; neither is a fault of the input. (Leptonica's threshold is process-wide.)
   reader->api_->SetVariable("debug_file", "/dev/null");
+  setMsgSeverity(L_SEVERITY_NONE);
   if (reader->api_->Init(tessdata.c_str(), options.language.c_str(), tesseract::OEM_LSTM_ONLY) != 0) {
     return InputError{model, 0, "Tesseract could not load this model"};
   }
