@@ -14,9 +14,14 @@ if(TARGET apps_e2e_tests)  # not built when CONTEXTSLAM_SLOW_TESTS leaves it out
   add_dependencies(apps_e2e_tests contextslam)
 endif()
 
-# The camera commands (ocr, tags) end to end, on generated images.
+# The camera commands (ocr, ocr --frames into map, tags) end to end, on generated images:
+# `slow`, as the program runs; the library code they use runs under the sanitizers in
+# perception_tests.
 contextslam_add_test(apps_vision_tests
   SOURCES ocr_command_test.cc tags_command_test.cc
-  LIBS contextslam::eval_vision contextslam::frontend nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs)
-target_compile_definitions(apps_vision_tests PRIVATE CONTEXTSLAM_BINARY="$<TARGET_FILE:contextslam>")
-add_dependencies(apps_vision_tests contextslam)
+  LIBS contextslam::eval_vision contextslam::frontend nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs
+  LABELS slow)
+if(TARGET apps_vision_tests)  # not built when CONTEXTSLAM_SLOW_TESTS leaves it out
+  target_compile_definitions(apps_vision_tests PRIVATE CONTEXTSLAM_BINARY="$<TARGET_FILE:contextslam>")
+  add_dependencies(apps_vision_tests contextslam)
+endif()
