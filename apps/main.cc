@@ -4,16 +4,19 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/bench_command.h"
+#include "apps/bench_vision_command.h"
 #include "apps/convert_command.h"
 #include "apps/eval_command.h"
 #include "apps/info_command.h"
 #include "apps/legs_command.h"
 #include "apps/map_command.h"
+#include "apps/ocr_command.h"
 #include "apps/optimize_command.h"
 #include "apps/simulate_command.h"
 #include "apps/study_command.h"
 #include "apps/train_legs_command.h"
 #include "frontend/file_io.h"
+#include "apps/tags_command.h"
 
 int main(int argc, char** argv) {
   contextslam::frontend::RemoveTemporariesOnSignal();
@@ -41,6 +44,12 @@ int main(int argc, char** argv) {
   CLI::App* train_legs = contextslam::apps::AddTrainLegsCommand(app, &train_legs_options);
   contextslam::apps::LegsCommandOptions legs_options;
   CLI::App* legs = contextslam::apps::AddLegsCommand(app, &legs_options);
+  contextslam::apps::OcrCommandOptions ocr_options;
+  CLI::App* ocr = contextslam::apps::AddOcrCommand(app, &ocr_options);
+  contextslam::apps::TagsCommandOptions tags_options;
+  CLI::App* tags = contextslam::apps::AddTagsCommand(app, &tags_options);
+  contextslam::apps::BenchVisionCommandOptions bench_vision_options;
+  CLI::App* bench_vision = contextslam::apps::AddBenchVisionCommand(app, &bench_vision_options);
 
   try {
     app.parse(argc, argv);
@@ -56,6 +65,9 @@ int main(int argc, char** argv) {
   if (info->parsed()) return contextslam::apps::RunInfoCommand(info_options);
   if (train_legs->parsed()) return contextslam::apps::RunTrainLegsCommand(train_legs_options);
   if (legs->parsed()) return contextslam::apps::RunLegsCommand(legs_options);
+  if (ocr->parsed()) return contextslam::apps::RunOcrCommand(ocr_options);
+  if (tags->parsed()) return contextslam::apps::RunTagsCommand(tags_options);
+  if (bench_vision->parsed()) return contextslam::apps::RunBenchVisionCommand(bench_vision_options);
   if (study->parsed()) {
     return contextslam::apps::RunStudyCommand(study_options, study->get_subcommand("merge")->parsed());
   }

@@ -28,3 +28,4 @@ target_link_libraries(contextslam_frontend
 contextslam_target_options(contextslam_frontend)
 contextslam_add_benchmark(bench_ros_bag bench_ros_bag.cc contextslam::frontend)
 add_subdirectory(legs)
+add_subdirectory(perception)

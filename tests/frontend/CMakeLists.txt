@@ -35,3 +35,4 @@ contextslam_add_test(frontend_real_bags_tests
   LABELS slow)
 
 add_subdirectory(legs)
+add_subdirectory(perception)
