@@ -14,9 +14,9 @@
 #include "apps/optimize_command.h"
 #include "apps/simulate_command.h"
 #include "apps/study_command.h"
+#include "apps/tags_command.h"
 #include "apps/train_legs_command.h"
 #include "frontend/file_io.h"
-#include "apps/tags_command.h"
 
 int main(int argc, char** argv) {
   contextslam::frontend::RemoveTemporariesOnSignal();

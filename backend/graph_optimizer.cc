@@ -114,8 +114,12 @@ frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions&
                              e.robust ? MakeLoss(options) : nullptr, poses.at(e.pose_id), landmarks.at(e.landmark_id));
   }
   // Vertices without edges still become blocks, so that FIX and the gauge apply to them.
-  ceres::Manifold* pose_manifold = PoseManifold::Create();
-  for (auto& [id, pose] : poses) problem.AddParameterBlock(pose, 3, pose_manifold);
+  // The problem owns the manifold only once a block uses it: none is made for a graph of
+  // landmarks alone.
+  if (!poses.empty()) {
+    ceres::Manifold* pose_manifold = PoseManifold::Create();
+    for (auto& [id, pose] : poses) problem.AddParameterBlock(pose, 3, pose_manifold);
+  }
   for (auto& [id, landmark] : landmarks) problem.AddParameterBlock(landmark, 2);
 
   for (int id : graph->fixed_ids) {

@@ -4,15 +4,18 @@
 # left as crash-* in the work folder and fails the run: add it to tests/fuzz/corpus/<target>/ as a
 # regression test once fixed.
 #
-# Usage: scripts/run-fuzzers.sh BUILD_DIR [SECONDS_PER_TARGET]   (default 60)
+# Usage: scripts/run-fuzzers.sh BUILD_DIR [SECONDS_PER_TARGET [TARGET...]]   (default 60 s, every
+# target)
 set -euo pipefail
-build="${1:?usage: $0 BUILD_DIR [SECONDS_PER_TARGET]}"
+build="$(cd "${1:?usage: $0 BUILD_DIR [SECONDS_PER_TARGET]}" && pwd)"
 seconds="${2:-60}"
+targets=("${@:3}")
 root="$(cd "$(dirname "$0")/.." && pwd)"
 work="$(mktemp -d)"
 status=0
 for corpus in "$root"/tests/fuzz/corpus/*/; do
   target=$(basename "$corpus")
+  if [[ ${#targets[@]} -gt 0 && ! " ${targets[*]} " =~ " $target " ]]; then continue; fi
   binary="$build/bin/$target"
   [[ -x "$binary" ]] || { echo "run-fuzzers: $binary is missing (configure with -DCONTEXTSLAM_FUZZ=ON)" >&2; exit 2; }
   mkdir -p "$work/$target"

@@ -121,5 +121,15 @@ TEST(GraphOptimizerTest, SelfLoopsAndAbsurdRobustScalesAreErrors) {
   EXPECT_THAT(scaled.error().reason, ::testing::HasSubstr("robust_scale must be in 0.001..1000"));
 }
 
+// A graph of landmarks alone has no pose block: nothing may be made for one and left unowned (a
+// leak the fuzzer found; the sanitizer build checks it).
+TEST(GraphOptimizerTest, AGraphOfLandmarksAloneSolvesTrivially) {
+  PoseGraph g;
+  g.landmarks.push_back({2, 1.0, 10.0});
+  const auto summary = OptimizeGraph(GraphOptimizerOptions{}, "landmarks", &g);
+  ASSERT_TRUE(summary.ok()) << summary.error().ToString();
+  EXPECT_EQ(g.landmarks[0].x_m, 1.0);
+}
+
 }  // namespace
 }  // namespace contextslam::backend
