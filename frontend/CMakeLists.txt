@@ -15,8 +15,10 @@ target_sources(contextslam_frontend PRIVATE
   percent_encoding.cc
   pgm_reader.cc
   png_writer.cc
+  ros_bag_messages.cc
   ros_bag_reader.cc
   ros_bag_summary.cc
+  ros_bag_topics.cc
   ros_bag_writer.cc
   ros_conversions.cc
   sensor_frames.cc

@@ -23,306 +23,23 @@
 #include <std_msgs/String.h>
 #include <tf2_msgs/TFMessage.h>
 
-#include "frontend/carmen_line_parser.h"
 #include "frontend/fault_guard.h"
 #include "frontend/odometry_track.h"
 #include "frontend/permutation.h"
-#include "frontend/ros_bag_fields.h"
+#include "frontend/ros_bag_messages.h"
+#include "frontend/ros_bag_support.h"
+#include "frontend/ros_bag_topics.h"
 #include "frontend/ros_conversions.h"
 
 namespace contextslam::frontend {
+namespace ros_bag {
 namespace {
-
-constexpr char kLaserScanType[] = "sensor_msgs/LaserScan";
-constexpr char kOdometryType[] = "nav_msgs/Odometry";
-constexpr char kStringType[] = "std_msgs/String";
-constexpr char kTfType[] = "tf2_msgs/TFMessage";
-constexpr char kTfTopic[] = "/tf";
-constexpr char kTfStaticTopic[] = "/tf_static";
-constexpr char kDefaultContextTopic[] = "/context";
-
-// A failure inside the reader, carried to ReadRosBag's boundary.
-struct BagError {
-  std::string reason;
-};
-
-std::string Number(double value) {
-  char text[32];
-  const auto printed = std::to_chars(text, text + sizeof text, value);
-  return std::string(text, printed.ptr);
-}
-
-std::string SecondsToTheMillisecond(double seconds) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(3);
-  out << seconds;
-  return out.str();
-}
-
-// "topic /scan, message at 12.5 s: " for errors about one message.
-std::string At(const std::string& topic, double time_s) {
-  return "topic " + topic + ", message at " + Number(time_s) + " s: ";
-}
-
-std::string Frame(std::string frame) {
-  if (!frame.empty() && frame.front() == '/') frame.erase(0, 1);
-  return frame;
-}
-
-double Seconds(const ros::Time& time) { return SecondsFromStamp(time.sec, time.nsec); }
-
-Pose2 PoseOf(const geometry_msgs::Pose& pose) {
-  const auto& q = pose.orientation;
-  return {pose.position.x, pose.position.y, YawFromQuaternion(q.x, q.y, q.z, q.w)};
-}
-
-Pose2 PoseOf(const geometry_msgs::Transform& transform) {
-  const auto& q = transform.rotation;
-  return {transform.translation.x, transform.translation.y, YawFromQuaternion(q.x, q.y, q.z, q.w)};
-}
-
-std::string Join(const std::vector<std::string>& items) {
-  std::string joined;
-  for (const auto& item : items) joined += (joined.empty() ? "" : ", ") + item;
-  return joined;
-}
-
-// Topics by message type, and every topic's types (a topic may have several connections).
-struct BagTopics {
-  std::map<std::string, std::set<std::string>> types_by_topic;
-
-  std::vector<std::string> OfType(const std::string& type) const {
-    std::vector<std::string> topics;
-    for (const auto& [topic, types] : types_by_topic) {
-      if (types.count(type) != 0) topics.push_back(topic);
-    }
-    return topics;
-  }
-  bool Has(const std::string& topic) const { return types_by_topic.count(topic) != 0; }
-  std::string TypesOf(const std::string& topic) const {
-    return Join(std::vector<std::string>(types_by_topic.at(topic).begin(), types_by_topic.at(topic).end()));
-  }
-};
-
-// The topics this read uses; 'odom' empty means odometry from /tf.
-struct ChosenTopics {
-  std::string scan, odom, context, truth;
-};
-
-// Checks that 'topic' is in the bag and holds 'type' only.
-void RequireTopic(const BagTopics& bag, const std::string& topic, const std::string& type, const std::string& flag) {
-  if (!bag.Has(topic)) {
-    const auto candidates = bag.OfType(type);
-    throw BagError{"no topic " + topic + " (" + flag + "); " + type +
-                   " topics: " + (candidates.empty() ? "none" : Join(candidates))};
-  }
-  const auto& types = bag.types_by_topic.at(topic);
-  if (types.size() != 1 || *types.begin() != type) {
-    throw BagError{"topic " + topic + " holds " + bag.TypesOf(topic) + ", not " + type};
-  }
-}
-
-ChosenTopics ChooseTopics(const BagTopics& bag, const BagTopicOptions& options) {
-  ChosenTopics chosen;
-  if (!options.scan_topic.empty()) {
-    RequireTopic(bag, options.scan_topic, kLaserScanType, "--scan-topic");
-    chosen.scan = options.scan_topic;
-  } else {
-    const auto scans = bag.OfType(kLaserScanType);
-    if (scans.empty()) throw BagError{std::string("holds no ") + kLaserScanType + " topic"};
-    if (scans.size() > 1) {
-      throw BagError{"holds several " + std::string(kLaserScanType) + " topics (" + Join(scans) +
-                     "): choose one with --scan-topic"};
-    }
-    chosen.scan = scans.front();
-    RequireTopic(bag, chosen.scan, kLaserScanType, "--scan-topic");
-  }
-  if (bag.Has(options.truth_topic)) {
-    RequireTopic(bag, options.truth_topic, kOdometryType, "--truth-topic");
-    chosen.truth = options.truth_topic;
-  }
-  if (!options.odom_topic.empty()) {
-    RequireTopic(bag, options.odom_topic, kOdometryType, "--odom-topic");
-    chosen.odom = options.odom_topic;
-  } else {
-    auto odometry = bag.OfType(kOdometryType);
-    odometry.erase(std::remove(odometry.begin(), odometry.end(), chosen.truth), odometry.end());
-    if (odometry.size() > 1) {
-      throw BagError{"holds several " + std::string(kOdometryType) + " topics (" + Join(odometry) +
-                     "): choose one with --odom-topic"};
-    }
-    if (!odometry.empty()) {
-      chosen.odom = odometry.front();
-      RequireTopic(bag, chosen.odom, kOdometryType, "--odom-topic");
-    }
-  }
-  if (!options.context_topic.empty()) {
-    RequireTopic(bag, options.context_topic, kStringType, "--context-topic");
-    chosen.context = options.context_topic;
-  } else if (bag.Has(kDefaultContextTopic)) {
-    RequireTopic(bag, kDefaultContextTopic, kStringType, "--context-topic");
-    chosen.context = kDefaultContextTopic;
-  }
-  for (const char* tf_topic : {kTfTopic, kTfStaticTopic}) {
-    if (bag.Has(tf_topic)) RequireTopic(bag, tf_topic, kTfType, "transforms");
-  }
-  if (chosen.odom.empty() && !bag.Has(kTfTopic)) {
-    throw BagError{"no odometry: no " + std::string(kOdometryType) + " topic and no " + kTfTopic + " (" +
-                   options.odom_frame + " -> " + options.base_frame + ")"};
-  }
-  return chosen;
-}
-
-// Where a message came from in the bag, for the CARMEN stamp fields.
-MessageStamp StampOf(const rosbag::MessageInstance& m, double header_time_s) {
-  MessageStamp stamp;
-  stamp.timestamp_s = header_time_s;
-  std::string caller = m.getCallerId();
-  if (!caller.empty() && caller.front() == '/') caller.erase(0, 1);
-  if (!caller.empty()) stamp.host = caller;
-  // The record time is when the recorder logged the message, as CARMEN's logger_timestamp is.
-  // A bag cannot record a time of 0 (ros::TIME_MIN is 1 ns), so that stands for the stamp too.
-  const ros::Time& recorded = m.getTime();
-  const RosStamp header = StampFromSeconds(header_time_s);
-  const bool same = (recorded.sec == header.sec && recorded.nsec == header.nsec) ||
-                    (recorded == ros::TIME_MIN && header.sec == 0 && header.nsec == 0);
-  stamp.logger_timestamp_s = same ? header_time_s : Seconds(recorded);
-  return stamp;
-}
-
-// The planar transforms of /tf_static and /tf other than the odometry: the laser's mounting.
-class MountingTree {
- public:
-  // The first transform seen for each child frame; /tf_static wins over /tf.
-  void Add(const geometry_msgs::TransformStamped& t, bool is_static) {
-    const std::string child = Frame(t.child_frame_id);
-    auto found = parents_.find(child);
-    if (found != parents_.end() && (found->second.is_static || !is_static)) return;
-    parents_[child] = {Frame(t.header.frame_id), PoseOf(t.transform), is_static};
-  }
-
-  // The pose of 'frame' in 'base', through the chain of parents; nothing when they do not meet.
-  std::optional<Pose2> Find(const std::string& base, const std::string& frame) const {
-    Pose2 pose;  // frame in 'current'
-    std::string current = frame;
-    for (std::size_t depth = 0; depth <= parents_.size(); ++depth) {
-      if (current == base) return pose;
-      const auto parent = parents_.find(current);
-      if (parent == parents_.end()) return std::nullopt;
-      pose = parent->second.pose.Compose(pose);
-      current = parent->second.frame;
-    }
-    return std::nullopt;  // a cycle
-  }
-
- private:
-  struct Parent {
-    std::string frame;
-    Pose2 pose;
-    bool is_static = false;
-  };
-  std::map<std::string, Parent> parents_;
-};
 
 // A laser message before its poses are known.
 struct PendingLaser {
   std::size_t message = 0;  // index in the log's messages
   std::string frame;
 };
-
-// The beams of 'scan' in the scan model's terms: invalid readings (NaN, -inf, below range_min)
-// become 0, +inf becomes a no-return at range_max.
-std::vector<float> Ranges(const sensor_msgs::LaserScan& scan) {
-  std::vector<float> ranges(scan.ranges.begin(), scan.ranges.end());
-  for (float& r : ranges) {
-    if (std::isnan(r) || r < scan.range_min) {
-      r = 0.0f;
-    } else if (std::isinf(r)) {
-      r = std::isfinite(scan.range_max) ? scan.range_max : std::numeric_limits<float>::max();
-    }
-  }
-  return ranges;
-}
-
-// Beam i at -90° + i·180°/N, as FLASER lines imply.
-bool HasFlaserLayout(const sensor_msgs::LaserScan& scan) {
-  const auto n = static_cast<double>(scan.ranges.size());
-  return scan.angle_min == static_cast<float>(-M_PI / 2.0) && scan.angle_increment == static_cast<float>(M_PI / n);
-}
-
-CarmenLaser LaserOf(const sensor_msgs::LaserScan& scan, const MessageStamp& stamp, const CarmenReadOptions& options) {
-  CarmenLaser laser;
-  laser.stamp = stamp;
-  laser.scan.timestamp_s = stamp.timestamp_s;
-  laser.scan.ranges_m = Ranges(scan);
-  const std::size_t n = scan.ranges.size();
-  if (HasFlaserLayout(scan)) {
-    laser.type = LaserMessageType::kFlaser;
-    laser.scan.angle_min_rad = -M_PI / 2.0;
-    laser.scan.angle_increment_rad = M_PI / static_cast<double>(n);
-  } else {
-    laser.type = LaserMessageType::kRobotLaser1;
-    laser.scan.angle_min_rad = DoubleFromFloatDecimal(scan.angle_min);
-    laser.scan.angle_increment_rad = DoubleFromFloatDecimal(scan.angle_increment);
-    // The increment is float32 in the message; the span from angle_min to angle_max, both short
-    // decimals, gives back a double increment such as 4.712 / 270 where it agrees.
-    if (n > 1) {
-      const double spread =
-          (DoubleFromFloatDecimal(scan.angle_max) - laser.scan.angle_min_rad) / static_cast<double>(n - 1);
-      if (static_cast<float>(spread) == scan.angle_increment) laser.scan.angle_increment_rad = spread;
-    }
-  }
-  laser.recorded_max_range_m = DoubleFromFloatDecimal(scan.range_max);
-  laser.scan.range_max_m = options.laser.max_range_m > 0.0 ? options.laser.max_range_m : laser.recorded_max_range_m;
-  laser.scan.range_min_m = std::max(DoubleFromFloatDecimal(scan.range_min), options.laser.min_range_m);
-  // A reading of 0 marks an invalid beam; it must stay below range_min.
-  if (laser.scan.range_min_m <= 0.0) laser.scan.range_min_m = std::numeric_limits<float>::denorm_min();
-  if (scan.intensities.size() == n) laser.remissions.assign(scan.intensities.begin(), scan.intensities.end());
-  return laser;
-}
-
-// A ROBOTLASER1's constants, when the bag was written from one (see kCarmenLaserField).
-void ReadLaserConstants(const rosbag::MessageInstance& m, CarmenLaser& laser) {
-  const auto header = m.getConnectionHeader();
-  if (!header) return;
-  const auto field = header->find(kCarmenLaserField);
-  if (field == header->end()) return;
-  std::istringstream values(field->second);
-  double laser_type = 0.0, remission_mode = 0.0;
-  if (values >> laser_type >> laser.accuracy >> remission_mode >> laser.forward_safety_dist >> laser.side_safety_dist >>
-      laser.turn_axis) {
-    laser.type = LaserMessageType::kRobotLaser1;
-    laser.laser_type = static_cast<int>(laser_type);
-    laser.remission_mode = static_cast<int>(remission_mode);
-  }
-}
-
-// The CONTEXT message a /context string holds: "n text_1 x_1 y_1 z_1 ... [timestamp host
-// logger_timestamp]"; without the stamp, the message's record time stands for it.
-CarmenContext ContextOf(const std::string& payload, const rosbag::MessageInstance& m, const std::string& topic) {
-  std::istringstream words(payload);
-  std::size_t fields = 0;
-  std::string word;
-  std::string first;
-  while (words >> word) {
-    if (fields++ == 0) first = word;
-  }
-  std::size_t n = 0;
-  const auto parsed = std::from_chars(first.data(), first.data() + first.size(), n);
-  const double record_s = Seconds(m.getTime());
-  if (parsed.ec != std::errc() || (fields != 4 * n + 1 && fields != 4 * n + 4)) {
-    throw BagError{At(topic, record_s) + "not a CONTEXT payload (n, then text x y z for each of the n)"};
-  }
-  std::string line = "CONTEXT " + payload;
-  if (fields == 4 * n + 1) {
-    const MessageStamp stamp = StampOf(m, record_s);
-    line += " " + Number(stamp.timestamp_s) + " " + stamp.host + " " + Number(stamp.logger_timestamp_s);
-  }
-  auto result = ParseCarmenLine(line, LaserReadingOptions{});
-  if (auto* reason = std::get_if<std::string>(&result)) throw BagError{At(topic, record_s) + *reason};
-  return std::get<CarmenContext>(std::get<ParsedLine>(result).message);
-}
 
 int TieRank(const CarmenMessage& message) {
   if (std::holds_alternative<CarmenOdometry>(message)) return 0;
@@ -664,12 +381,13 @@ CarmenLog Read(const std::string& path, const CarmenReadOptions& options, const 
 }
 
 }  // namespace
+}  // namespace ros_bag
 
 Result<CarmenLog> ReadRosBag(const std::string& path, const CarmenReadOptions& options, const BagTopicOptions& topics) {
   // The ROS libraries report every problem by exception; none leaves this function.
   try {
-    return Read(path, options, topics);
-  } catch (const BagError& e) {
+    return ros_bag::Read(path, options, topics);
+  } catch (const ros_bag::BagError& e) {
     return InputError{path, 0, e.reason};
   } catch (const rosbag::BagUnindexedException&) {
     return InputError{path, 0, "bag is not indexed (an interrupted recording?): run `rosbag reindex` on it"};
