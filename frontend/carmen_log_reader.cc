@@ -9,6 +9,7 @@
 
 #include "frontend/file_io.h"
 #include "frontend/line_reader.h"
+#include "frontend/odometry_jumps.h"
 #include "frontend/permutation.h"
 
 namespace contextslam::frontend {
@@ -69,15 +70,6 @@ void SetNoReturnRanges(std::vector<CarmenMessage>& messages) {
     const double no_return = DetectNoReturnRange(ranges);
     for (CarmenLaser* laser : lasers) laser->scan.range_max_m = no_return;
   }
-}
-
-// The odometry pose a message carries, if any (RAWLASER's is interpolated later).
-const Pose2* OdometryPose(const CarmenMessage& message) {
-  if (const auto* odometry = std::get_if<CarmenOdometry>(&message)) return &odometry->odometry.pose;
-  if (const auto* laser = std::get_if<CarmenLaser>(&message)) {
-    return laser->type == LaserMessageType::kRawLaser ? nullptr : &laser->robot_pose;
-  }
-  return nullptr;
 }
 
 }  // namespace
@@ -159,19 +151,13 @@ Result<CarmenLog> ParseCarmenLog(std::string_view text, const std::string& name,
       double& largest = report.max_backward_jump_s[parsed.name];
       largest = std::max(largest, step);
     }
-    if (const Pose2* pose = OdometryPose(parsed.message)) {
+    if (const Pose2* pose = CarriedOdometryPose(parsed.message)) {
       const auto last_pose = last_pose_by_name.find(parsed.name);
       if (last_pose != last_pose_by_name.end()) {
         const double jump = std::hypot(pose->x_m - last_pose->second.x_m, pose->y_m - last_pose->second.y_m);
-        if (jump > options.max_odometry_jump_m) {
-          char meters[32];
-          std::snprintf(meters, sizeof meters, "%.6g", jump);
-          if (auto error =
-                  bad_line(line_number,
-                           parsed.name + " odometry pose jumps " + meters + " m from the previous one, beyond the " +
-                               Seconds(options.max_odometry_jump_m) + " m a robot can move between readings")) {
-            return *error;
-          }
+        if (std::string reason = OdometryJumpReason(parsed.name, "", jump, options.max_odometry_jump_m);
+            !reason.empty()) {
+          if (auto error = bad_line(line_number, std::move(reason))) return *error;
           continue;
         }
       }

@@ -9,6 +9,14 @@
 
 namespace contextslam::frontend {
 
+// The odometry pose a message carries: an ODOM's, or a laser's robot pose (not RAWLASER's, which
+// is interpolated from the ODOM stream); null for other messages.
+const Pose2* CarriedOdometryPose(const CarmenMessage& message);
+
+// Why a step of 'jump_m' to an odometry pose of 'kind' (a message name) from the previous one is a
+// bad reading, or "" when it is within 'max_jump_m'; 'where' (" at 12.5 s", or "") places the pose.
+std::string OdometryJumpReason(const std::string& kind, const std::string& where, double jump_m, double max_jump_m);
+
 // The plausibility bound of the CARMEN reader (CarmenReadOptions::max_odometry_jump_m) for a log
 // read from elsewhere (a ROS bag), whose messages have no line: in time order, an odometry pose
 // (ODOM, or a laser's robot pose) farther than the bound from the previous kept pose of its kind
