@@ -1,4 +1,9 @@
-# The search stack on the fused map; OMPL stays private to it.
-add_library(contextslam_search INTERFACE)
+# The search stack on the fused context map: frontiers, aisles, the product function,
+# deliberation, planning (OMPL stays private to it) and the robot that ties them together.
+add_library(contextslam_search STATIC)
 add_library(contextslam::search ALIAS contextslam_search)
-target_link_libraries(contextslam_search INTERFACE contextslam::pipeline)
+target_sources(contextslam_search PRIVATE
+  grid_raster.cc
+)
+target_link_libraries(contextslam_search PUBLIC contextslam::pipeline opencv_core)
+contextslam_target_options(contextslam_search)

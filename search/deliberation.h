@@ -1,0 +1,70 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace contextslam::search {
+
+// The action-deliberation state machine of the paper's Figure 3.
+enum class SearchState { kExplore, kAisleFound, kSearchAisle, kFinishSearch, kDone };
+const char* SearchStateName(SearchState state);  // "explore", "aisle-found", ...
+
+enum class SearchStrategy {
+  kContext,       // search the aisles whose signs match a wanted product, nearest first
+  kNearestAisle,  // ignore the signs: search every aisle, nearest first, as found
+  kExploreAll,    // explore until no frontier remains, then search aisles nearest first
+};
+
+// What the deliberation knows of one aisle at a step.
+struct AisleStatus {
+  int id = -1;
+  bool of_interest = false;  // may hold a product still wanted (context strategy)
+  int searches = 0;          // times searched so far
+  double travel_m = 0.0;     // estimated path length from the robot to its nearer entrance
+};
+
+// Everything the deliberation decides on, at one step.
+struct DeliberationInput {
+  double time_s = 0.0;
+  std::vector<AisleStatus> aisles;
+  bool frontier_left = true;       // a reachable, not blacklisted frontier exists
+  bool all_products_found = false;
+  bool action_done = false;        // the action last asked for has ended (reached, searched, failed)
+  bool at_home = false;
+};
+
+struct Action {
+  enum class Kind { kExplore, kSearchAisle, kReturnHome, kStop };
+  Kind kind = Kind::kExplore;
+  int aisle_id = -1;  // kSearchAisle
+};
+
+struct Transition {
+  double time_s = 0.0;
+  SearchState from = SearchState::kExplore;
+  SearchState to = SearchState::kExplore;
+  std::string reason;  // e.g. "aisle 2 matches CEREAL", "all products found", "no frontier left"
+};
+
+struct DeliberationOptions {
+  SearchStrategy strategy = SearchStrategy::kContext;
+  int max_searches_per_aisle = 1;  // n of the paper
+};
+
+class Deliberation {
+ public:
+  explicit Deliberation(const DeliberationOptions& options = {});
+  // One step: updates the state from 'input' and says what to do now. Keeps asking for the
+  // same action until input.action_done.
+  Action Step(const DeliberationInput& input);
+  SearchState state() const { return state_; }
+  const std::vector<Transition>& transitions() const { return transitions_; }
+
+ private:
+  DeliberationOptions options_;
+  SearchState state_ = SearchState::kExplore;
+  std::vector<Transition> transitions_;
+  Action current_;
+};
+
+}  // namespace contextslam::search
