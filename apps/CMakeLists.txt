@@ -13,6 +13,7 @@ target_sources(contextslam_cli PRIVATE
   online_bench.cc
   optimize_command.cc
   progress_bar.cc
+  search_command.cc
   simulate_command.cc
   study_command.cc
   train_legs_command.cc

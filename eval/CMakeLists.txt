@@ -12,6 +12,8 @@ target_sources(contextslam_eval PRIVATE
   people.cc
   product_camera.cc
   route_follower.cc
+  search_picture.cc
+  search_run.cc
   simulator.cc
   statistics.cc
   study_plots.cc
@@ -32,7 +34,7 @@ target_sources(contextslam_eval PRIVATE
   yaml_reader.cc
 )
 target_link_libraries(contextslam_eval
-  PUBLIC contextslam::pipeline contextslam::frontend Eigen3::Eigen ${CONTEXTSLAM_YAML_TARGET}
+  PUBLIC contextslam::pipeline contextslam::search contextslam::frontend Eigen3::Eigen ${CONTEXTSLAM_YAML_TARGET}
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 contextslam_target_options(contextslam_eval)
 

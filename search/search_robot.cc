@@ -1,0 +1,322 @@
+#include "search/search_robot.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "search/travel_distance.h"
+
+namespace contextslam::search {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+// The traversable point nearest 'p' within half a metre, or 'p' itself.
+Eigen::Vector2d Snapped(const TraversabilityMap& map, const Eigen::Vector2d& p) {
+  Eigen::Vector2d out = p;
+  if (!map.IsTraversable(p)) map.NearestTraversable(p, 0.5, &out);
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> UnknownProducts(const ProductCatalog& catalog, const std::vector<std::string>& wanted) {
+  std::vector<std::string> unknown;
+  for (const std::string& name : wanted) {
+    if (catalog.Find(name) == nullptr) unknown.push_back(name);
+  }
+  return unknown;
+}
+
+SearchRobot::SearchRobot(const SearchRobotOptions& options, ProductCatalog catalog,
+                         const std::vector<std::string>& wanted)
+    : options_(options),
+      catalog_(std::move(catalog)),
+      session_(std::make_unique<pipeline::SlamSession>(options.session)),
+      deliberation_(options.deliberation),
+      aisle_tracker_(options.aisles),
+      blacklist_(options.blacklist),
+      follower_(options.follower),
+      plan_seed_(options.planner.seed) {
+  for (const std::string& name : wanted) {
+    const CatalogProduct* product = catalog_.Find(name);
+    if (product == nullptr) continue;
+    wanted_.push_back(product);
+    products_.push_back({product->name});
+  }
+}
+
+SearchRobot::~SearchRobot() = default;
+
+VelocityCommand SearchRobot::Update(double time_s, const frontend::SensorFrame* frame,
+                                    const std::vector<TagSighting>& tags) {
+  const auto start = std::chrono::steady_clock::now();
+  if (frame != nullptr) {
+    session_->AddFrame(*frame);
+    last_scan_ = frame->scan;
+  }
+  if (session_->frames() == 0) return {};  // nothing known yet: stand still
+  const frontend::Pose2 pose = session_->CurrentPose();
+  if (!home_) home_ = pose;
+  if (frame != nullptr) driven_.push_back({time_s, pose});
+  SeeTags(time_s, pose, tags);
+
+  if (Done()) {
+    cycle_seconds_.push_back(Seconds(start));
+    return {};
+  }
+  const bool refresh_due = time_s - last_refresh_s_ >= options_.refresh_period_s;
+  const bool done = acting_ && ActionDone(pose);
+  if (refresh_due || done || !acting_) {
+    Refresh(time_s, pose);
+    Deliberate(time_s, pose, done || !acting_);
+  }
+  VelocityCommand command = Done() ? VelocityCommand{} : follower_.Command(pose, last_scan_ ? &*last_scan_ : nullptr);
+  if (follower_.blocked()) {
+    if (blocked_since_s_ < 0.0) blocked_since_s_ = time_s;
+    const double blocked_for = time_s - blocked_since_s_;
+    if (blocked_for >= options_.blocked_fail_s) {
+      // Something stays in the way (a person who does not move, a wall the map missed): give up
+      // this action and decide again.
+      if (explore_goal_) blacklist_.ReportFailure(*explore_goal_, time_s);
+      blocked_since_s_ = -1.0;
+      replanned_while_blocked_ = false;
+      Refresh(time_s, pose);
+      Deliberate(time_s, pose, true);
+      command = {};
+    } else if (blocked_for >= options_.blocked_replan_s && !replanned_while_blocked_ && !follower_.path().empty()) {
+      replanned_while_blocked_ = true;
+      Refresh(time_s, pose);
+      DriveTo(follower_.path().back(), pose);
+    }
+  } else {
+    blocked_since_s_ = -1.0;
+    replanned_while_blocked_ = false;
+  }
+  cycle_seconds_.push_back(Seconds(start));
+  return command;
+}
+
+void SearchRobot::SeeTags(double time_s, const frontend::Pose2& pose, const std::vector<TagSighting>& tags) {
+  for (const TagSighting& tag : tags) {
+    for (std::size_t i = 0; i < wanted_.size(); ++i) {
+      ProductOutcome& outcome = products_[i];
+      if (outcome.found || wanted_[i]->tag != tag.tag) continue;
+      outcome.found = true;
+      outcome.time_s = time_s;
+      outcome.attempts = std::max(outcome.attempts, 1);
+      outcome.position_m = pose.TransformPoint(tag.position_m);
+    }
+  }
+}
+
+void SearchRobot::Refresh(double time_s, const frontend::Pose2& pose) {
+  last_refresh_s_ = time_s;
+  const pipeline::SessionSnapshot snapshot = session_->Snapshot();
+  landmarks_ = snapshot.landmarks;
+  map_ = std::make_shared<TraversabilityMap>(RasterizeGrid(snapshot.grid, options_.raster), options_.traversability);
+  frontiers_ = FindFrontiers(map_->raster(), options_.frontiers);
+  aisle_tracker_.Update(map_->raster(), landmarks_);
+  if (acting_ && !follower_.Finished() && PathBlocked(*map_, follower_.path(), follower_.next_index())) {
+    // The map changed under the path (a person stepped in, a wall appeared): plan again.
+    DriveTo(follower_.path().back(), pose);
+  }
+}
+
+std::vector<std::string> SearchRobot::WantedCategories() const {
+  std::vector<std::string> categories;
+  for (std::size_t i = 0; i < wanted_.size(); ++i) {
+    if (products_[i].found) continue;
+    for (const std::string& c : LikelyCategories(catalog_, *wanted_[i])) categories.push_back(c);
+  }
+  return categories;
+}
+
+bool SearchRobot::MayHoldWanted(const Aisle& aisle) const { return AisleMayHold(aisle, WantedCategories()); }
+
+std::vector<std::string> SearchRobot::MatchedTexts() const {
+  std::vector<std::string> categories;
+  for (const CatalogProduct* product : wanted_) {
+    for (const std::string& c : LikelyCategories(catalog_, *product)) categories.push_back(c);
+  }
+  std::vector<std::string> matched;
+  for (const mapping::ContextLandmark& landmark : landmarks_) {
+    Aisle one;
+    one.texts = {landmark.text};
+    if (AisleMayHold(one, categories)) matched.push_back(landmark.text);
+  }
+  return matched;
+}
+
+void SearchRobot::Deliberate(double time_s, const frontend::Pose2& pose, bool action_done) {
+  const TravelDistanceField field(*map_, Snapped(*map_, pose.Translation()));
+  DeliberationInput input;
+  input.time_s = time_s;
+  input.action_done = action_done;
+  input.all_products_found = std::all_of(products_.begin(), products_.end(), [](auto& p) { return p.found; });
+  input.at_home = home_ && (pose.Translation() - home_->Translation()).norm() <= options_.home_tolerance_m;
+  input.frontier_left = false;
+  for (const Frontier& frontier : frontiers_) {
+    if (!blacklist_.IsBlacklisted(frontier.goal_m, time_s) && std::isfinite(field.DistanceM(frontier.goal_m))) {
+      input.frontier_left = true;
+      break;
+    }
+  }
+  for (const Aisle& aisle : aisle_tracker_.aisles()) {
+    AisleStatus status;
+    status.id = aisle.id;
+    status.of_interest = MayHoldWanted(aisle);
+    status.searches = aisle.id < static_cast<int>(searches_per_aisle_.size()) ? searches_per_aisle_[aisle.id] : 0;
+    status.travel_m = std::min(field.DistanceM(Snapped(*map_, aisle.entrance_a_m)),
+                               field.DistanceM(Snapped(*map_, aisle.entrance_b_m)));
+    if (!std::isfinite(status.travel_m)) continue;  // not reachable on today's map
+    input.aisles.push_back(status);
+  }
+  const Action action = deliberation_.Step(input);
+  const bool changed = !acting_ || action.kind != action_.kind || action.aisle_id != action_.aisle_id;
+  if (changed || action_done) StartAction(action, time_s, pose);
+}
+
+void SearchRobot::StartAction(const Action& action, double time_s, const frontend::Pose2& pose) {
+  if (searched_aisle_ >= 0 && !searches_.empty() && searches_.back().end_s < 0.0) searches_.back().end_s = time_s;
+  searched_aisle_ = -1;
+  explore_goal_.reset();
+  action_ = action;
+  acting_ = true;
+  follower_.SetPath({});
+  switch (action.kind) {
+    case Action::Kind::kExplore:
+      acting_ = StartExplore(time_s, pose);
+      break;
+    case Action::Kind::kSearchAisle:
+      acting_ = StartAisleSearch(action.aisle_id, time_s, pose);
+      break;
+    case Action::Kind::kReturnHome:
+      acting_ = DriveTo(home_->Translation(), pose);
+      break;
+    case Action::Kind::kStop:
+      acting_ = false;
+      break;
+  }
+}
+
+bool SearchRobot::StartExplore(double time_s, const frontend::Pose2& pose) {
+  const TravelDistanceField field(*map_, Snapped(*map_, pose.Translation()));
+  // The frontier of least estimated travel time: path length over speed, plus the turn to
+  // set off towards it.
+  struct Candidate {
+    double time_s;
+    Eigen::Vector2d goal_m;
+  };
+  std::vector<Candidate> candidates;
+  for (const Frontier& frontier : frontiers_) {
+    if (blacklist_.IsBlacklisted(frontier.goal_m, time_s)) continue;
+    const double distance = field.DistanceM(frontier.goal_m);
+    if (!std::isfinite(distance)) continue;
+    const std::vector<Eigen::Vector2d> cells = field.PathTo(frontier.goal_m);
+    double turn = 0.0;
+    if (cells.size() > 1) {
+      const Eigen::Vector2d towards = cells[std::min<std::size_t>(cells.size() - 1, 10)] - cells.front();
+      turn = std::abs(frontend::NormalizeAngle(std::atan2(towards.y(), towards.x()) - pose.theta_rad));
+    }
+    candidates.push_back({distance / options_.follower.max_speed_mps + turn / options_.follower.max_turn_radps,
+                          frontier.goal_m});
+  }
+  std::sort(candidates.begin(), candidates.end(), [](auto& a, auto& b) { return a.time_s < b.time_s; });
+  for (const Candidate& candidate : candidates) {
+    if (DriveTo(candidate.goal_m, pose)) {
+      explore_goal_ = candidate.goal_m;
+      return true;
+    }
+    blacklist_.ReportFailure(candidate.goal_m, time_s);
+  }
+  return false;
+}
+
+bool SearchRobot::StartAisleSearch(int aisle_id, double time_s, const frontend::Pose2& pose) {
+  const auto& aisles = aisle_tracker_.aisles();
+  const auto it = std::find_if(aisles.begin(), aisles.end(), [&](const Aisle& a) { return a.id == aisle_id; });
+  if (it == aisles.end()) return false;
+  const Aisle& aisle = *it;
+  if (aisle_id >= static_cast<int>(searches_per_aisle_.size())) searches_per_aisle_.resize(aisle_id + 1, 0);
+  ++searches_per_aisle_[aisle_id];
+  searched_aisle_ = aisle_id;
+  searches_.push_back({aisle_id, time_s, -1.0, aisle.texts});
+  for (std::size_t i = 0; i < wanted_.size(); ++i) {
+    if (!products_[i].found) ++products_[i].attempts;
+  }
+  // Down one side of the aisle and back along the other, close enough to each shelf for the
+  // product camera, which looks ahead, to see the tags on it.
+  const TravelDistanceField field(*map_, Snapped(*map_, pose.Translation()));
+  Eigen::Vector2d near = aisle.entrance_a_m, far = aisle.entrance_b_m;
+  if (field.DistanceM(Snapped(*map_, far)) < field.DistanceM(Snapped(*map_, near))) std::swap(near, far);
+  const Eigen::Vector2d along = (far - near).normalized();
+  const Eigen::Vector2d across(-along.y(), along.x());
+  const double clearance = map_->required_clearance_m() + options_.lane_margin_m;
+  const double offset = std::max(0.0, 0.5 * aisle.width_m - clearance);
+  const Eigen::Vector2d in = near + clearance * along, out = far - clearance * along;
+  std::vector<Eigen::Vector2d> waypoints = {pose.Translation(), in + offset * across, out + offset * across,
+                                            out - offset * across, in - offset * across};
+  for (std::size_t i = 1; i < waypoints.size(); ++i) waypoints[i] = Snapped(*map_, waypoints[i]);
+  const std::optional<Path> path = Connect(waypoints);
+  if (!path) return false;
+  follower_.SetPath(*path);
+  return true;
+}
+
+std::optional<Path> SearchRobot::Connect(const std::vector<Eigen::Vector2d>& waypoints) {
+  Path path = {waypoints.front()};
+  for (std::size_t i = 1; i < waypoints.size(); ++i) {
+    if (map_->SegmentTraversable(path.back(), waypoints[i])) {
+      path.push_back(waypoints[i]);
+      continue;
+    }
+    PlannerOptions planner = options_.planner;
+    planner.seed = ++plan_seed_;
+    ++plans_;
+    const std::optional<Path> leg = PlanPath(*map_, path.back(), waypoints[i], planner);
+    if (!leg) {
+      ++failed_plans_;
+      if (i == 1) return std::nullopt;  // cannot even get there
+      continue;                         // skip a lane point the map does not allow
+    }
+    path.insert(path.end(), leg->begin() + 1, leg->end());
+  }
+  if (path.size() < 2) path.push_back(path.back());
+  return path;
+}
+
+bool SearchRobot::DriveTo(const Eigen::Vector2d& goal_m, const frontend::Pose2& pose) {
+  const std::optional<Path> path = Connect({pose.Translation(), goal_m});
+  if (!path) return false;
+  follower_.SetPath(*path);
+  return true;
+}
+
+bool SearchRobot::ActionDone(const frontend::Pose2& pose) const {
+  if (follower_.Finished()) return true;
+  if (action_.kind == Action::Kind::kExplore && explore_goal_) {
+    // Explored once no frontier is left near the goal: the robot saw what it went for.
+    for (const Frontier& frontier : frontiers_) {
+      if ((frontier.goal_m - *explore_goal_).norm() <= options_.frontier_reached_radius_m) return false;
+    }
+    return true;
+  }
+  if (action_.kind == Action::Kind::kSearchAisle) {
+    // Nothing wanted is left that this aisle may hold.
+    const auto& aisles = aisle_tracker_.aisles();
+    const auto it = std::find_if(aisles.begin(), aisles.end(), [&](const Aisle& a) { return a.id == action_.aisle_id; });
+    if (it != aisles.end() && options_.deliberation.strategy == SearchStrategy::kContext && !MayHoldWanted(*it)) {
+      return true;
+    }
+  }
+  (void)pose;
+  return false;
+}
+
+}  // namespace contextslam::search

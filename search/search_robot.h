@@ -1,0 +1,154 @@
+#pragma once
+
+// The product-search robot (the paper's Sections 3.1, 3.5 and 3.6): fed the robot's sensors one
+// control cycle at a time, it maps with the online session, finds frontiers and aisles on the
+// session's map, reads the aisles' signs through their context landmarks, decides what to do
+// (search/deliberation.h), plans with OMPL and drives the plan. It sees only what a robot sees:
+// scans, odometry, text and product tags; nothing of the simulator's truth.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "frontend/pose2.h"
+#include "frontend/sensor_frame.h"
+#include "pipeline/slam_session.h"
+#include "search/aisles.h"
+#include "search/deliberation.h"
+#include "search/frontiers.h"
+#include "search/path_follower.h"
+#include "search/path_planner.h"
+#include "search/product_catalog.h"
+#include "search/traversability.h"
+
+namespace contextslam::search {
+
+struct SearchRobotOptions {
+  pipeline::SessionOptions session;  // the online session the robot maps with
+  RasterOptions raster;
+  FrontierOptions frontiers;
+  FrontierBlacklist::Options blacklist;
+  AisleOptions aisles;
+  DeliberationOptions deliberation;
+  TraversabilityOptions traversability;
+  PlannerOptions planner;
+  FollowerOptions follower;
+  // The map is read again (snapshot, frontiers, aisles, deliberation, path check) this often,
+  // and whenever an action ends.
+  double refresh_period_s = 1.0;
+  // An explore goal counts as reached when no frontier is left within this distance of it.
+  double frontier_reached_radius_m = 0.6;
+  // Stopped by an obstacle this long: plan around it; this long again: the action failed.
+  double blocked_replan_s = 3.0;
+  double blocked_fail_s = 12.0;
+  double home_tolerance_m = 0.3;
+  // How far from an aisle's shelves its search lanes run, beyond the robot's clearance.
+  double lane_margin_m = 0.05;
+};
+
+// A product tag seen by the robot's product camera, robot frame (x forward, y left), metres.
+struct TagSighting {
+  int tag = -1;
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+};
+
+// One wanted product and what became of it.
+struct ProductOutcome {
+  std::string name;
+  bool found = false;
+  double time_s = 0.0;  // when it was first seen
+  // Aisle searches begun while it was still wanted; a product seen outside any search counts
+  // the look that found it as one.
+  int attempts = 0;
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  // map frame, where its tag was seen
+};
+
+// One aisle search.
+struct AisleSearch {
+  int aisle_id = -1;
+  double start_s = 0.0;
+  double end_s = -1.0;  // -1 while it runs
+  std::vector<std::string> texts;  // the aisle's context when the search began
+};
+
+class SearchRobot {
+ public:
+  // 'wanted' names products of 'catalog'; an unknown name is an error of the caller (checked by
+  // UnknownProducts before).
+  SearchRobot(const SearchRobotOptions& options, ProductCatalog catalog, const std::vector<std::string>& wanted);
+  ~SearchRobot();
+
+  // One control cycle at robot time 'time_s': 'frame' is the sensor frame that arrived since the
+  // last cycle (null if none), 'tags' the product tags in view. Returns the command to drive
+  // until the next cycle.
+  VelocityCommand Update(double time_s, const frontend::SensorFrame* frame, const std::vector<TagSighting>& tags);
+
+  bool Done() const { return deliberation_.state() == SearchState::kDone; }
+
+  const std::vector<ProductOutcome>& products() const { return products_; }
+  const std::vector<Transition>& transitions() const { return deliberation_.transitions(); }
+  const std::vector<AisleSearch>& searches() const { return searches_; }
+  const std::vector<Aisle>& aisles() const { return aisle_tracker_.aisles(); }
+  // The robot's own estimate of where it drove: the session's pose at every cycle with a frame.
+  const std::vector<frontend::StampedPose>& driven() const { return driven_; }
+  // Wall time of every cycle, seconds (perception, mapping, planning and control).
+  const std::vector<double>& cycle_seconds() const { return cycle_seconds_; }
+  // Planner calls, and how many found no path.
+  int plans() const { return plans_; }
+  int failed_plans() const { return failed_plans_; }
+  // Texts of the landmarks that matched a wanted product's category (for the picture).
+  std::vector<std::string> MatchedTexts() const;
+  pipeline::SlamSession& session() { return *session_; }
+
+ private:
+  void Refresh(double time_s, const frontend::Pose2& pose);
+  void Deliberate(double time_s, const frontend::Pose2& pose, bool action_done);
+  void StartAction(const Action& action, double time_s, const frontend::Pose2& pose);
+  bool StartExplore(double time_s, const frontend::Pose2& pose);
+  bool StartAisleSearch(int aisle_id, double time_s, const frontend::Pose2& pose);
+  bool DriveTo(const Eigen::Vector2d& goal_m, const frontend::Pose2& pose);
+  bool ActionDone(const frontend::Pose2& pose) const;
+  void SeeTags(double time_s, const frontend::Pose2& pose, const std::vector<TagSighting>& tags);
+  std::vector<std::string> WantedCategories() const;
+  bool MayHoldWanted(const Aisle& aisle) const;
+  // Waypoints joined by straight segments where they are traversable, by planned paths elsewhere.
+  std::optional<Path> Connect(const std::vector<Eigen::Vector2d>& waypoints);
+
+  SearchRobotOptions options_;
+  ProductCatalog catalog_;
+  std::vector<const CatalogProduct*> wanted_;
+  std::vector<ProductOutcome> products_;
+  std::unique_ptr<pipeline::SlamSession> session_;
+  Deliberation deliberation_;
+  AisleTracker aisle_tracker_;
+  FrontierBlacklist blacklist_;
+  PathFollower follower_;
+
+  std::optional<frontend::Pose2> home_;
+  std::optional<frontend::LaserScan> last_scan_;
+  std::shared_ptr<TraversabilityMap> map_;
+  std::vector<Frontier> frontiers_;
+  std::vector<mapping::ContextLandmark> landmarks_;
+  double last_refresh_s_ = -1e9;
+  Action action_;
+  bool acting_ = false;
+  std::optional<Eigen::Vector2d> explore_goal_;
+  int searched_aisle_ = -1;
+  std::vector<int> searches_per_aisle_;  // by aisle id
+  std::vector<AisleSearch> searches_;
+  double blocked_since_s_ = -1.0;
+  bool replanned_while_blocked_ = false;
+  int plans_ = 0;
+  int failed_plans_ = 0;
+  std::uint32_t plan_seed_ = 0;
+  std::vector<frontend::StampedPose> driven_;
+  std::vector<double> cycle_seconds_;
+};
+
+// The names in 'wanted' that 'catalog' does not list.
+std::vector<std::string> UnknownProducts(const ProductCatalog& catalog, const std::vector<std::string>& wanted);
+
+}  // namespace contextslam::search
