@@ -14,6 +14,7 @@ target_sources(contextslam_cli PRIVATE
   optimize_command.cc
   progress_bar.cc
   search_command.cc
+  search_table_command.cc
   simulate_command.cc
   study_command.cc
   train_legs_command.cc

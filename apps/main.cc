@@ -13,6 +13,7 @@
 #include "apps/ocr_command.h"
 #include "apps/optimize_command.h"
 #include "apps/search_command.h"
+#include "apps/search_table_command.h"
 #include "apps/simulate_command.h"
 #include "apps/study_command.h"
 #include "apps/tags_command.h"
@@ -37,6 +38,8 @@ int main(int argc, char** argv) {
   CLI::App* optimize = contextslam::apps::AddOptimizeCommand(app, &optimize_options);
   contextslam::apps::SearchCommandOptions search_options;
   CLI::App* search = contextslam::apps::AddSearchCommand(app, &search_options);
+  contextslam::apps::SearchTableCommandOptions search_table_options;
+  CLI::App* search_table = contextslam::apps::AddSearchTableCommand(app, &search_table_options);
   contextslam::apps::StudyCommandOptions study_options;
   CLI::App* study = contextslam::apps::AddStudyCommand(app, &study_options);
   contextslam::apps::ConvertCommandOptions convert_options;
@@ -65,6 +68,7 @@ int main(int argc, char** argv) {
   if (bench->parsed()) return contextslam::apps::RunBenchCommand(bench_options);
   if (optimize->parsed()) return contextslam::apps::RunOptimizeCommand(optimize_options);
   if (search->parsed()) return contextslam::apps::RunSearchCommand(search_options);
+  if (search_table->parsed()) return contextslam::apps::RunSearchTableCommand(search_table_options);
   if (convert->parsed()) return contextslam::apps::RunConvertCommand(convert_options);
   if (info->parsed()) return contextslam::apps::RunInfoCommand(info_options);
   if (train_legs->parsed()) return contextslam::apps::RunTrainLegsCommand(train_legs_options);

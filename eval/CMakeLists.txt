@@ -14,6 +14,7 @@ target_sources(contextslam_eval PRIVATE
   route_follower.cc
   search_picture.cc
   search_run.cc
+  search_table.cc
   simulator.cc
   statistics.cc
   study_plots.cc

@@ -338,10 +338,11 @@ def make_grocery_store():
     bm.rect(7.55, 5.0, 7.9, 12.9)
     bm.rect(6.2, 0.1, 7.9, 0.6)  # checkout counter
     faces = [(0.45, 2.483), (2.983, 5.017), (5.517, 7.55)]
-    cats = [["DAIRY", "EGGS", "CHEESE"], ["BREAD", "BAKERY", "JAM", "HONEY"],
+    cats = [["DAIRY", "EGGS", "CHEESE"], ["BREAD", "CRACKERS", "CEREAL", "JAM", "HONEY"],
             ["FROZEN", "ICE CREAM", "PIZZA", "MEAT", "FISH"]]
     names = {"DAIRY": ("milk", "yogurt"), "EGGS": ("eggs", "egg whites"), "CHEESE": ("cheddar", "brie"),
-             "BREAD": ("bread", "bagels"), "BAKERY": ("muffins", "croissants"), "JAM": ("jam", "marmalade"),
+             "BREAD": ("bread", "bagels"), "CRACKERS": ("crackers", "rice cakes"), "CEREAL": ("cereal", "granola"),
+             "JAM": ("jam", "marmalade"),
              "HONEY": ("honey", "maple syrup"), "FROZEN": ("frozen peas", "frozen fries"),
              "ICE CREAM": ("ice cream", "sorbet"), "PIZZA": ("pizza", "calzone"), "MEAT": ("chicken", "beef"),
              "FISH": ("salmon", "tuna")}

@@ -39,7 +39,7 @@ landmarks:
   - {text: "EXIT", x: 4, y: 0.12, z: 2.3}
 signs:
   - {x: 1.467, y: 8.95, z: 2.7, yaw: 1.571, texts: ["DAIRY", "EGGS", "CHEESE"]}
-  - {x: 4, y: 8.95, z: 2.7, yaw: 1.571, texts: ["BREAD", "BAKERY", "JAM", "HONEY"]}
+  - {x: 4, y: 8.95, z: 2.7, yaw: 1.571, texts: ["BREAD", "CRACKERS", "CEREAL", "JAM", "HONEY"]}
   - {x: 6.533, y: 8.95, z: 2.7, yaw: 1.571, texts: ["FROZEN", "ICE CREAM", "PIZZA", "MEAT", "FISH"]}
 products:
   - {name: "milk", category: "DAIRY", tag: 100, x: 0.47, y: 5.6}
@@ -50,22 +50,24 @@ products:
   - {name: "brie", category: "CHEESE", tag: 105, x: 2.463, y: 12.5}
   - {name: "bread", category: "BREAD", tag: 106, x: 3.003, y: 5.6}
   - {name: "bagels", category: "BREAD", tag: 107, x: 4.997, y: 5.9}
-  - {name: "muffins", category: "BAKERY", tag: 108, x: 3.003, y: 7.8}
-  - {name: "croissants", category: "BAKERY", tag: 109, x: 4.997, y: 8.1}
-  - {name: "jam", category: "JAM", tag: 110, x: 3.003, y: 10}
-  - {name: "marmalade", category: "JAM", tag: 111, x: 4.997, y: 10.3}
-  - {name: "honey", category: "HONEY", tag: 112, x: 3.003, y: 12.2}
-  - {name: "maple syrup", category: "HONEY", tag: 113, x: 4.997, y: 12.5}
-  - {name: "frozen peas", category: "FROZEN", tag: 114, x: 5.537, y: 5.6}
-  - {name: "frozen fries", category: "FROZEN", tag: 115, x: 7.53, y: 5.9}
-  - {name: "ice cream", category: "ICE CREAM", tag: 116, x: 5.537, y: 7.25}
-  - {name: "sorbet", category: "ICE CREAM", tag: 117, x: 7.53, y: 7.55}
-  - {name: "pizza", category: "PIZZA", tag: 118, x: 5.537, y: 8.9}
-  - {name: "calzone", category: "PIZZA", tag: 119, x: 7.53, y: 9.2}
-  - {name: "chicken", category: "MEAT", tag: 120, x: 5.537, y: 10.55}
-  - {name: "beef", category: "MEAT", tag: 121, x: 7.53, y: 10.85}
-  - {name: "salmon", category: "FISH", tag: 122, x: 5.537, y: 12.2}
-  - {name: "tuna", category: "FISH", tag: 123, x: 7.53, y: 12.5}
+  - {name: "crackers", category: "CRACKERS", tag: 108, x: 3.003, y: 7.25}
+  - {name: "rice cakes", category: "CRACKERS", tag: 109, x: 4.997, y: 7.55}
+  - {name: "cereal", category: "CEREAL", tag: 110, x: 3.003, y: 8.9}
+  - {name: "granola", category: "CEREAL", tag: 111, x: 4.997, y: 9.2}
+  - {name: "jam", category: "JAM", tag: 112, x: 3.003, y: 10.55}
+  - {name: "marmalade", category: "JAM", tag: 113, x: 4.997, y: 10.85}
+  - {name: "honey", category: "HONEY", tag: 114, x: 3.003, y: 12.2}
+  - {name: "maple syrup", category: "HONEY", tag: 115, x: 4.997, y: 12.5}
+  - {name: "frozen peas", category: "FROZEN", tag: 116, x: 5.537, y: 5.6}
+  - {name: "frozen fries", category: "FROZEN", tag: 117, x: 7.53, y: 5.9}
+  - {name: "ice cream", category: "ICE CREAM", tag: 118, x: 5.537, y: 7.25}
+  - {name: "sorbet", category: "ICE CREAM", tag: 119, x: 7.53, y: 7.55}
+  - {name: "pizza", category: "PIZZA", tag: 120, x: 5.537, y: 8.9}
+  - {name: "calzone", category: "PIZZA", tag: 121, x: 7.53, y: 9.2}
+  - {name: "chicken", category: "MEAT", tag: 122, x: 5.537, y: 10.55}
+  - {name: "beef", category: "MEAT", tag: 123, x: 7.53, y: 10.85}
+  - {name: "salmon", category: "FISH", tag: 124, x: 5.537, y: 12.2}
+  - {name: "tuna", category: "FISH", tag: 125, x: 7.53, y: 12.5}
 people:
   - {type: walker, waypoints: [[1, 3], [6, 3], [6, 1.5]], speed: 0.8}
   - {type: walker, waypoints: [[4.2, 5.5], [4.2, 13.2], [6.5, 13.2]], speed: 0.6}
