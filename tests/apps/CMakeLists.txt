@@ -7,6 +7,7 @@ contextslam_add_test(apps_e2e_tests
     legs_command_test.cc
     map_command_test.cc
     optimize_command_test.cc
+    search_command_test.cc
     simulate_command_test.cc
     study_command_test.cc
   LIBS contextslam::cli nlohmann_json::nlohmann_json opencv_core opencv_imgcodecs

@@ -1,0 +1,74 @@
+// End-to-end: `contextslam search` in the store-like world finds a product closed loop, and the
+// run it records maps again.
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/testing/run_contextslam.h"
+#include "tests/testing/temp_dir.h"
+
+namespace contextslam::apps {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::RunContextslam;
+using testing::RunResult;
+
+const std::string kWorlds = std::string(CONTEXTSLAM_SOURCE_DIR) + "/eval/worlds/";
+
+nlohmann::json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in, nullptr, false);
+}
+
+TEST(SearchCommandTest, FindsOneProductInTheStoreAndItsRecordMapsAgain) {
+  testing::TempDir dir;
+  const std::string out = dir.File("tea");
+  const RunResult run = RunContextslam("search " + kWorlds + "store-like.yaml --products tea --seed 0 -o " + out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("tea: found"));
+  const nlohmann::json result = ReadJson(out + "/search.json");
+  ASSERT_FALSE(result.is_discarded());
+  ASSERT_EQ(result["products"].size(), 1u);
+  EXPECT_TRUE(result["products"][0]["found"].get<bool>());
+  EXPECT_GE(result["products"][0]["attempts"].get<int>(), 1);
+  EXPECT_EQ(result["collisions"].get<int>(), 0);
+  EXPECT_TRUE(result["finished"].get<bool>());
+  EXPECT_TRUE(result["returned_home"].get<bool>());
+  // The robot reports the tag where the world puts tea (2.8, 0.42): its map frame is the
+  // world's (odometry starts at the true start) up to the map's error, a few centimetres here.
+  const auto& position = result["products"][0]["position_m"];
+  EXPECT_NEAR(position[0].get<double>(), 2.8, 0.3);
+  EXPECT_NEAR(position[1].get<double>(), 0.42, 0.3);
+  // The state machine went through exploring, an aisle search and the return home.
+  std::vector<std::string> states;
+  for (const auto& t : result["transitions"]) states.push_back(t["to"].get<std::string>());
+  EXPECT_THAT(states, ::testing::Contains("search-aisle"));
+  EXPECT_THAT(states, ::testing::Contains("finish-search"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/search.png"));
+
+  const RunResult map = RunContextslam("map " + out + "/search.clf.gz -o " + dir.File("map") + " --method rbpf");
+  ASSERT_EQ(map.exit_code, 0) << map.output;
+  const RunResult eval =
+      RunContextslam("eval " + dir.File("map") + "/trajectory.tum --truth " + out + "/search.clf.gz --json");
+  ASSERT_EQ(eval.exit_code, 0) << eval.output;
+  const nlohmann::json figures = nlohmann::json::parse(eval.output.substr(eval.output.find('{')), nullptr, false);
+  ASSERT_FALSE(figures.is_discarded()) << eval.output;
+  EXPECT_LT(figures["rmse_m"].get<double>(), 0.3) << eval.output;
+}
+
+TEST(SearchCommandTest, RejectsAProductTheCatalogDoesNotHave) {
+  testing::TempDir dir;
+  const RunResult run =
+      RunContextslam("search " + kWorlds + "store-like.yaml --products tea,unicorns -o " + dir.File("out"));
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_THAT(run.output, HasSubstr("store-like-products.yaml"));
+  EXPECT_THAT(run.output, HasSubstr("'unicorns'"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("out/search.json")));
+}
+
+}  // namespace
+}  // namespace contextslam::apps
