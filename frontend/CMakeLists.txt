@@ -21,6 +21,7 @@ target_sources(contextslam_frontend PRIVATE
   ros_bag_topics.cc
   ros_bag_writer.cc
   ros_conversions.cc
+  sensor_frame_builder.cc
   sensor_frames.cc
   trajectory_io.cc
 )

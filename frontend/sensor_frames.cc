@@ -1,5 +1,7 @@
 #include "frontend/sensor_frames.h"
 
+#include "frontend/sensor_frame_builder.h"
+
 namespace contextslam::frontend {
 
 namespace {
@@ -8,26 +10,14 @@ namespace {
 template <typename Log, typename TakeScan>
 std::vector<SensorFrame> BuildFrames(Log& log, TakeScan&& take_scan) {
   std::vector<SensorFrame> frames;
-  std::vector<ContextObservation> pending_context;
-  const CarmenOdometry* last_odometry = nullptr;
+  SensorFrameBuilder builder;
   for (auto& message : log.messages) {
     if (const auto* context = std::get_if<CarmenContext>(&message)) {
-      pending_context.insert(pending_context.end(), context->observations.begin(), context->observations.end());
+      builder.AddContext(*context);
     } else if (const auto* odometry = std::get_if<CarmenOdometry>(&message)) {
-      last_odometry = odometry;
+      builder.AddOdometry(*odometry);
     } else if (auto* laser = std::get_if<CarmenLaser>(&message)) {
-      SensorFrame frame;
-      frame.timestamp_s = laser->stamp.timestamp_s;
-      frame.scan = take_scan(*laser);
-      frame.odometry.timestamp_s = laser->stamp.timestamp_s;
-      frame.odometry.pose = laser->robot_pose;
-      if (last_odometry != nullptr) {
-        frame.odometry.tv_mps = last_odometry->odometry.tv_mps;
-        frame.odometry.rv_radps = last_odometry->odometry.rv_radps;
-      }
-      frame.context = std::move(pending_context);
-      pending_context.clear();
-      frames.push_back(std::move(frame));
+      frames.push_back(builder.MakeFrame(*laser, take_scan(*laser)));
     }
   }
   return frames;
