@@ -49,19 +49,25 @@ Eigen::Vector2d People::BodyPosition(std::size_t i, double t_s, double* heading_
   return p.center_m + p.radius_m * Eigen::Vector2d(std::cos(angle), std::sin(angle));
 }
 
+std::array<Circle, 2> People::PersonLegs(std::size_t i, double t_s) const {
+  double heading = 0.0;
+  const Eigen::Vector2d body = BodyPosition(i, t_s, &heading);
+  const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
+  const Eigen::Vector2d left(-forward.y(), forward.x());
+  const double gait = 2.0 * M_PI * paths_[i].speed_mps * t_s / options_.stride_length_m;
+  const double swing = options_.swing_amplitude_m * std::sin(gait);
+  const double half = 0.5 * options_.leg_separation_m;
+  return {Circle{body + half * left + swing * forward, options_.leg_radius_m},
+          Circle{body - half * left - swing * forward, options_.leg_radius_m}};
+}
+
 void People::Legs(double t_s, std::vector<Circle>* legs) const {
   legs->clear();
   legs->reserve(2 * paths_.size());
   for (std::size_t i = 0; i < paths_.size(); ++i) {
-    double heading = 0.0;
-    const Eigen::Vector2d body = BodyPosition(i, t_s, &heading);
-    const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
-    const Eigen::Vector2d left(-forward.y(), forward.x());
-    const double gait = 2.0 * M_PI * paths_[i].speed_mps * t_s / options_.stride_length_m;
-    const double swing = options_.swing_amplitude_m * std::sin(gait);
-    const double half = 0.5 * options_.leg_separation_m;
-    legs->push_back({body + half * left + swing * forward, options_.leg_radius_m});
-    legs->push_back({body - half * left - swing * forward, options_.leg_radius_m});
+    const std::array<Circle, 2> pair = PersonLegs(i, t_s);
+    legs->push_back(pair[0]);
+    legs->push_back(pair[1]);
   }
 }
 

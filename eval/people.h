@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
@@ -29,7 +30,10 @@ class People {
   // time 't_s' (seconds since the start).
   Eigen::Vector2d BodyPosition(std::size_t i, double t_s, double* heading_rad = nullptr) const;
 
-  // Every leg circle at time 't_s' (two per person).
+  // The two leg circles of person 'i' at time 't_s' of its own walk.
+  std::array<Circle, 2> PersonLegs(std::size_t i, double t_s) const;
+
+  // Every leg circle at time 't_s' (two per person, in person order).
   std::vector<Circle> Legs(double t_s) const;
   void Legs(double t_s, std::vector<Circle>* legs) const;
 
