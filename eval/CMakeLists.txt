@@ -3,6 +3,7 @@ add_library(contextslam_eval STATIC)
 add_library(contextslam::eval ALIAS contextslam_eval)
 target_sources(contextslam_eval PRIVATE
   child_process.cc
+  closed_loop_world.cc
   context_camera.cc
   leg_dataset.cc
   map_wall_fit.cc
@@ -11,6 +12,7 @@ target_sources(contextslam_eval PRIVATE
   plot_axes.cc
   people.cc
   product_camera.cc
+  robot_contact.cc
   route_follower.cc
   simulator.cc
   statistics.cc
@@ -30,6 +32,7 @@ target_sources(contextslam_eval PRIVATE
   world_population.cc
   world_render.cc
   yaml_reader.cc
+  yielding_people.cc
 )
 target_link_libraries(contextslam_eval
   PUBLIC contextslam::pipeline contextslam::frontend Eigen3::Eigen ${CONTEXTSLAM_YAML_TARGET}

@@ -2,13 +2,22 @@
 
 #include <cstdint>
 #include <optional>
+#include <random>
+#include <string>
 #include <vector>
 
+#include "eval/context_camera.h"
+#include "eval/lidar_simulator.h"
+#include "eval/odometry_noise.h"
 #include "eval/product_camera.h"
+#include "eval/route_follower.h"
 #include "eval/world.h"
+#include "eval/world_population.h"
+#include "eval/yielding_people.h"
 #include "frontend/carmen_log.h"
 #include "frontend/pose2.h"
 #include "frontend/sensor_frame.h"
+#include "frontend/sensor_frame_builder.h"
 
 namespace contextslam::eval {
 
@@ -39,6 +48,12 @@ struct StepSensors {
 // (a walker waits while the robot stands on its way: people do not walk into a robot); scans,
 // odometry, context and product sightings come at the world's rates. Everything is recorded as
 // a CARMEN log with TRUEPOS, as Simulate writes it, so `map` and `eval` replay the run.
+// Commands turning faster than this are limited to it, rad/s.
+constexpr double kMaxTurnRateRadps = 1.5;
+
+// How close (the gap between leg and robot, metres) a walker comes before it waits.
+constexpr double kPersonKeepClearM = 0.05;
+
 class ClosedLoopWorld {
  public:
   ClosedLoopWorld(const World& world, const ClosedLoopOptions& options);
@@ -48,10 +63,43 @@ class ClosedLoopWorld {
 
   double time_s() const;
   frontend::Pose2 true_pose() const;
-  int collisions() const;          // contacts begun so far (a contact that lasts counts once)
-  double distance_m() const;       // driven so far
+  int collisions() const;     // contacts begun so far (a contact that lasts counts once)
+  double distance_m() const;  // driven so far
   const frontend::CarmenLog& log() const;
   const World& world() const;
+  std::size_t people() const;  // the people walking in it (after ClosedLoopOptions::people)
+
+ private:
+  ClosedLoopWorld(const World& world, const ClosedLoopOptions& options, Population population);
+
+  // One substep of 'command_': moves the robot unless it would touch a wall or a leg (then
+  // returns true), then the people, then the odometry.
+  bool MoveOneStep();
+  // Writes the messages due at the current time and makes a frame of the scan among them.
+  void EmitDueMessages();
+
+  World world_;
+  ClosedLoopOptions options_;
+  std::mt19937_64 lidar_rng_;
+  std::mt19937_64 odometry_rng_;
+  std::mt19937_64 context_rng_;
+  YieldingPeople people_;
+  ContextCamera context_camera_;
+  ProductCamera product_camera_;
+  LidarSimulator lidar_;
+  OdometryNoise odometry_;
+  frontend::Pose2 true_pose_;
+  VelocityCommand command_;
+  std::size_t k_ = 0;  // substeps so far; the time is k_ * step_s, as in the offline simulator
+  std::size_t odometry_messages_ = 0;
+  std::size_t scans_ = 0;
+  std::size_t context_frames_ = 0;
+  bool in_contact_ = false;
+  int collisions_ = 0;
+  double distance_m_ = 0.0;
+  frontend::CarmenLog log_;
+  frontend::SensorFrameBuilder frame_builder_;
+  std::vector<frontend::SensorFrame> unreturned_frames_;  // made since the last Step returned
 };
 
 }  // namespace contextslam::eval

@@ -17,3 +17,4 @@ contextslam_add_test(eval_leg_dataset_test SOURCES leg_dataset_test.cc LIBS cont
 contextslam_add_test(eval_map_wall_fit_test SOURCES map_wall_fit_test.cc LIBS contextslam::eval)
 contextslam_add_test(eval_vision_images_test SOURCES sign_images_test.cc tag_images_test.cc
                      LIBS contextslam::eval_vision opencv_imgproc)
+contextslam_add_test(eval_closed_loop_world_test SOURCES closed_loop_world_test.cc LIBS contextslam::eval)
