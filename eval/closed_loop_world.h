@@ -43,22 +43,23 @@ struct StepSensors {
   bool collided = false;  // the robot touched a wall or a person during the step
 };
 
-// The simulator as a world the robot acts in: velocity commands in, sensors out. The robot is a
-// unicycle integrated at step_s with the odometry noise model of Simulate; people keep moving
-// (a walker waits while the robot stands on its way: people do not walk into a robot); scans,
-// odometry, context and product sightings come at the world's rates. Everything is recorded as
-// a CARMEN log with TRUEPOS, as Simulate writes it, so `map` and `eval` replay the run.
 // Commands turning faster than this are limited to it, rad/s.
 constexpr double kMaxTurnRateRadps = 1.5;
 
 // How close (the gap between leg and robot, metres) a walker comes before it waits.
 constexpr double kPersonKeepClearM = 0.05;
 
+// The simulator as a world the robot acts in: velocity commands in, sensors out. The robot is a
+// unicycle integrated at step_s with the odometry noise model of Simulate; people keep moving
+// (a walker waits while the robot stands on its way: people do not walk into a robot); scans,
+// odometry, context and product sightings come at the world's rates. Everything is recorded as
+// a CARMEN log with TRUEPOS, as Simulate writes it, so `map` and `eval` replay the run.
 class ClosedLoopWorld {
  public:
   ClosedLoopWorld(const World& world, const ClosedLoopOptions& options);
 
-  // Drives with 'command' (limited to the robot's speed) for 'duration_s' of robot time.
+  // Drives with 'command' (limited to the robot's speed and kMaxTurnRateRadps) for 'duration_s' of
+  // robot time (rounded to whole step_s).
   StepSensors Step(double v_mps, double w_radps, double duration_s);
 
   double time_s() const;
