@@ -15,6 +15,12 @@ struct AisleOptions {
   double w_min_m = 1.0;  // free width between the walls
   double w_max_m = 2.5;
   double l_min_m = 3.0;  // length of the centre line
+  // Occupied or unknown blobs smaller than this inside free space are noise (people, specks)
+  // and are treated as free.
+  double max_speck_area_m2 = 0.1;
+  // Stretches of the centre line this long may lack a wall on one side (a gap in a shelf, a
+  // cross passage) and still belong to the aisle.
+  double max_wall_gap_m = 0.5;
 };
 
 struct Aisle {
@@ -36,7 +42,9 @@ std::vector<Aisle> DetectAisles(const GridRaster& raster, const std::vector<mapp
                                 const AisleOptions& options = {});
 
 // Keeps aisle ids stable across detections on a growing map: an aisle that overlaps one found
-// before keeps its id; new ones get the next id.
+// before (parallel centre lines, less than half a width apart, overlapping along their length)
+// keeps its id; new ones get the next id. An aisle missing from one detection and found again
+// later gets its old id back.
 class AisleTracker {
  public:
   explicit AisleTracker(const AisleOptions& options = {}) : options_(options) {}
@@ -46,6 +54,7 @@ class AisleTracker {
  private:
   AisleOptions options_;
   std::vector<Aisle> aisles_;
+  std::vector<Aisle> seen_;  // the latest shape of every aisle ever found, by id
   int next_id_ = 0;
 };
 

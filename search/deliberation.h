@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -61,10 +62,23 @@ class Deliberation {
   const std::vector<Transition>& transitions() const { return transitions_; }
 
  private:
+  void MoveTo(SearchState to, double time_s, std::string reason);
+  // Times 'aisle' was searched: the input's count, or the searches this deliberation saw end.
+  int Searches(const AisleStatus& aisle) const;
+  static const AisleStatus* Find(const DeliberationInput& input, int aisle_id);
+  // The nearest aisle searched fewer than max_searches_per_aisle times (of interest only, or
+  // the least searched), or -1.
+  int NearestAisle(const DeliberationInput& input, bool interesting_only) const;
+  // The aisle the strategy searches next from Explore, or -1 (explore on, or finish); sets
+  // next_reason_.
+  int NextAisle(const DeliberationInput& input);
+
   DeliberationOptions options_;
   SearchState state_ = SearchState::kExplore;
   std::vector<Transition> transitions_;
   Action current_;
+  std::map<int, int> completed_searches_;  // aisle id -> searches that ended
+  std::string next_reason_;
 };
 
 }  // namespace contextslam::search

@@ -1,4 +1,9 @@
 contextslam_add_test(search_tests
   SOURCES
+    aisles_test.cc
+    aisles_world_test.cc
+    deliberation_test.cc
+    frontiers_test.cc
     grid_raster_test.cc
-  LIBS contextslam::search)
+    product_catalog_test.cc
+  LIBS contextslam::search opencv_imgproc ${CONTEXTSLAM_YAML_TARGET})

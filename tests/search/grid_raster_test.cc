@@ -1,6 +1,7 @@
 #include "search/grid_raster.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/core.hpp>
 
 namespace contextslam::search {
 namespace {

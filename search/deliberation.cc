@@ -1,0 +1,136 @@
+// The action-deliberation state machine of Figure 3 (Section 3.6). Aisle Found commits to an
+// aisle; the kSearchAisle action it asks for includes driving to the aisle's nearer entrance,
+// so Aisle Found passes to Search Aisle within the same step.
+#include "search/deliberation.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace contextslam::search {
+const char* SearchStateName(SearchState state) {
+  switch (state) {
+    case SearchState::kExplore:
+      return "explore";
+    case SearchState::kAisleFound:
+      return "aisle-found";
+    case SearchState::kSearchAisle:
+      return "search-aisle";
+    case SearchState::kFinishSearch:
+      return "finish-search";
+    case SearchState::kDone:
+      return "done";
+  }
+  return "unknown";
+}
+
+Deliberation::Deliberation(const DeliberationOptions& options) : options_(options) {}
+
+int Deliberation::Searches(const AisleStatus& aisle) const {
+  const auto counted = completed_searches_.find(aisle.id);
+  return std::max(aisle.searches, counted == completed_searches_.end() ? 0 : counted->second);
+}
+
+void Deliberation::MoveTo(SearchState to, double time_s, std::string reason) {
+  transitions_.push_back({time_s, state_, to, std::move(reason)});
+  state_ = to;
+}
+
+Action Deliberation::Step(const DeliberationInput& input) {
+  const double t = input.time_s;
+  // Each pass either settles on an action or moves to another state; at most a few passes.
+  for (int pass = 0; pass < 8; ++pass) {
+    if (input.all_products_found && state_ != SearchState::kFinishSearch && state_ != SearchState::kDone) {
+      MoveTo(SearchState::kFinishSearch, t, "all products found");
+      continue;
+    }
+    switch (state_) {
+      case SearchState::kExplore: {
+        const int aisle = NextAisle(input);
+        if (aisle >= 0) {
+          MoveTo(SearchState::kAisleFound, t, next_reason_);
+          current_ = {Action::Kind::kSearchAisle, aisle};
+          continue;
+        }
+        if (input.frontier_left) return current_ = {Action::Kind::kExplore, -1};
+        MoveTo(SearchState::kFinishSearch, t, "no frontier left and no aisle left to search");
+        continue;
+      }
+      case SearchState::kAisleFound:
+        MoveTo(SearchState::kSearchAisle, t, "to aisle " + std::to_string(current_.aisle_id) + "'s entrance");
+        return current_;
+      case SearchState::kSearchAisle: {
+        if (!input.action_done) return current_;
+        const int aisle = current_.aisle_id;
+        const int searches = ++completed_searches_[aisle];
+        const AisleStatus* status = Find(input, aisle);
+        if (options_.strategy == SearchStrategy::kContext && status != nullptr && status->of_interest &&
+            std::max(searches, status->searches) < options_.max_searches_per_aisle) {
+          MoveTo(SearchState::kSearchAisle, t,
+                 "aisle " + std::to_string(aisle) + " searched " + std::to_string(searches) +
+                     " times and may still hold a wanted product");
+          return current_;
+        }
+        MoveTo(SearchState::kExplore, t, "aisle " + std::to_string(aisle) + " searched");
+        continue;
+      }
+      case SearchState::kFinishSearch:
+        if (input.at_home) {
+          MoveTo(SearchState::kDone, t, "at home");
+          continue;
+        }
+        return current_ = {Action::Kind::kReturnHome, -1};
+      case SearchState::kDone:
+        return current_ = {Action::Kind::kStop, -1};
+    }
+  }
+  return current_;
+}
+
+const AisleStatus* Deliberation::Find(const DeliberationInput& input, int aisle_id) {
+  for (const AisleStatus& aisle : input.aisles) {
+    if (aisle.id == aisle_id) return &aisle;
+  }
+  return nullptr;
+}
+
+int Deliberation::NearestAisle(const DeliberationInput& input, bool interesting_only) const {
+  int best = -1;
+  std::pair<int, double> best_key(std::numeric_limits<int>::max(), 0.0);
+  for (const AisleStatus& aisle : input.aisles) {
+    const int searches = Searches(aisle);
+    if (searches >= options_.max_searches_per_aisle || (interesting_only && !aisle.of_interest)) continue;
+    // Aisles of interest are searched again at once (Section 3.6.3), so only distance counts
+    // for them; otherwise the least searched first, so that a second round waits for the first.
+    const std::pair<int, double> key(interesting_only ? 0 : searches, aisle.travel_m);
+    if (best < 0 || key < best_key) best = aisle.id, best_key = key;
+  }
+  return best;
+}
+
+int Deliberation::NextAisle(const DeliberationInput& input) {
+  int aisle = -1;
+  switch (options_.strategy) {
+    case SearchStrategy::kContext:
+      aisle = NearestAisle(input, /*interesting_only=*/true);
+      if (aisle >= 0) {
+        next_reason_ = "aisle " + std::to_string(aisle) + " may hold a wanted product";
+        return aisle;
+      }
+      if (input.frontier_left) return -1;
+      aisle = NearestAisle(input, false);
+      next_reason_ = "no frontier left and nothing of interest: nearest unsearched aisle " + std::to_string(aisle);
+      return aisle;
+    case SearchStrategy::kNearestAisle:
+      aisle = NearestAisle(input, false);
+      next_reason_ = "nearest unsearched aisle " + std::to_string(aisle);
+      return aisle;
+    case SearchStrategy::kExploreAll:
+      if (input.frontier_left) return -1;
+      aisle = NearestAisle(input, false);
+      next_reason_ = "no frontier left: nearest unsearched aisle " + std::to_string(aisle);
+      return aisle;
+  }
+  return -1;
+}
+
+}  // namespace contextslam::search
