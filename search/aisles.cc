@@ -19,7 +19,7 @@ namespace {
 
 // An aisle in pixel coordinates (x = column, y = row) before it is turned into metres.
 struct Corridor {
-  cv::Point2d a, b;      // ends of the centre line
+  cv::Point2d a, b;  // ends of the centre line
   double width_cells = 0.0;
   double Length() const { return cv::norm(b - a); }
   cv::Point2d Direction() const { return (b - a) / std::max(Length(), 1e-9); }
@@ -48,8 +48,8 @@ cv::Mat1b AisleRidge(const cv::Mat1b& free, double min_half_cells, double max_ha
   cv::distanceTransform(free, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   cv::Mat1f neighbourhood_max;
   cv::dilate(distance, neighbourhood_max, cv::Mat());
-  cv::Mat1b ridge = (distance >= neighbourhood_max - 0.5f) & (distance >= min_half_cells) &
-                    (distance <= max_half_cells) & free;
+  cv::Mat1b ridge =
+      (distance >= neighbourhood_max - 0.5f) & (distance >= min_half_cells) & (distance <= max_half_cells) & free;
   return ridge;
 }
 
@@ -215,8 +215,8 @@ std::vector<Aisle> DetectAisles(const GridRaster& raster, const std::vector<mapp
 
   std::vector<cv::Vec4i> segments;
   const double min_length_cells = options.l_min_m / res;
-  cv::HoughLinesP(ridge, segments, 1.0, CV_PI / 180.0, static_cast<int>(min_length_cells / 4.0),
-                  min_length_cells / 3.0, options.max_wall_gap_m / res);
+  cv::HoughLinesP(ridge, segments, 1.0, CV_PI / 180.0, static_cast<int>(min_length_cells / 4.0), min_length_cells / 3.0,
+                  options.max_wall_gap_m / res);
 
   const CorridorSweeper sweeper(raster, free, options);
   std::vector<Corridor> candidates;

@@ -93,15 +93,17 @@ const AisleStatus* Deliberation::Find(const DeliberationInput& input, int aisle_
   return nullptr;
 }
 
-int Deliberation::NearestAisle(const DeliberationInput& input, bool interesting_only) const {
+int Deliberation::NearestAisle(const DeliberationInput& input, AisleFilter filter) const {
   int best = -1;
   std::pair<int, double> best_key(std::numeric_limits<int>::max(), 0.0);
   for (const AisleStatus& aisle : input.aisles) {
     const int searches = Searches(aisle);
-    if (searches >= options_.max_searches_per_aisle || (interesting_only && !aisle.of_interest)) continue;
-    // Aisles of interest are searched again at once (Section 3.6.3), so only distance counts
-    // for them; otherwise the least searched first, so that a second round waits for the first.
-    const std::pair<int, double> key(interesting_only ? 0 : searches, aisle.travel_m);
+    if (searches >= options_.max_searches_per_aisle) continue;
+    if (filter == AisleFilter::kOfInterest && !aisle.of_interest) continue;
+    if (filter == AisleFilter::kUnsearched && searches > 0) continue;
+    // An aisle of interest is searched again at once (Section 3.6.3), so only distance counts
+    // among them; otherwise the least searched first, so that a second round waits for the first.
+    const std::pair<int, double> key(filter == AisleFilter::kOfInterest ? 0 : searches, aisle.travel_m);
     if (best < 0 || key < best_key) best = aisle.id, best_key = key;
   }
   return best;
@@ -111,22 +113,22 @@ int Deliberation::NextAisle(const DeliberationInput& input) {
   int aisle = -1;
   switch (options_.strategy) {
     case SearchStrategy::kContext:
-      aisle = NearestAisle(input, /*interesting_only=*/true);
+      aisle = NearestAisle(input, AisleFilter::kOfInterest);
       if (aisle >= 0) {
         next_reason_ = "aisle " + std::to_string(aisle) + " may hold a wanted product";
         return aisle;
       }
       if (input.frontier_left) return -1;
-      aisle = NearestAisle(input, false);
+      aisle = NearestAisle(input, AisleFilter::kUnsearched);
       next_reason_ = "no frontier left and nothing of interest: nearest unsearched aisle " + std::to_string(aisle);
       return aisle;
     case SearchStrategy::kNearestAisle:
-      aisle = NearestAisle(input, false);
+      aisle = NearestAisle(input, AisleFilter::kAny);
       next_reason_ = "nearest unsearched aisle " + std::to_string(aisle);
       return aisle;
     case SearchStrategy::kExploreAll:
       if (input.frontier_left) return -1;
-      aisle = NearestAisle(input, false);
+      aisle = NearestAisle(input, AisleFilter::kAny);
       next_reason_ = "no frontier left: nearest unsearched aisle " + std::to_string(aisle);
       return aisle;
   }

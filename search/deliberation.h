@@ -28,9 +28,9 @@ struct AisleStatus {
 struct DeliberationInput {
   double time_s = 0.0;
   std::vector<AisleStatus> aisles;
-  bool frontier_left = true;       // a reachable, not blacklisted frontier exists
+  bool frontier_left = true;  // a reachable, not blacklisted frontier exists
   bool all_products_found = false;
-  bool action_done = false;        // the action last asked for has ended (reached, searched, failed)
+  bool action_done = false;  // the action last asked for has ended (reached, searched, failed)
   bool at_home = false;
 };
 
@@ -66,9 +66,10 @@ class Deliberation {
   // Times 'aisle' was searched: the input's count, or the searches this deliberation saw end.
   int Searches(const AisleStatus& aisle) const;
   static const AisleStatus* Find(const DeliberationInput& input, int aisle_id);
-  // The nearest aisle searched fewer than max_searches_per_aisle times (of interest only, or
-  // the least searched), or -1.
-  int NearestAisle(const DeliberationInput& input, bool interesting_only) const;
+  enum class AisleFilter { kOfInterest, kUnsearched, kAny };
+  // The nearest aisle searched fewer than max_searches_per_aisle times that passes 'filter'
+  // (for kAny and kUnsearched the least searched first), or -1.
+  int NearestAisle(const DeliberationInput& input, AisleFilter filter) const;
   // The aisle the strategy searches next from Explore, or -1 (explore on, or finish); sets
   // next_reason_.
   int NextAisle(const DeliberationInput& input);

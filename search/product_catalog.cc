@@ -57,8 +57,8 @@ CatalogProduct ReadProduct(const YAML::Node& node, std::size_t index) {
   }
   for (const auto& entry : categories) {
     const std::string text = entry.first.as<std::string>();
-    product.categories.emplace_back(text, Probability(entry.second, "probability of '" + text + "' for '" +
-                                                                         product.name + "'"));
+    product.categories.emplace_back(
+        text, Probability(entry.second, "probability of '" + text + "' for '" + product.name + "'"));
   }
   return product;
 }

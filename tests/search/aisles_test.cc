@@ -33,7 +33,7 @@ GridRaster TwoAisleStore() {
   Fill(&raster, 0, 120, 0, 255, kOccupied);
   Fill(&raster, 5, 115, 5, 240, kFree);
   for (int shelf_row : {10, 54, 98}) Fill(&raster, shelf_row, shelf_row + 8, 60, 240, kOccupied);
-  Fill(&raster, 5, 10, 60, 240, kUnknown);    // behind the lowest shelf: not seen
+  Fill(&raster, 5, 10, 60, 240, kUnknown);     // behind the lowest shelf: not seen
   Fill(&raster, 106, 115, 60, 240, kUnknown);  // behind the highest one
   return raster;
 }
@@ -50,8 +50,10 @@ TEST(DetectAisles, FindsTheAislesWithTheirWidthLengthAndEntrances) {
   const Aisle& upper = aisles[1];
   EXPECT_NEAR(upper.width_m, 1.8, 1.5 * kCell);
   EXPECT_NEAR(upper.length_m, 9.0, 2 * kCell);
-  const Eigen::Vector2d front = upper.entrance_a_m.x() < upper.entrance_b_m.x() ? upper.entrance_a_m : upper.entrance_b_m;
-  const Eigen::Vector2d back = upper.entrance_a_m.x() < upper.entrance_b_m.x() ? upper.entrance_b_m : upper.entrance_a_m;
+  const Eigen::Vector2d front =
+      upper.entrance_a_m.x() < upper.entrance_b_m.x() ? upper.entrance_a_m : upper.entrance_b_m;
+  const Eigen::Vector2d back =
+      upper.entrance_a_m.x() < upper.entrance_b_m.x() ? upper.entrance_b_m : upper.entrance_a_m;
   EXPECT_NEAR(front.x(), 60 * kCell, 2 * kCell);
   EXPECT_NEAR(back.x(), 240 * kCell, 2 * kCell);
   EXPECT_NEAR(front.y(), kUpperAisleY, kCell);

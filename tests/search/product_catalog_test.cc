@@ -13,7 +13,8 @@ const std::string kSource = CONTEXTSLAM_SOURCE_DIR;
 
 // Writes 'content' to a temporary file named after the running test; returns its path.
 std::string WriteCatalog(const std::string& content) {
-  const std::string path = ::testing::TempDir() + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
+  const std::string path =
+      ::testing::TempDir() + ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".yaml";
   std::ofstream(path) << content;
   return path;
 }
@@ -43,10 +44,10 @@ TEST(LikelyCategories, KeepsThoseAtLeastPhiMinMostLikelyFirst) {
 }
 
 TEST(AisleMayHold, MatchesContextWithinOneEdit) {
-  EXPECT_TRUE(AisleMayHold(AisleWithTexts({"CEREA1"}), {"CEREAL"}));   // an OCR substitution
+  EXPECT_TRUE(AisleMayHold(AisleWithTexts({"CEREA1"}), {"CEREAL"}));          // an OCR substitution
   EXPECT_TRUE(AisleMayHold(AisleWithTexts({"SALE", "cereal"}), {"CEREAL"}));  // case does not matter
-  EXPECT_TRUE(AisleMayHold(AisleWithTexts({"CERAL"}), {"CEREAL"}));    // a deletion
-  EXPECT_FALSE(AisleMayHold(AisleWithTexts({"CEREA11"}), {"CEREAL"}));  // distance 2
+  EXPECT_TRUE(AisleMayHold(AisleWithTexts({"CERAL"}), {"CEREAL"}));           // a deletion
+  EXPECT_FALSE(AisleMayHold(AisleWithTexts({"CEREA11"}), {"CEREAL"}));        // distance 2
   EXPECT_FALSE(AisleMayHold(AisleWithTexts({"CERE4L5"}), {"CEREAL"}));
   EXPECT_FALSE(AisleMayHold(AisleWithTexts({}), {"CEREAL"}));
   EXPECT_FALSE(AisleMayHold(AisleWithTexts({"CEREAL"}), {}));
@@ -102,10 +103,12 @@ TEST(LoadProductCatalog, ErrorsNameTheFileLineAndReason) {
   ExpectError("products:\n  - {name: tea, tag: 0, categories: {TEA: 0.8}, aisle: 2}\n", "unknown key 'aisle'", 2);
   ExpectError("phi: 0.3\nproducts: []\n", "unknown key 'phi'", 1);
   ExpectError("phi_min: 0.3\n", "'products' must be a list", 1);
-  ExpectError("products:\n  - {name: tea, tag: 0, categories: {TEA: 0.8}}\n  - {name: tea, tag: 1, categories: {TEA: 0.8}}\n",
-              "given twice", 3);
-  ExpectError("products:\n  - {name: tea, tag: 0, categories: {TEA: 0.8}}\n  - {name: gum, tag: 0, categories: {CANDY: 0.8}}\n",
-              "used twice", 3);
+  ExpectError(
+      "products:\n  - {name: tea, tag: 0, categories: {TEA: 0.8}}\n  - {name: tea, tag: 1, categories: {TEA: 0.8}}\n",
+      "given twice", 3);
+  ExpectError(
+      "products:\n  - {name: tea, tag: 0, categories: {TEA: 0.8}}\n  - {name: gum, tag: 0, categories: {CANDY: 0.8}}\n",
+      "used twice", 3);
 }
 
 // The catalogs of the evaluation worlds list every product of the world, with its tag, and
