@@ -65,25 +65,39 @@ class CorridorSweeper {
     cv::dilate(raster.state == kOccupied, occupied_near_, cv::Mat());  // walls with one-cell gaps
   }
 
-  // The aisle along the line through 'point' with 'direction', if there is one there.
+  // The aisle along the line through 'point' with 'direction', if there is one there. The
+  // line is then fitted to the corridor's middle and the sweep repeated along it, so that a
+  // segment a degree or two off the corridor's axis still gives its full length.
   bool Sweep(cv::Point2d point, cv::Point2d direction, Corridor* corridor) const {
-    const cv::Point2d normal(-direction.y, direction.x);
-    Profile profile = Measure(point, normal);
-    if (!profile.valid) return false;
-    point += normal * profile.offset;  // onto the corridor's centre line
-    const int forward = Extent(point, direction, normal, +1);
-    const int backward = Extent(point, direction, normal, -1);
-    if (forward + backward + 1 < min_length_cells_) return false;
-    // Width and centre from the valid samples along the whole stretch.
-    std::vector<double> widths, offsets;
-    for (int s = -backward; s <= forward; ++s) {
-      const Profile p = Measure(point + direction * s, normal);
-      if (p.valid) widths.push_back(p.width), offsets.push_back(p.offset);
+    for (int pass = 0; pass < 2; ++pass) {
+      const cv::Point2d normal(-direction.y, direction.x);
+      const Profile profile = Measure(point, normal);
+      if (!profile.valid) return false;
+      point += normal * profile.offset;  // onto the corridor's centre line
+      const int forward = Extent(point, direction, normal, +1);
+      const int backward = Extent(point, direction, normal, -1);
+      if (forward + backward + 1 < min_length_cells_) return false;
+      std::vector<cv::Point2f> middles;
+      std::vector<double> widths, offsets;
+      for (int s = -backward; s <= forward; ++s) {
+        const Profile p = Measure(point + direction * s, normal);
+        if (!p.valid) continue;
+        middles.push_back(point + direction * s + normal * p.offset);
+        widths.push_back(p.width), offsets.push_back(p.offset);
+      }
+      if (pass == 0) {
+        cv::Vec4f line;  // (dx, dy, x0, y0)
+        cv::fitLine(middles, line, cv::DIST_HUBER, 0, 0.01, 0.01);
+        const cv::Point2d fitted(line[0], line[1]);
+        direction = fitted.dot(direction) >= 0 ? fitted : -fitted;
+        point = cv::Point2d(line[2], line[3]);
+        continue;
+      }
+      const double offset = Median(offsets);
+      corridor->a = point - direction * backward + normal * offset;
+      corridor->b = point + direction * forward + normal * offset;
+      corridor->width_cells = Median(widths);
     }
-    const double offset = Median(offsets);
-    corridor->a = point - direction * backward + normal * offset;
-    corridor->b = point + direction * forward + normal * offset;
-    corridor->width_cells = Median(widths);
     return true;
   }
 

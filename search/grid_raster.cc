@@ -20,7 +20,8 @@ GridRaster RasterizeGrid(const mapping::OccupancyGrid& grid, const RasterOptions
     return raster;
   }
   raster.origin = {known.min.x - margin, known.min.y - margin};
-  raster.state = cv::Mat1b(known.Height() + 2 * margin, known.Width() + 2 * margin, static_cast<std::uint8_t>(kUnknown));
+  raster.state =
+      cv::Mat1b(known.Height() + 2 * margin, known.Width() + 2 * margin, static_cast<std::uint8_t>(kUnknown));
   for (int y = known.min.y; y <= known.max.y; ++y) {
     std::uint8_t* row = raster.state.ptr<std::uint8_t>(y - raster.origin.y);
     for (int x = known.min.x; x <= known.max.x; ++x) {

@@ -1,7 +1,5 @@
 #include "search/aisles.h"
 
-#include <algorithm>
-
 #include <gtest/gtest.h>
 
 #include "tests/search/raster_drawing.h"
@@ -19,10 +17,6 @@ mapping::ContextLandmark Landmark(const std::string& text, double x, double y) {
   landmark.text = text;
   landmark.mean_m = {x, y};
   return landmark;
-}
-
-bool Has(const std::vector<std::string>& texts, const std::string& text) {
-  return std::find(texts.begin(), texts.end(), text) != texts.end();
 }
 
 // A store in miniature: an open front area (columns 5-59) and, off it, two aisles running

@@ -2,10 +2,12 @@
 // perfect map (dark pixels occupied, the rest free) with each sign's texts as landmarks at the
 // sign.
 #include <algorithm>
+#include <random>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
+#include <opencv2/imgproc.hpp>
 
 #include "frontend/pgm_reader.h"
 #include "search/aisles.h"
@@ -105,6 +107,46 @@ TEST(DetectAislesInWorlds, GroceryStoreHasThreeAislesOfTwoMetres) {
     EXPECT_NEAR(aisle.entrance_a_m.x(), aisle.entrance_b_m.x(), 0.05);  // they run along y
   }
   ExpectOneAislePerSign(aisles, signs);
+}
+
+// The store as a SLAM map might show it: turned by 7 degrees, shelf faces only (unknown
+// inside), gaps in the faces and people as specks in the aisles.
+GridRaster NoisyTurnedStore(const GridRaster& store, std::mt19937* random) {
+  GridRaster raster = store;
+  cv::Mat1b faces = store.state.clone();
+  cv::Mat1b eroded;
+  cv::erode(store.state == kOccupied, eroded, cv::getStructuringElement(cv::MORPH_RECT, {5, 5}));
+  faces.setTo(static_cast<std::uint8_t>(kUnknown), eroded);
+  std::uniform_int_distribution<int> row(0, faces.rows - 1), col(0, faces.cols - 1);
+  for (int i = 0; i < 40; ++i) {
+    const cv::Point at(col(*random), row(*random));
+    if (faces(at) == kOccupied) cv::circle(faces, at, 1, kUnknown, cv::FILLED);  // a gap
+    if (faces(at) == kFree) cv::circle(faces, at, 1, kOccupied, cv::FILLED);     // a person's leg
+  }
+  const cv::Point2f centre(faces.cols / 2.0f, faces.rows / 2.0f);
+  cv::Mat turn = cv::getRotationMatrix2D(centre, 7.0, 1.0);
+  constexpr int kMargin = 40;  // cells around the store so that its corners stay in the raster
+  turn.at<double>(0, 2) += kMargin;
+  turn.at<double>(1, 2) += kMargin;
+  cv::warpAffine(faces, raster.state, turn, faces.size() + cv::Size(2 * kMargin, 2 * kMargin), cv::INTER_NEAREST,
+                 cv::BORDER_CONSTANT, kUnknown);
+  return raster;
+}
+
+TEST(DetectAislesInWorlds, StoreLikeTurnedAndNoisyStillHasThreeAisles) {
+  for (const unsigned seed : {1u, 2u, 3u, 4u, 5u, 6u}) {
+    std::mt19937 random(seed);
+    const GridRaster raster = NoisyTurnedStore(RasterizeWorld("store-like.pgm"), &random);
+    const std::vector<Aisle> aisles = DetectAisles(raster, {});
+    ASSERT_EQ(aisles.size(), 3u) << "seed " << seed;
+    for (const Aisle& aisle : aisles) {
+      EXPECT_NEAR(aisle.width_m, 1.8, 0.15) << "seed " << seed;
+      EXPECT_GT(aisle.length_m, 7.5) << "seed " << seed;
+      const Eigen::Vector2d along = (aisle.entrance_b_m - aisle.entrance_a_m).normalized();
+      EXPECT_NEAR(std::abs(std::atan2(along.y(), along.x())), 7.0 * M_PI / 180.0, 1.0 * M_PI / 180.0)
+          << "seed " << seed;
+    }
+  }
 }
 
 }  // namespace

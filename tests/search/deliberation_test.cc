@@ -31,7 +31,9 @@ DeliberationInput Input(double time_s, std::vector<AisleStatus> aisles, bool fro
 void ExpectAction(Deliberation* d, const DeliberationInput& input, Kind kind, int aisle_id = -1) {
   const Action action = d->Step(input);
   EXPECT_EQ(action.kind, kind) << "at t = " << input.time_s;
-  if (kind == Kind::kSearchAisle) EXPECT_EQ(action.aisle_id, aisle_id) << "at t = " << input.time_s;
+  if (kind == Kind::kSearchAisle) {
+    EXPECT_EQ(action.aisle_id, aisle_id) << "at t = " << input.time_s;
+  }
 }
 
 // A transition expected: when, between which states, and a part of its reason.

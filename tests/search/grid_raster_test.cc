@@ -14,7 +14,7 @@ TEST(GridRaster, EmptyGridIsAllUnknown) {
 }
 
 TEST(GridRaster, ThresholdsCellsAndKeepsTheirPlace) {
-  mapping::OccupancyGrid grid;  // 5 cm cells
+  mapping::OccupancyGrid grid;       // 5 cm cells
   grid.AddLogOdds({10, 20}, 2.0f);   // occupied
   grid.AddLogOdds({11, 20}, -2.0f);  // free
   grid.AddLogOdds({12, 20}, 0.2f);   // too uncertain: unknown
@@ -36,7 +36,7 @@ TEST(GridRaster, ThresholdsCellsAndKeepsTheirPlace) {
   EXPECT_EQ(raster.At(row + 5, col), kFree);
   EXPECT_EQ(raster.At(row + 1, col), kUnknown);
   EXPECT_TRUE(raster.Center(row, col).isApprox(grid.CellCenter({10, 20})));
-  EXPECT_EQ(raster.At(-1, 0), kUnknown);  // outside
+  EXPECT_EQ(raster.At(-1, 0), kUnknown);     // outside
   raster.ToPixel({-0.01, 0.0}, &row, &col);  // floor, not truncation, for negative metres
   EXPECT_EQ(col, -1 - raster.origin.x);
 }
