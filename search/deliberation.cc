@@ -66,8 +66,8 @@ Action Deliberation::Step(const DeliberationInput& input) {
         if (options_.strategy == SearchStrategy::kContext && status != nullptr && status->of_interest &&
             std::max(searches, status->searches) < options_.max_searches_per_aisle) {
           MoveTo(SearchState::kSearchAisle, t,
-                 "aisle " + std::to_string(aisle) + " searched " + std::to_string(searches) +
-                     " times and may still hold a wanted product");
+                 "aisle " + std::to_string(aisle) + " searched " + std::to_string(searches) + " of " +
+                     std::to_string(options_.max_searches_per_aisle) + " times and may still hold a wanted product");
           return current_;
         }
         MoveTo(SearchState::kExplore, t, "aisle " + std::to_string(aisle) + " searched");

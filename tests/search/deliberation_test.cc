@@ -101,7 +101,7 @@ TEST(Deliberation, ContextSearchesAislesOfInterestNearestFirstThenTheRestBeforeF
                            {4, State::kSearchAisle, State::kExplore, "aisle 2 searched"},
                            {4, State::kExplore, State::kAisleFound, "aisle 1 may hold"},
                            {4, State::kAisleFound, State::kSearchAisle, "aisle 1"},
-                           {5, State::kSearchAisle, State::kSearchAisle, "aisle 1 searched 1 times"},
+                           {5, State::kSearchAisle, State::kSearchAisle, "aisle 1 searched 1 of 2 times"},
                            {6, State::kSearchAisle, State::kExplore, "aisle 1 searched"},
                            {7, State::kExplore, State::kAisleFound, "no frontier left"},
                            {7, State::kAisleFound, State::kSearchAisle, "aisle 0"},
