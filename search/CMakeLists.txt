@@ -4,6 +4,16 @@ add_library(contextslam_search STATIC)
 add_library(contextslam::search ALIAS contextslam_search)
 target_sources(contextslam_search PRIVATE
   grid_raster.cc
+  path_follower.cc
+  path_planner.cc
+  travel_distance.cc
+  traversability.cc
 )
-target_link_libraries(contextslam_search PUBLIC contextslam::pipeline opencv_core)
+target_link_libraries(contextslam_search PUBLIC contextslam::pipeline opencv_core
+                                         PRIVATE opencv_imgproc ${CONTEXTSLAM_OMPL_LIBRARY})
+# OMPL 1.5 exports include directories, not a target; as system headers, its warnings are not ours.
+target_include_directories(contextslam_search SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 contextslam_target_options(contextslam_search)
+
+# Planning time on a store-sized map (Google Benchmark).
+contextslam_add_benchmark(bench_path_planner bench_path_planner.cc contextslam::search)
