@@ -5,7 +5,9 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
 
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
@@ -224,6 +226,38 @@ class TraversabilityChecker : public ob::StateValidityChecker {
   const TraversabilityMap& map_;
 };
 
+// Motions are checked on every pixel they touch, the same test as the final check of the
+// path, so a plan never fails it for a pixel corner that fell between two samples.
+class TraversabilityMotionValidator : public ob::MotionValidator {
+ public:
+  TraversabilityMotionValidator(const ob::SpaceInformationPtr& si, const TraversabilityMap& map)
+      : ob::MotionValidator(si), map_(map) {}
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    if (map_.SegmentTraversable(ToPoint(s1), ToPoint(s2))) {
+      ++valid_;
+      return true;
+    }
+    ++invalid_;
+    return false;
+  }
+
+  // The last valid point is found at half-cell steps, conservatively (one step back).
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+    if (checkMotion(s1, s2)) return true;
+    const Eigen::Vector2d a = ToPoint(s1), b = ToPoint(s2);
+    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / (0.5 * map_.raster().resolution_m))));
+    int k = 1;
+    while (k <= steps && map_.SegmentTraversable(a, a + (b - a) * (static_cast<double>(k) / steps))) ++k;
+    last_valid.second = static_cast<double>(k - 1) / steps;
+    if (last_valid.first != nullptr) si_->getStateSpace()->interpolate(s1, s2, last_valid.second, last_valid.first);
+    return false;
+  }
+
+ private:
+  const TraversabilityMap& map_;
+};
+
 ob::PlannerPtr MakePlanner(const std::string& name, const ob::SpaceInformationPtr& si, std::uint32_t seed) {
   if (name == "informed-rrtstar") return std::make_shared<SeededRrtStar<og::InformedRRTstar>>(si, seed);
   if (name == "rrtstar") return std::make_shared<SeededRrtStar<og::RRTstar>>(si, seed);
@@ -277,7 +311,8 @@ std::optional<Path> PlanPath(const TraversabilityMap& map, const Eigen::Vector2d
 
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<TraversabilityChecker>(si, map));
-  // Motions are checked every half cell, so none slips between two blocking cells.
+  si->setMotionValidator(std::make_shared<TraversabilityMotionValidator>(si, map));
+  // Half a cell, for whatever in OMPL still steps along motions by the resolution.
   si->setStateValidityCheckingResolution(0.5 * raster.resolution_m / space->getMaximumExtent());
   si->setup();
 
@@ -309,8 +344,8 @@ std::optional<Path> PlanPath(const TraversabilityMap& map, const Eigen::Vector2d
   simplifier.smoothBSpline(solution, 3);
   Path path = ToPath(solution);
 
-  // OMPL checks motions at discrete points; the path must pass our own segment check, else the
-  // unsimplified one is used, else there is none.
+  // Smoothing adds points OMPL did not check as states: the path must pass the segment check,
+  // else the unsimplified one is used, else there is none.
   if (!AllSegmentsTraversable(map, path)) path = raw;
   if (!AllSegmentsTraversable(map, path)) return std::nullopt;
   if (!path.back().isApprox(goal) && map.SegmentTraversable(path.back(), goal)) path.push_back(goal);

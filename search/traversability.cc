@@ -66,12 +66,44 @@ bool TraversabilityMap::IsTraversable(const Eigen::Vector2d& p) const {
 }
 
 bool TraversabilityMap::SegmentTraversable(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
-  const double step_m = 0.5 * raster_.resolution_m;
-  const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step_m)));
-  for (int i = 0; i <= steps; ++i) {
-    if (!IsTraversable(a + (b - a) * (static_cast<double>(i) / steps))) return false;
+  // Every pixel the segment touches, in order (Amanatides and Woo, "A Fast Voxel Traversal
+  // Algorithm", Eurographics 1987), so no pixel corner slips between two samples. Through a
+  // pixel corner exactly, both pixels beside the corner are checked too.
+  const double resolution = raster_.resolution_m;
+  const Eigen::Vector2d from(a.x() / resolution - raster_.origin.x, a.y() / resolution - raster_.origin.y);
+  const Eigen::Vector2d delta = (b - a) / resolution;  // in pixels
+  int row = 0, col = 0, end_row = 0, end_col = 0;
+  raster_.ToPixel(a, &row, &col);
+  raster_.ToPixel(b, &end_row, &end_col);
+  const auto clear = [this](int r, int c) {
+    return raster_.Contains(r, c) && clearance_m_(r, c) >= required_clearance_m();
+  };
+  if (!clear(row, col)) return false;
+  const int step_col = delta.x() > 0.0 ? 1 : -1, step_row = delta.y() > 0.0 ? 1 : -1;
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  const double t_delta_col = delta.x() != 0.0 ? 1.0 / std::abs(delta.x()) : kNever;
+  const double t_delta_row = delta.y() != 0.0 ? 1.0 / std::abs(delta.y()) : kNever;
+  double t_col = delta.x() != 0.0 ? ((col + (step_col > 0 ? 1 : 0)) - from.x()) / delta.x() : kNever;
+  double t_row = delta.y() != 0.0 ? ((row + (step_row > 0 ? 1 : 0)) - from.y()) / delta.y() : kNever;
+  const int crossings = std::abs(end_row - row) + std::abs(end_col - col);
+  for (int i = 0; i < crossings && (row != end_row || col != end_col); ++i) {
+    if (t_col < t_row) {
+      col += step_col;
+      t_col += t_delta_col;
+    } else if (t_row < t_col) {
+      row += step_row;
+      t_row += t_delta_row;
+    } else {
+      if (!clear(row, col + step_col) || !clear(row + step_row, col)) return false;
+      col += step_col;
+      row += step_row;
+      t_col += t_delta_col;
+      t_row += t_delta_row;
+      ++i;
+    }
+    if (!clear(row, col)) return false;
   }
-  return true;
+  return clear(end_row, end_col);
 }
 
 bool TraversabilityMap::NearestTraversable(const Eigen::Vector2d& p, double radius_m, Eigen::Vector2d* out) const {

@@ -23,7 +23,7 @@ class TraversabilityMap {
   // Distance from point 'p' (grid frame, metres) to the nearest blocking cell; 0 outside.
   double ClearanceM(const Eigen::Vector2d& p) const;
   bool IsTraversable(const Eigen::Vector2d& p) const;
-  // Whether every point of the segment a–b is traversable (checked at half-cell steps).
+  // Whether every point of the segment a–b is traversable (every pixel it touches is checked).
   bool SegmentTraversable(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
   // The traversable cell centre nearest 'p' within 'radius_m', or false.
   bool NearestTraversable(const Eigen::Vector2d& p, double radius_m, Eigen::Vector2d* out) const;
