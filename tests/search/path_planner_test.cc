@@ -22,6 +22,16 @@ GridRaster RoomWithGap() {
   return raster;
 }
 
+// Options whose wall-time safety net cannot bind even in a sanitized build, so that the
+// iteration count alone ends sampling and the plans repeat exactly.
+PlannerOptions Options(const std::string& planner = "informed-rrtstar", std::uint32_t seed = 1) {
+  PlannerOptions options;
+  options.planner = planner;
+  options.seed = seed;
+  options.max_time_s = 30.0;
+  return options;
+}
+
 const Eigen::Vector2d kStart(1.0, 1.0);
 const Eigen::Vector2d kGoal(5.0, 1.0);
 
@@ -59,8 +69,7 @@ class PathPlannerTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PathPlannerTest, PathGoesThroughTheGapAndKeepsClearance) {
   const TraversabilityMap map(RoomWithGap());
-  PlannerOptions options;
-  options.planner = GetParam();
+  const PlannerOptions options = Options(GetParam());
   const std::optional<Path> path = PlanPath(map, kStart, kGoal, options);
   ASSERT_TRUE(path.has_value());
   ASSERT_GE(path->size(), 3u);  // the straight line is blocked
@@ -73,13 +82,9 @@ INSTANTIATE_TEST_SUITE_P(Planners, PathPlannerTest, ::testing::Values("informed-
 
 TEST(PathPlannerDeterminismTest, SameSeedSamePathDifferentSeedOtherPath) {
   const TraversabilityMap map(RoomWithGap());
-  PlannerOptions options;
-  options.seed = 7;
-  const std::optional<Path> first = PlanPath(map, kStart, kGoal, options);
-  options.seed = 8;
-  const std::optional<Path> other = PlanPath(map, kStart, kGoal, options);
-  options.seed = 7;
-  const std::optional<Path> again = PlanPath(map, kStart, kGoal, options);
+  const std::optional<Path> first = PlanPath(map, kStart, kGoal, Options("informed-rrtstar", 7));
+  const std::optional<Path> other = PlanPath(map, kStart, kGoal, Options("informed-rrtstar", 8));
+  const std::optional<Path> again = PlanPath(map, kStart, kGoal, Options("informed-rrtstar", 7));
   ASSERT_TRUE(first && other && again);
   EXPECT_EQ(Format(*first), Format(*again));
   EXPECT_NE(Format(*first), Format(*other));
@@ -88,20 +93,17 @@ TEST(PathPlannerDeterminismTest, SameSeedSamePathDifferentSeedOtherPath) {
 // Prints the seed-7 path for SamePathInAnotherProcess, which runs this test in a new process.
 TEST(PathPlannerDeterminismTest, PrintPathForAnotherProcess) {
   if (std::getenv("CONTEXTSLAM_PRINT_PLAN") == nullptr) GTEST_SKIP() << "run by SamePathInAnotherProcess only";
-  PlannerOptions options;
-  options.seed = 7;
-  const std::optional<Path> path = PlanPath(TraversabilityMap(RoomWithGap()), kStart, kGoal, options);
+  const std::optional<Path> path =
+      PlanPath(TraversabilityMap(RoomWithGap()), kStart, kGoal, Options("informed-rrtstar", 7));
   ASSERT_TRUE(path.has_value());
   std::fputs(Format(*path).c_str(), stdout);
 }
 
 TEST(PathPlannerDeterminismTest, SamePathInAnotherProcess) {
-  PlannerOptions options;
-  options.seed = 7;
-  options.planner = "rrtstar";  // a different plan first, so this process's OMPL state moves on
-  ASSERT_TRUE(PlanPath(TraversabilityMap(RoomWithGap()), kStart, kGoal, options).has_value());
-  options.planner = "informed-rrtstar";
-  const std::optional<Path> here = PlanPath(TraversabilityMap(RoomWithGap()), kStart, kGoal, options);
+  // A different plan first, so that this process's OMPL state has moved on.
+  ASSERT_TRUE(PlanPath(TraversabilityMap(RoomWithGap()), kStart, kGoal, Options("rrtstar", 7)).has_value());
+  const std::optional<Path> here =
+      PlanPath(TraversabilityMap(RoomWithGap()), kStart, kGoal, Options("informed-rrtstar", 7));
   ASSERT_TRUE(here.has_value());
 
   const std::string command = "CONTEXTSLAM_PRINT_PLAN=1 '" + std::filesystem::read_symlink("/proc/self/exe").string() +
@@ -123,22 +125,22 @@ TEST(PathPlannerTest, NoPathToAnEnclosedGoal) {
   testing::Fill(&raster, 11, 91, 19, 19, kFree);
   const TraversabilityMap map(raster);
   ASSERT_TRUE(map.IsTraversable(kGoal));
-  EXPECT_FALSE(PlanPath(map, kStart, kGoal).has_value());
+  EXPECT_FALSE(PlanPath(map, kStart, kGoal, Options()).has_value());
 }
 
 TEST(PathPlannerTest, StartInTheWallMovesOffItAndOneFarOutsideHasNoPath) {
   const TraversabilityMap map(RoomWithGap());
-  const std::optional<Path> path = PlanPath(map, {0.1, 1.0}, kGoal);  // in the wall's inflation
+  const std::optional<Path> path = PlanPath(map, {0.1, 1.0}, kGoal, Options());  // in the wall's inflation
   ASSERT_TRUE(path.has_value());
   EXPECT_TRUE(map.IsTraversable(path->front()));
   EXPECT_LT((path->front() - Eigen::Vector2d(0.1, 1.0)).norm(), 0.5);
-  EXPECT_FALSE(PlanPath(map, {-1.0, 1.0}, kGoal).has_value());  // 1 m outside the map
+  EXPECT_FALSE(PlanPath(map, {-1.0, 1.0}, kGoal, Options()).has_value());  // 1 m outside the map
 }
 
 TEST(PathPlannerTest, PersonOnThePathBlocksItAndTheReplanAvoidsThem) {
   const GridRaster raster = RoomWithGap();
   const TraversabilityMap map(raster);
-  const std::optional<Path> path = PlanPath(map, kStart, kGoal);
+  const std::optional<Path> path = PlanPath(map, kStart, kGoal, Options());
   ASSERT_TRUE(path.has_value());
   EXPECT_FALSE(PathBlocked(map, *path, 0));
 
@@ -151,7 +153,7 @@ TEST(PathPlannerTest, PersonOnThePathBlocksItAndTheReplanAvoidsThem) {
   EXPECT_TRUE(PathBlocked(crowded_map, *path, 0));
   EXPECT_FALSE(PathBlocked(crowded_map, *path, path->size() - 1));  // the last waypoint is far away
 
-  const std::optional<Path> replanned = PlanPath(crowded_map, kStart, kGoal);
+  const std::optional<Path> replanned = PlanPath(crowded_map, kStart, kGoal, Options());
   ASSERT_TRUE(replanned.has_value());
   EXPECT_FALSE(PathBlocked(crowded_map, *replanned, 0));
   ExpectClearEverywhere(crowded_map, *replanned);
@@ -159,7 +161,7 @@ TEST(PathPlannerTest, PersonOnThePathBlocksItAndTheReplanAvoidsThem) {
 
 TEST(PathPlannerTest, StraightLineWhenNothingIsInTheWay) {
   const TraversabilityMap map(testing::Room(80, 120));
-  const std::optional<Path> path = PlanPath(map, kStart, kGoal);
+  const std::optional<Path> path = PlanPath(map, kStart, kGoal, Options());
   ASSERT_TRUE(path.has_value());
   ASSERT_EQ(path->size(), 2u);
   EXPECT_TRUE(path->back().isApprox(kGoal));
