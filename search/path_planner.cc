@@ -1,5 +1,6 @@
 #include "search/path_planner.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -354,8 +355,10 @@ std::optional<Path> PlanPath(const TraversabilityMap& map, const Eigen::Vector2d
 
 bool PathBlocked(const TraversabilityMap& map, const Path& path, std::size_t from_index) {
   if (from_index >= path.size()) return false;
-  if (!map.IsTraversable(path[from_index])) return true;
-  for (std::size_t i = from_index + 1; i < path.size(); ++i) {
+  if (path.size() == 1) return !map.IsTraversable(path[0]);
+  // The segment into 'from_index' is the one the robot drives on (PathFollower::next_index), so
+  // it is checked whole: an obstacle behind the robot on it costs a needless replan at worst.
+  for (std::size_t i = std::max<std::size_t>(from_index, 1); i < path.size(); ++i) {
     if (!map.SegmentTraversable(path[i - 1], path[i])) return true;
   }
   return false;

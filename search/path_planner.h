@@ -30,8 +30,8 @@ using Path = std::vector<Eigen::Vector2d>;  // waypoints, grid frame, start firs
 std::optional<Path> PlanPath(const TraversabilityMap& map, const Eigen::Vector2d& start_m,
                              const Eigen::Vector2d& goal_m, const PlannerOptions& options = {});
 
-// Whether the part of 'path' from waypoint 'from_index' on crosses space that is no longer
-// traversable in 'map' (a person stepped in, the map changed under it).
+// Whether the part of 'path' from waypoint 'from_index' on, and the segment leading to it,
+// crosses space that is no longer traversable in 'map' (a person stepped in, the map changed).
 bool PathBlocked(const TraversabilityMap& map, const Path& path, std::size_t from_index);
 
 }  // namespace contextslam::search

@@ -76,6 +76,9 @@ TEST_P(PathPlannerTest, PathGoesThroughTheGapAndKeepsClearance) {
   EXPECT_TRUE(path->front().isApprox(kStart, 1e-12));
   EXPECT_LE((path->back() - kGoal).norm(), options.goal_tolerance_m);
   ExpectClearEverywhere(map, *path);
+  const std::optional<Path> again = PlanPath(map, kStart, kGoal, options);
+  ASSERT_TRUE(again.has_value());
+  EXPECT_EQ(Format(*path), Format(*again));  // the same seed, the same path
 }
 
 INSTANTIATE_TEST_SUITE_P(Planners, PathPlannerTest, ::testing::Values("informed-rrtstar", "rrtstar", "prmstar"));
