@@ -7,3 +7,11 @@ contextslam_add_test(search_tests
     grid_raster_test.cc
     product_catalog_test.cc
   LIBS contextslam::search opencv_imgproc ${CONTEXTSLAM_YAML_TARGET})
+
+contextslam_add_test(search_planning_tests
+  SOURCES
+    path_follower_test.cc
+    path_planner_test.cc
+    travel_distance_test.cc
+    traversability_test.cc
+  LIBS contextslam::search)
