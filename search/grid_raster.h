@@ -19,6 +19,12 @@ struct RasterOptions {
   double free_log_odds = -0.4;
   // Unknown cells added around the known part, so that frontiers at its edge have neighbours.
   int margin_cells = 2;
+  // Far from the laser, beams pass a few cells apart and leave the floor between them unseen:
+  // unknown cells in gaps of free space up to this wide (a morphological closing of the free
+  // cells), and unknown holes of up to this many cells bordered mostly by free cells, are free.
+  // Otherwise they are frontiers that are not, and obstacles to the planner.
+  int free_gap_cells = 2;
+  int free_hole_max_cells = 200;
 };
 
 // A dense picture of an occupancy grid's known part, for OpenCV. Row r, column c is grid cell
@@ -43,5 +49,8 @@ struct GridRaster {
 };
 
 GridRaster RasterizeGrid(const mapping::OccupancyGrid& grid, const RasterOptions& options = {});
+
+// The gap and hole filling of RasterizeGrid (RasterOptions::free_gap_cells, free_hole_max_cells).
+void FillUnseenFloor(GridRaster* raster, int gap_cells, int hole_max_cells);
 
 }  // namespace contextslam::search

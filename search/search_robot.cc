@@ -23,6 +23,20 @@ Eigen::Vector2d Snapped(const TraversabilityMap& map, const Eigen::Vector2d& p) 
   return out;
 }
 
+// Marks the unknown cells within 'radius_m' of 'center_m' free: the robot stands there, so
+// nothing is there, though its own laser never saw the floor under and behind it.
+void ClearFootprint(const Eigen::Vector2d& center_m, double radius_m, GridRaster* raster) {
+  int row = 0, col = 0;
+  raster->ToPixel(center_m, &row, &col);
+  const int reach = static_cast<int>(std::ceil(radius_m / raster->resolution_m));
+  for (int r = row - reach; r <= row + reach; ++r) {
+    for (int c = col - reach; c <= col + reach; ++c) {
+      if (!raster->Contains(r, c) || raster->At(r, c) != kUnknown) continue;
+      if ((raster->Center(r, c) - center_m).norm() <= radius_m) raster->state(r, c) = kFree;
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> UnknownProducts(const ProductCatalog& catalog, const std::vector<std::string>& wanted) {
@@ -71,12 +85,19 @@ VelocityCommand SearchRobot::Update(double time_s, const frontend::SensorFrame* 
     return {};
   }
   const bool refresh_due = time_s - last_refresh_s_ >= options_.refresh_period_s;
-  const bool done = acting_ && ActionDone(pose);
+  const bool done = acting_ && ActionDone(time_s, pose);
   if (refresh_due || done || !acting_) {
     Refresh(time_s, pose);
     Deliberate(time_s, pose, done || !acting_);
   }
-  VelocityCommand command = Done() ? VelocityCommand{} : follower_.Command(pose, last_scan_ ? &*last_scan_ : nullptr);
+  VelocityCommand command;
+  if (look_heading_) {
+    // Turning on the spot to look at a frontier beside or behind the robot.
+    const double error = frontend::NormalizeAngle(*look_heading_ - pose.theta_rad);
+    command.w_radps = std::clamp(2.0 * error, -options_.follower.max_turn_radps, options_.follower.max_turn_radps);
+  } else if (!Done()) {
+    command = follower_.Command(pose, last_scan_ ? &*last_scan_ : nullptr);
+  }
   if (follower_.blocked()) {
     if (blocked_since_s_ < 0.0) blocked_since_s_ = time_s;
     const double blocked_for = time_s - blocked_since_s_;
@@ -119,8 +140,17 @@ void SearchRobot::Refresh(double time_s, const frontend::Pose2& pose) {
   last_refresh_s_ = time_s;
   const pipeline::SessionSnapshot snapshot = session_->Snapshot();
   landmarks_ = snapshot.landmarks;
-  map_ = std::make_shared<TraversabilityMap>(RasterizeGrid(snapshot.grid, options_.raster), options_.traversability);
-  frontiers_ = FindFrontiers(map_->raster(), options_.frontiers);
+  GridRaster raster = RasterizeGrid(snapshot.grid, options_.raster);
+  ClearFootprint(pose.Translation(), options_.traversability.robot_radius_m + options_.footprint_margin_m, &raster);
+  map_ = std::make_shared<TraversabilityMap>(std::move(raster), options_.traversability);
+  frontiers_.clear();
+  for (Frontier& frontier : FindFrontiers(map_->raster(), options_.frontiers)) {
+    // A frontier's goal lies next to the unknown, where the robot may not stand: it drives to
+    // the nearest point it may stand on instead, or not at all.
+    Eigen::Vector2d reach;
+    if (!map_->NearestTraversable(frontier.goal_m, options_.frontier_reach_m, &reach)) continue;
+    frontiers_.push_back({std::move(frontier), reach});
+  }
   aisle_tracker_.Update(map_->raster(), landmarks_);
   if (acting_ && !follower_.Finished() && PathBlocked(*map_, follower_.path(), follower_.next_index())) {
     // The map changed under the path (a person stepped in, a wall appeared): plan again.
@@ -161,8 +191,8 @@ void SearchRobot::Deliberate(double time_s, const frontend::Pose2& pose, bool ac
   input.all_products_found = std::all_of(products_.begin(), products_.end(), [](auto& p) { return p.found; });
   input.at_home = home_ && (pose.Translation() - home_->Translation()).norm() <= options_.home_tolerance_m;
   input.frontier_left = false;
-  for (const Frontier& frontier : frontiers_) {
-    if (!blacklist_.IsBlacklisted(frontier.goal_m, time_s) && std::isfinite(field.DistanceM(frontier.goal_m))) {
+  for (const ReachableFrontier& frontier : frontiers_) {
+    if (!blacklist_.IsBlacklisted(frontier.frontier.goal_m, time_s) && std::isfinite(field.DistanceM(frontier.reach_m))) {
       input.frontier_left = true;
       break;
     }
@@ -186,6 +216,7 @@ void SearchRobot::StartAction(const Action& action, double time_s, const fronten
   if (searched_aisle_ >= 0 && !searches_.empty() && searches_.back().end_s < 0.0) searches_.back().end_s = time_s;
   searched_aisle_ = -1;
   explore_goal_.reset();
+  look_heading_.reset();
   action_ = action;
   acting_ = true;
   follower_.SetPath({});
@@ -211,25 +242,35 @@ bool SearchRobot::StartExplore(double time_s, const frontend::Pose2& pose) {
   // set off towards it.
   struct Candidate {
     double time_s;
-    Eigen::Vector2d goal_m;
+    Eigen::Vector2d goal_m;   // the frontier's
+    Eigen::Vector2d reach_m;  // where the robot drives to see it
+    Eigen::Vector2d centroid_m;
   };
   std::vector<Candidate> candidates;
-  for (const Frontier& frontier : frontiers_) {
-    if (blacklist_.IsBlacklisted(frontier.goal_m, time_s)) continue;
-    const double distance = field.DistanceM(frontier.goal_m);
+  for (const ReachableFrontier& frontier : frontiers_) {
+    if (blacklist_.IsBlacklisted(frontier.frontier.goal_m, time_s)) continue;
+    const double distance = field.DistanceM(frontier.reach_m);
     if (!std::isfinite(distance)) continue;
-    const std::vector<Eigen::Vector2d> cells = field.PathTo(frontier.goal_m);
+    const std::vector<Eigen::Vector2d> cells = field.PathTo(frontier.reach_m);
     double turn = 0.0;
     if (cells.size() > 1) {
       const Eigen::Vector2d towards = cells[std::min<std::size_t>(cells.size() - 1, 10)] - cells.front();
       turn = std::abs(frontend::NormalizeAngle(std::atan2(towards.y(), towards.x()) - pose.theta_rad));
     }
     candidates.push_back({distance / options_.follower.max_speed_mps + turn / options_.follower.max_turn_radps,
-                          frontier.goal_m});
+                          frontier.frontier.goal_m, frontier.reach_m,
+                          frontier.frontier.centroid_m});
   }
   std::sort(candidates.begin(), candidates.end(), [](auto& a, auto& b) { return a.time_s < b.time_s; });
   for (const Candidate& candidate : candidates) {
-    if (DriveTo(candidate.goal_m, pose)) {
+    if ((candidate.reach_m - pose.Translation()).norm() <= options_.look_instead_m) {
+      // Where the robot would stand to see it is where it stands: it turns to look instead.
+      const Eigen::Vector2d towards = candidate.centroid_m - pose.Translation();
+      look_heading_ = std::atan2(towards.y(), towards.x());
+      explore_goal_ = candidate.goal_m;
+      return true;
+    }
+    if (DriveTo(candidate.reach_m, pose)) {
       explore_goal_ = candidate.goal_m;
       return true;
     }
@@ -298,15 +339,26 @@ bool SearchRobot::DriveTo(const Eigen::Vector2d& goal_m, const frontend::Pose2& 
   return true;
 }
 
-bool SearchRobot::ActionDone(const frontend::Pose2& pose) const {
-  if (follower_.Finished()) return true;
+bool SearchRobot::FrontierStillThere() const {
+  for (const ReachableFrontier& frontier : frontiers_) {
+    if ((frontier.frontier.goal_m - *explore_goal_).norm() <= options_.frontier_reached_radius_m) return true;
+  }
+  return false;
+}
+
+bool SearchRobot::ActionDone(double time_s, const frontend::Pose2& pose) {
   if (action_.kind == Action::Kind::kExplore && explore_goal_) {
     // Explored once no frontier is left near the goal: the robot saw what it went for.
-    for (const Frontier& frontier : frontiers_) {
-      if ((frontier.goal_m - *explore_goal_).norm() <= options_.frontier_reached_radius_m) return false;
-    }
-    return true;
+    if (!FrontierStillThere()) return true;
+    const bool arrived =
+        look_heading_ ? std::abs(frontend::NormalizeAngle(*look_heading_ - pose.theta_rad)) <= options_.look_tolerance_rad
+                      : follower_.Finished();
+    // There, and the frontier is still there (a door closed by a person, a glass wall):
+    // counted against it, so that one that keeps failing is left alone for a while.
+    if (arrived) blacklist_.ReportFailure(*explore_goal_, time_s);
+    return arrived;
   }
+  if (follower_.Finished()) return true;
   if (action_.kind == Action::Kind::kSearchAisle) {
     // Nothing wanted is left that this aisle may hold.
     const auto& aisles = aisle_tracker_.aisles();
@@ -315,7 +367,6 @@ bool SearchRobot::ActionDone(const frontend::Pose2& pose) const {
       return true;
     }
   }
-  (void)pose;
   return false;
 }
 

@@ -39,12 +39,20 @@ struct SearchRobotOptions {
   // The map is read again (snapshot, frontiers, aisles, deliberation, path check) this often,
   // and whenever an action ends.
   double refresh_period_s = 1.0;
+  // A frontier is driven to at the traversable point nearest its goal within this distance.
+  double frontier_reach_m = 0.8;
+  // Unknown cells this far beyond the robot's radius around it are taken as free (its footprint).
+  double footprint_margin_m = 0.15;
   // An explore goal counts as reached when no frontier is left within this distance of it.
   double frontier_reached_radius_m = 0.6;
   // Stopped by an obstacle this long: plan around it; this long again: the action failed.
   double blocked_replan_s = 3.0;
   double blocked_fail_s = 12.0;
   double home_tolerance_m = 0.3;
+  // A frontier whose reach point is this close is looked at by turning on the spot, to within
+  // this heading.
+  double look_instead_m = 0.3;
+  double look_tolerance_rad = 0.2;
   // How far from an aisle's shelves its search lanes run, beyond the robot's clearance.
   double lane_margin_m = 0.05;
 };
@@ -110,7 +118,10 @@ class SearchRobot {
   bool StartExplore(double time_s, const frontend::Pose2& pose);
   bool StartAisleSearch(int aisle_id, double time_s, const frontend::Pose2& pose);
   bool DriveTo(const Eigen::Vector2d& goal_m, const frontend::Pose2& pose);
-  bool ActionDone(const frontend::Pose2& pose) const;
+  // Whether the action under way has ended (an explore goal that ends with its frontier still
+  // there counts as a failure against it).
+  bool ActionDone(double time_s, const frontend::Pose2& pose);
+  bool FrontierStillThere() const;
   void SeeTags(double time_s, const frontend::Pose2& pose, const std::vector<TagSighting>& tags);
   std::vector<std::string> WantedCategories() const;
   bool MayHoldWanted(const Aisle& aisle) const;
@@ -130,12 +141,17 @@ class SearchRobot {
   std::optional<frontend::Pose2> home_;
   std::optional<frontend::LaserScan> last_scan_;
   std::shared_ptr<TraversabilityMap> map_;
-  std::vector<Frontier> frontiers_;
+  struct ReachableFrontier {
+    Frontier frontier;
+    Eigen::Vector2d reach_m;  // the traversable point nearest its goal
+  };
+  std::vector<ReachableFrontier> frontiers_;
   std::vector<mapping::ContextLandmark> landmarks_;
   double last_refresh_s_ = -1e9;
   Action action_;
   bool acting_ = false;
   std::optional<Eigen::Vector2d> explore_goal_;
+  std::optional<double> look_heading_;  // turning on the spot to look at a frontier
   int searched_aisle_ = -1;
   std::vector<int> searches_per_aisle_;  // by aisle id
   std::vector<AisleSearch> searches_;

@@ -6,7 +6,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "testing/temp_dir.h"
+#include "tests/testing/temp_dir.h"
 
 namespace contextslam::eval {
 namespace {

@@ -1,6 +1,7 @@
 #include "search/grid_raster.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/core.hpp>
 
 namespace contextslam::search {
@@ -21,6 +22,8 @@ TEST(GridRaster, ThresholdsCellsAndKeepsTheirPlace) {
   grid.AddLogOdds({10, 25}, -1.0f);  // free, five rows up
   RasterOptions options;
   options.margin_cells = 3;
+  options.free_gap_cells = 0;  // thresholds alone here
+  options.free_hole_max_cells = 0;
   const GridRaster raster = RasterizeGrid(grid, options);
   EXPECT_EQ(raster.origin.x, 10 - 3);
   EXPECT_EQ(raster.origin.y, 20 - 3);
@@ -39,6 +42,26 @@ TEST(GridRaster, ThresholdsCellsAndKeepsTheirPlace) {
   EXPECT_EQ(raster.At(-1, 0), kUnknown);     // outside
   raster.ToPixel({-0.01, 0.0}, &row, &col);  // floor, not truncation, for negative metres
   EXPECT_EQ(col, -1 - raster.origin.x);
+}
+
+// Free rows two cells apart, as far beams leave them: the cells between are floor, not
+// frontiers; an unknown pocket bordered by walls (a shelf's inside) stays unknown, and so does
+// the open unknown beyond the free area.
+TEST(GridRaster, FillsTheFloorBetweenFarBeamsButNotTheUnknownBeyond) {
+  GridRaster raster;
+  raster.state = cv::Mat1b(40, 40, static_cast<std::uint8_t>(kUnknown));
+  for (int r = 5; r <= 25; r += 3) raster.state.row(r).colRange(5, 30).setTo(static_cast<std::uint8_t>(kFree));
+  for (int c = 5; c < 30; ++c) raster.state(4, c) = raster.state(26, c) = kFree;
+  // A walled pocket: occupied outline, unknown inside, in the free area's middle column band.
+  cv::rectangle(raster.state, cv::Rect(14, 10, 6, 6), cv::Scalar(kOccupied), 1);
+  raster.state(cv::Rect(15, 11, 4, 4)).setTo(static_cast<std::uint8_t>(kUnknown));
+  FillUnseenFloor(&raster, 2, 200);
+  EXPECT_EQ(raster.At(6, 10), kFree);   // between two free rows
+  EXPECT_EQ(raster.At(7, 25), kFree);
+  EXPECT_EQ(raster.At(12, 16), kUnknown);  // inside the walls
+  EXPECT_EQ(raster.At(15, 35), kUnknown);  // beyond the free area's end
+  EXPECT_EQ(raster.At(35, 10), kUnknown);  // beyond its side
+  EXPECT_EQ(raster.At(10, 14), kOccupied);
 }
 
 }  // namespace
