@@ -74,6 +74,7 @@ SearchRun RunSearch(const World& world, const search::ProductCatalog& catalog, c
   run.driven = robot.driven();
   run.matched_texts = robot.MatchedTexts();
   run.cycle_seconds = robot.cycle_seconds();
+  run.events = robot.events();
   run.plans = robot.plans();
   run.failed_plans = robot.failed_plans();
   run.collisions = sim.collisions();
@@ -113,6 +114,8 @@ nlohmann::json SearchRunJson(const SearchRun& run, const std::string& world, con
                            {"to", search::SearchStateName(t.to)},
                            {"reason", t.reason}});
   }
+  nlohmann::json& events = j["events"] = nlohmann::json::array();
+  for (const search::RobotEvent& e : run.events) events.push_back({{"time_s", e.time_s}, {"what", e.what}});
   nlohmann::json& searches = j["searches"] = nlohmann::json::array();
   for (const search::AisleSearch& s : run.searches) {
     searches.push_back({{"aisle", s.aisle_id}, {"start_s", s.start_s}, {"end_s", s.end_s}, {"texts", s.texts}});
@@ -130,6 +133,20 @@ nlohmann::json SearchRunJson(const SearchRun& run, const std::string& world, con
                                {"median", CycleMs(run.cycle_seconds, 0.5)},
                                {"p99", CycleMs(run.cycle_seconds, 0.99)},
                                {"max", CycleMs(run.cycle_seconds, 1.0)}};
+  // Once a second: where the robot believed it was and where it was, for its localisation error.
+  nlohmann::json& track = j["track"] = nlohmann::json::array();
+  std::size_t k = 0;
+  double next_s = 0.0;
+  for (const frontend::StampedPose& truth : run.truth) {
+    if (truth.timestamp_s + 1e-9 < next_s) continue;
+    next_s += 1.0;
+    while (k + 1 < run.driven.size() && run.driven[k + 1].timestamp_s <= truth.timestamp_s + 1e-9) ++k;
+    if (run.driven.empty()) break;
+    const frontend::Pose2& e = run.driven[k].pose;
+    track.push_back({{"time_s", truth.timestamp_s},
+                     {"estimate", {e.x_m, e.y_m, e.theta_rad}},
+                     {"truth", {truth.pose.x_m, truth.pose.y_m, truth.pose.theta_rad}}});
+  }
   j["plans"] = run.plans;
   j["failed_plans"] = run.failed_plans;
   j["wall_s"] = run.wall_s;

@@ -37,6 +37,7 @@ struct SearchRun {
   std::vector<frontend::StampedPose> truth;   // where it really drove, per cycle
   std::vector<std::string> matched_texts;
   std::vector<double> cycle_seconds;
+  std::vector<search::RobotEvent> events;
   int collisions = 0;
   int plans = 0;
   int failed_plans = 0;

@@ -30,13 +30,26 @@ std::vector<cv::Point> FreeCellsNextTo(const GridRaster& raster, const std::vect
   return free_cells;
 }
 
+// Whether an occupied cell lies within 'reach' cells (a square) of (row, col).
+bool NearOccupied(const GridRaster& raster, int row, int col, int reach) {
+  for (int dr = -reach; dr <= reach; ++dr) {
+    for (int dc = -reach; dc <= reach; ++dc) {
+      if (raster.At(row + dr, col + dc) == kOccupied) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 std::vector<Frontier> FindFrontiers(const GridRaster& raster, const FrontierOptions& options) {
   cv::Mat1b frontier_mask(raster.rows(), raster.cols(), static_cast<std::uint8_t>(0));
   for (int row = 0; row < raster.rows(); ++row) {
     for (int col = 0; col < raster.cols(); ++col) {
-      if (raster.At(row, col) == kUnknown && HasFreeNeighbour4(raster, row, col)) frontier_mask(row, col) = 1;
+      if (raster.At(row, col) == kUnknown && HasFreeNeighbour4(raster, row, col) &&
+          !(options.wall_reach_cells > 0 && NearOccupied(raster, row, col, options.wall_reach_cells))) {
+        frontier_mask(row, col) = 1;
+      }
     }
   }
   cv::Mat1i labels;

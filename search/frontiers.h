@@ -10,6 +10,10 @@ namespace contextslam::search {
 
 struct FrontierOptions {
   int min_size_cells = 8;  // smaller clusters are dropped (noise at the edge of a scan)
+  // Unknown cells this close (cells) to an occupied one are not frontier cells: a wall seen at a
+  // grazing angle has gaps through which the unknown inside a shelf touches the free floor,
+  // and driving there shows nothing new. 0 keeps them (Yamauchi's definition).
+  int wall_reach_cells = 1;
 };
 
 // A cluster of frontier cells: unknown cells with a free 4-neighbour (Yamauchi 1997),

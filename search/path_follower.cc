@@ -84,8 +84,10 @@ VelocityCommand PathFollower::Command(const frontend::Pose2& pose, const fronten
     command.w_radps = v * curvature;
   }
 
-  if (command.v_mps > 0.0 && scan != nullptr &&
-      ObstacleAhead(*scan, options_.robot_radius_m, options_.robot_radius_m + options_.safety_distance_m)) {
+  // An obstacle beyond the goal does not stop the robot: it stops at the goal first (a goal
+  // near a wall is closer to it than the safety distance).
+  const double reach = std::min(options_.robot_radius_m + options_.safety_distance_m, to_goal + options_.robot_radius_m);
+  if (command.v_mps > 0.0 && scan != nullptr && ObstacleAhead(*scan, options_.robot_radius_m, reach)) {
     command.v_mps = 0.0;  // it may still turn towards the carrot
     blocked_ = true;
   }

@@ -18,7 +18,7 @@ struct VelocityCommand {
 struct FollowerOptions {
   double max_speed_mps = 0.4;
   double max_turn_radps = 1.0;
-  double lookahead_m = 0.5;
+  double lookahead_m = 0.35;  // short: pure pursuit cuts corners by about this much
   double goal_tolerance_m = 0.15;
   // Turn in place first when the carrot is more than this far off the heading.
   double turn_in_place_rad = 0.8;

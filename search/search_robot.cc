@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 
@@ -22,6 +23,14 @@ Eigen::Vector2d Snapped(const TraversabilityMap& map, const Eigen::Vector2d& p) 
   if (!map.IsTraversable(p)) map.NearestTraversable(p, 0.5, &out);
   return out;
 }
+
+std::string Text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", value);
+  return text;
+}
+
+std::string Point(const Eigen::Vector2d& p) { return "(" + Text(p.x()) + ", " + Text(p.y()) + ")"; }
 
 // Marks the unknown cells within 'radius_m' of 'center_m' free: the robot stands there, so
 // nothing is there, though its own laser never saw the floor under and behind it.
@@ -70,6 +79,7 @@ SearchRobot::~SearchRobot() = default;
 VelocityCommand SearchRobot::Update(double time_s, const frontend::SensorFrame* frame,
                                     const std::vector<TagSighting>& tags) {
   const auto start = std::chrono::steady_clock::now();
+  now_s_ = time_s;
   if (frame != nullptr) {
     session_->AddFrame(*frame);
     last_scan_ = frame->scan;
@@ -91,20 +101,23 @@ VelocityCommand SearchRobot::Update(double time_s, const frontend::SensorFrame* 
     Deliberate(time_s, pose, done || !acting_);
   }
   VelocityCommand command;
-  if (look_heading_) {
+  if (time_s < backing_off_until_s_) {
+    command.v_mps = -options_.back_off_speed_mps;  // backing away from what blocked it
+  } else if (look_heading_) {
     // Turning on the spot to look at a frontier beside or behind the robot.
     const double error = frontend::NormalizeAngle(*look_heading_ - pose.theta_rad);
     command.w_radps = std::clamp(2.0 * error, -options_.follower.max_turn_radps, options_.follower.max_turn_radps);
   } else if (!Done()) {
     command = follower_.Command(pose, last_scan_ ? &*last_scan_ : nullptr);
   }
-  if (follower_.blocked()) {
+  if (follower_.blocked() && time_s >= backing_off_until_s_) {
     if (blocked_since_s_ < 0.0) blocked_since_s_ = time_s;
     const double blocked_for = time_s - blocked_since_s_;
     if (blocked_for >= options_.blocked_fail_s) {
       // Something stays in the way (a person who does not move, a wall the map missed): give up
       // this action and decide again.
       if (explore_goal_) blacklist_.ReportFailure(*explore_goal_, time_s);
+      Note("blocked " + Text(blocked_for) + " s: action given up");
       blocked_since_s_ = -1.0;
       replanned_while_blocked_ = false;
       Refresh(time_s, pose);
@@ -113,6 +126,10 @@ VelocityCommand SearchRobot::Update(double time_s, const frontend::SensorFrame* 
     } else if (blocked_for >= options_.blocked_replan_s && !replanned_while_blocked_ && !follower_.path().empty()) {
       replanned_while_blocked_ = true;
       Refresh(time_s, pose);
+      // Stuck against a corner the path cut: back off first, where the map shows room behind.
+      if (RoomBehind(pose)) backing_off_until_s_ = time_s + options_.back_off_s;
+      Note("blocked " + Text(blocked_for) + " s: " + (time_s < backing_off_until_s_ ? "backing off and " : "") +
+           "planning around it");
       DriveTo(follower_.path().back(), pose);
     }
   } else {
@@ -152,8 +169,10 @@ void SearchRobot::Refresh(double time_s, const frontend::Pose2& pose) {
     frontiers_.push_back({std::move(frontier), reach});
   }
   aisle_tracker_.Update(map_->raster(), landmarks_);
+  ExtendSearch(pose);
   if (acting_ && !follower_.Finished() && PathBlocked(*map_, follower_.path(), follower_.next_index())) {
     // The map changed under the path (a person stepped in, a wall appeared): plan again.
+    Note("path blocked on the map: planning again");
     DriveTo(follower_.path().back(), pose);
   }
 }
@@ -213,8 +232,8 @@ void SearchRobot::Deliberate(double time_s, const frontend::Pose2& pose, bool ac
 }
 
 void SearchRobot::StartAction(const Action& action, double time_s, const frontend::Pose2& pose) {
-  if (searched_aisle_ >= 0 && !searches_.empty() && searches_.back().end_s < 0.0) searches_.back().end_s = time_s;
-  searched_aisle_ = -1;
+  if (search_plan_ && !searches_.empty() && searches_.back().end_s < 0.0) searches_.back().end_s = time_s;
+  search_plan_.reset();
   explore_goal_.reset();
   look_heading_.reset();
   action_ = action;
@@ -229,6 +248,7 @@ void SearchRobot::StartAction(const Action& action, double time_s, const fronten
       break;
     case Action::Kind::kReturnHome:
       acting_ = DriveTo(home_->Translation(), pose);
+      Note(acting_ ? "return home" : "return home: no path");
       break;
     case Action::Kind::kStop:
       acting_ = false;
@@ -268,46 +288,97 @@ bool SearchRobot::StartExplore(double time_s, const frontend::Pose2& pose) {
       const Eigen::Vector2d towards = candidate.centroid_m - pose.Translation();
       look_heading_ = std::atan2(towards.y(), towards.x());
       explore_goal_ = candidate.goal_m;
+      Note("explore: look towards " + Point(candidate.centroid_m));
       return true;
     }
     if (DriveTo(candidate.reach_m, pose)) {
       explore_goal_ = candidate.goal_m;
+      Note("explore: drive to " + Point(candidate.reach_m) + " for the frontier at " + Point(candidate.goal_m));
       return true;
     }
+    Note("explore: no path to " + Point(candidate.reach_m));
     blacklist_.ReportFailure(candidate.goal_m, time_s);
   }
   return false;
 }
 
-bool SearchRobot::StartAisleSearch(int aisle_id, double time_s, const frontend::Pose2& pose) {
+const Aisle* SearchRobot::FindAisle(int id) const {
   const auto& aisles = aisle_tracker_.aisles();
-  const auto it = std::find_if(aisles.begin(), aisles.end(), [&](const Aisle& a) { return a.id == aisle_id; });
-  if (it == aisles.end()) return false;
-  const Aisle& aisle = *it;
+  const auto it = std::find_if(aisles.begin(), aisles.end(), [&](const Aisle& a) { return a.id == id; });
+  return it == aisles.end() ? nullptr : &*it;
+}
+
+bool SearchRobot::StartAisleSearch(int aisle_id, double time_s, const frontend::Pose2& pose) {
+  const Aisle* aisle = FindAisle(aisle_id);
+  if (aisle == nullptr) return false;
   if (aisle_id >= static_cast<int>(searches_per_aisle_.size())) searches_per_aisle_.resize(aisle_id + 1, 0);
   ++searches_per_aisle_[aisle_id];
-  searched_aisle_ = aisle_id;
-  searches_.push_back({aisle_id, time_s, -1.0, aisle.texts});
+  searches_.push_back({aisle_id, time_s, -1.0, aisle->texts});
+  // An attempt for each product still wanted that the robot believes the aisle may hold; a
+  // strategy that reads no sign believes any aisle may hold anything.
+  const bool reads_signs = options_.deliberation.strategy == SearchStrategy::kContext;
   for (std::size_t i = 0; i < wanted_.size(); ++i) {
-    if (!products_[i].found) ++products_[i].attempts;
+    if (products_[i].found) continue;
+    if (!reads_signs || AisleMayHold(*aisle, LikelyCategories(catalog_, *wanted_[i]))) ++products_[i].attempts;
   }
-  // Down one side of the aisle and back along the other, close enough to each shelf for the
-  // product camera, which looks ahead, to see the tags on it.
   const TravelDistanceField field(*map_, Snapped(*map_, pose.Translation()));
-  Eigen::Vector2d near = aisle.entrance_a_m, far = aisle.entrance_b_m;
-  if (field.DistanceM(Snapped(*map_, far)) < field.DistanceM(Snapped(*map_, near))) std::swap(near, far);
-  const Eigen::Vector2d along = (far - near).normalized();
+  AisleSearchPlan plan;
+  plan.aisle_id = aisle_id;
+  plan.near_m = aisle->entrance_a_m;
+  plan.far_m = aisle->entrance_b_m;
+  if (field.DistanceM(Snapped(*map_, plan.far_m)) < field.DistanceM(Snapped(*map_, plan.near_m))) {
+    std::swap(plan.near_m, plan.far_m);
+  }
+  plan.width_m = aisle->width_m;
+  search_plan_ = plan;
+  Note("search aisle " + std::to_string(aisle_id) + ": from " + Point(plan.near_m) + " to " + Point(plan.far_m) +
+       " along one shelf and back along the other");
+  return StartSearchLeg(pose);
+}
+
+// Down one side of the aisle and back along the other, close enough to each shelf for the
+// product camera, which looks ahead, to see the tags on it: four legs, to the first lane's
+// start, along it, across, and back along the second.
+Eigen::Vector2d SearchRobot::SearchLegTarget(const AisleSearchPlan& plan, int leg) const {
+  const Eigen::Vector2d along = (plan.far_m - plan.near_m).normalized();
   const Eigen::Vector2d across(-along.y(), along.x());
   const double clearance = map_->required_clearance_m() + options_.lane_margin_m;
-  const double offset = std::max(0.0, 0.5 * aisle.width_m - clearance);
-  const Eigen::Vector2d in = near + clearance * along, out = far - clearance * along;
-  std::vector<Eigen::Vector2d> waypoints = {pose.Translation(), in + offset * across, out + offset * across,
-                                            out - offset * across, in - offset * across};
-  for (std::size_t i = 1; i < waypoints.size(); ++i) waypoints[i] = Snapped(*map_, waypoints[i]);
-  const std::optional<Path> path = Connect(waypoints);
-  if (!path) return false;
-  follower_.SetPath(*path);
-  return true;
+  const double offset = std::max(0.0, 0.5 * plan.width_m - clearance);
+  const Eigen::Vector2d in = plan.near_m + clearance * along, out = plan.far_m - clearance * along;
+  const Eigen::Vector2d targets[4] = {in + offset * across, out + offset * across, out - offset * across,
+                                      in - offset * across};
+  return Snapped(*map_, targets[std::clamp(leg, 0, 3)]);
+}
+
+bool SearchRobot::StartSearchLeg(const frontend::Pose2& pose) {
+  // A leg that cannot be driven is skipped; the search ends when none is left.
+  for (; search_plan_->leg < 4; ++search_plan_->leg) {
+    if (DriveTo(SearchLegTarget(*search_plan_, search_plan_->leg), pose)) return true;
+    Note("search aisle " + std::to_string(search_plan_->aisle_id) + ": no path to " +
+         Point(SearchLegTarget(*search_plan_, search_plan_->leg)));
+  }
+  return false;
+}
+
+void SearchRobot::ExtendSearch(const frontend::Pose2& pose) {
+  // The aisle was found before the robot saw its end: while the robot has not turned at the
+  // far end, the far end follows the aisle as the map shows more of it.
+  if (!search_plan_ || search_plan_->leg > 1) return;
+  const Aisle* aisle = FindAisle(search_plan_->aisle_id);
+  if (aisle == nullptr) return;
+  // Only outwards, along the line the search set out on: a detection that shortens or turns
+  // the aisle does not pull the robot back.
+  const Eigen::Vector2d along = (search_plan_->far_m - search_plan_->near_m).normalized();
+  const double reach_a = (aisle->entrance_a_m - search_plan_->near_m).dot(along);
+  const double reach_b = (aisle->entrance_b_m - search_plan_->near_m).dot(along);
+  const Eigen::Vector2d far = reach_a > reach_b ? aisle->entrance_a_m : aisle->entrance_b_m;
+  const double old_reach = (search_plan_->far_m - search_plan_->near_m).norm();
+  if (std::max(reach_a, reach_b) < old_reach + options_.search_extension_m) return;
+  const Eigen::Vector2d old_far = search_plan_->far_m;
+  search_plan_->far_m = far;
+  Note("search aisle " + std::to_string(search_plan_->aisle_id) + ": its far end moves from " + Point(old_far) +
+       " to " + Point(far));
+  if (search_plan_->leg == 1) DriveTo(SearchLegTarget(*search_plan_, 1), pose);
 }
 
 std::optional<Path> SearchRobot::Connect(const std::vector<Eigen::Vector2d>& waypoints) {
@@ -339,6 +410,27 @@ bool SearchRobot::DriveTo(const Eigen::Vector2d& goal_m, const frontend::Pose2& 
   return true;
 }
 
+bool SearchRobot::RoomBehind(const frontend::Pose2& pose) const {
+  const double distance = options_.back_off_speed_mps * options_.back_off_s;
+  const GridRaster& raster = map_->raster();
+  const double radius = options_.traversability.robot_radius_m;
+  // The disc swept backwards must hold no occupied cell.
+  for (double d = 0.0; d <= distance + 1e-9; d += 0.5 * raster.resolution_m) {
+    const Eigen::Vector2d centre = pose.TransformPoint({-d, 0.0});
+    int row = 0, col = 0;
+    raster.ToPixel(centre, &row, &col);
+    const int reach = static_cast<int>(std::ceil(radius / raster.resolution_m)) + 1;
+    for (int r = row - reach; r <= row + reach; ++r) {
+      for (int c = col - reach; c <= col + reach; ++c) {
+        if (raster.At(r, c) == kOccupied && (raster.Center(r, c) - centre).norm() <= radius + raster.resolution_m) {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
 bool SearchRobot::FrontierStillThere() const {
   for (const ReachableFrontier& frontier : frontiers_) {
     if ((frontier.frontier.goal_m - *explore_goal_).norm() <= options_.frontier_reached_radius_m) return true;
@@ -358,16 +450,14 @@ bool SearchRobot::ActionDone(double time_s, const frontend::Pose2& pose) {
     if (arrived) blacklist_.ReportFailure(*explore_goal_, time_s);
     return arrived;
   }
-  if (follower_.Finished()) return true;
-  if (action_.kind == Action::Kind::kSearchAisle) {
-    // Nothing wanted is left that this aisle may hold.
-    const auto& aisles = aisle_tracker_.aisles();
-    const auto it = std::find_if(aisles.begin(), aisles.end(), [&](const Aisle& a) { return a.id == action_.aisle_id; });
-    if (it != aisles.end() && options_.deliberation.strategy == SearchStrategy::kContext && !MayHoldWanted(*it)) {
-      return true;
-    }
+  if (!follower_.Finished()) return false;
+  if (action_.kind == Action::Kind::kSearchAisle && search_plan_) {
+    // The aisle is searched whole, whatever is found on the way: a search is one of the few an
+    // aisle gets, and the aisle may hold more than the sign said when it began.
+    ++search_plan_->leg;
+    return !StartSearchLeg(pose);
   }
-  return false;
+  return true;
 }
 
 }  // namespace contextslam::search

@@ -48,6 +48,9 @@ struct SearchRobotOptions {
   // Stopped by an obstacle this long: plan around it; this long again: the action failed.
   double blocked_replan_s = 3.0;
   double blocked_fail_s = 12.0;
+  // Blocked, the robot first backs off this long at this speed where the map shows room.
+  double back_off_s = 1.5;
+  double back_off_speed_mps = 0.1;
   double home_tolerance_m = 0.3;
   // A frontier whose reach point is this close is looked at by turning on the spot, to within
   // this heading.
@@ -55,6 +58,8 @@ struct SearchRobotOptions {
   double look_tolerance_rad = 0.2;
   // How far from an aisle's shelves its search lanes run, beyond the robot's clearance.
   double lane_margin_m = 0.05;
+  // A search under way follows its aisle's far end when the map moves it by this much.
+  double search_extension_m = 0.5;
 };
 
 // A product tag seen by the robot's product camera, robot frame (x forward, y left), metres.
@@ -68,8 +73,9 @@ struct ProductOutcome {
   std::string name;
   bool found = false;
   double time_s = 0.0;  // when it was first seen
-  // Aisle searches begun while it was still wanted; a product seen outside any search counts
-  // the look that found it as one.
+  // Aisle searches begun for it: while it was still wanted, of aisles the robot believed might
+  // hold it (any aisle, for a strategy that reads no sign); a product seen without a search
+  // of its own counts the look that found it as one.
   int attempts = 0;
   Eigen::Vector2d position_m = Eigen::Vector2d::Zero();  // map frame, where its tag was seen
 };
@@ -80,6 +86,13 @@ struct AisleSearch {
   double start_s = 0.0;
   double end_s = -1.0;  // -1 while it runs
   std::vector<std::string> texts;  // the aisle's context when the search began
+};
+
+// Something the robot did or met, for its record: "explore: drive 3.2 m to (4.1, 2.0)",
+// "blocked 3 s: replanned", "plan failed to (1.0, 2.0)".
+struct RobotEvent {
+  double time_s = 0.0;
+  std::string what;
 };
 
 class SearchRobot {
@@ -104,6 +117,7 @@ class SearchRobot {
   const std::vector<frontend::StampedPose>& driven() const { return driven_; }
   // Wall time of every cycle, seconds (perception, mapping, planning and control).
   const std::vector<double>& cycle_seconds() const { return cycle_seconds_; }
+  const std::vector<RobotEvent>& events() const { return events_; }
   // Planner calls, and how many found no path.
   int plans() const { return plans_; }
   int failed_plans() const { return failed_plans_; }
@@ -117,11 +131,23 @@ class SearchRobot {
   void StartAction(const Action& action, double time_s, const frontend::Pose2& pose);
   bool StartExplore(double time_s, const frontend::Pose2& pose);
   bool StartAisleSearch(int aisle_id, double time_s, const frontend::Pose2& pose);
+  struct AisleSearchPlan {
+    int aisle_id = -1;
+    Eigen::Vector2d near_m, far_m;  // the centre line's ends, the robot entering at near
+    double width_m = 0.0;
+    int leg = 0;  // 0: to the first lane, 1: along it, 2: across, 3: back along the second
+  };
+  Eigen::Vector2d SearchLegTarget(const AisleSearchPlan& plan, int leg) const;
+  bool StartSearchLeg(const frontend::Pose2& pose);
+  void ExtendSearch(const frontend::Pose2& pose);
+  const Aisle* FindAisle(int id) const;
   bool DriveTo(const Eigen::Vector2d& goal_m, const frontend::Pose2& pose);
   // Whether the action under way has ended (an explore goal that ends with its frontier still
   // there counts as a failure against it).
   bool ActionDone(double time_s, const frontend::Pose2& pose);
   bool FrontierStillThere() const;
+  // Whether the map shows room behind the robot for a back-off.
+  bool RoomBehind(const frontend::Pose2& pose) const;
   void SeeTags(double time_s, const frontend::Pose2& pose, const std::vector<TagSighting>& tags);
   std::vector<std::string> WantedCategories() const;
   bool MayHoldWanted(const Aisle& aisle) const;
@@ -152,16 +178,20 @@ class SearchRobot {
   bool acting_ = false;
   std::optional<Eigen::Vector2d> explore_goal_;
   std::optional<double> look_heading_;  // turning on the spot to look at a frontier
-  int searched_aisle_ = -1;
+  std::optional<AisleSearchPlan> search_plan_;
   std::vector<int> searches_per_aisle_;  // by aisle id
   std::vector<AisleSearch> searches_;
   double blocked_since_s_ = -1.0;
+  double backing_off_until_s_ = -1.0;
   bool replanned_while_blocked_ = false;
   int plans_ = 0;
   int failed_plans_ = 0;
   std::uint32_t plan_seed_ = 0;
   std::vector<frontend::StampedPose> driven_;
   std::vector<double> cycle_seconds_;
+  std::vector<RobotEvent> events_;
+  double now_s_ = 0.0;  // the time of the cycle under way, for events
+  void Note(std::string what) { events_.push_back({now_s_, std::move(what)}); }
 };
 
 // The names in 'wanted' that 'catalog' does not list.

@@ -9,7 +9,7 @@ namespace contextslam::search {
 
 struct TraversabilityOptions {
   double robot_radius_m = 0.25;
-  double safety_margin_m = 0.05;  // kept between the robot's edge and an obstacle
+  double safety_margin_m = 0.1;  // kept between the robot's edge and an obstacle
   bool unknown_is_free = false;   // unknown cells block by default
 };
 

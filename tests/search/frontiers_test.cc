@@ -36,6 +36,7 @@ GridRaster RoomWithGaps() {
 TEST(FindFrontiers, ClustersUnknownCellsNextToFreeOnes) {
   const GridRaster raster = RoomWithGaps();
   FrontierOptions options;
+  options.wall_reach_cells = 0;  // Yamauchi's definition alone
   options.min_size_cells = 1;
   const std::vector<Frontier> frontiers = FindFrontiers(raster, options);
   ASSERT_EQ(frontiers.size(), 2u);
@@ -48,6 +49,7 @@ TEST(FindFrontiers, ClustersUnknownCellsNextToFreeOnes) {
 TEST(FindFrontiers, DropsSmallClustersAndPutsTheGoalOnAdjacentFreeSpace) {
   const GridRaster raster = RoomWithGaps();
   FrontierOptions options;
+  options.wall_reach_cells = 0;  // Yamauchi's definition alone
   options.min_size_cells = 8;
   const std::vector<Frontier> frontiers = FindFrontiers(raster, options);
   ASSERT_EQ(frontiers.size(), 1u);
@@ -65,6 +67,7 @@ TEST(FindFrontiers, UnknownCellsTouchingFreeOnlyDiagonallyAreNoFrontier) {
   raster.state(4, 4) = kFree;
   raster.state(5, 5) = kUnknown;
   FrontierOptions options;
+  options.wall_reach_cells = 0;  // Yamauchi's definition alone
   options.min_size_cells = 1;
   EXPECT_TRUE(FindFrontiers(raster, options).empty());
   raster.state(4, 5) = kUnknown;
@@ -77,6 +80,7 @@ TEST(FindFrontiers, EightConnectedCellsFormOneCluster) {
   raster.state(3, 3) = kUnknown;  // diagonal to (2, 2)
   raster.state(7, 7) = kUnknown;
   FrontierOptions options;
+  options.wall_reach_cells = 0;  // Yamauchi's definition alone
   options.min_size_cells = 1;
   const std::vector<Frontier> frontiers = FindFrontiers(raster, options);
   ASSERT_EQ(frontiers.size(), 2u);
@@ -100,6 +104,27 @@ TEST(FrontierBlacklist, BlacklistsAfterRepeatedFailuresNearAGoalForAWhile) {
   EXPECT_FALSE(blacklist.IsBlacklisted(goal, 81.0));  // the ban ended 60 s after it began
   blacklist.ReportFailure(goal, 90.0);
   EXPECT_FALSE(blacklist.IsBlacklisted(goal, 91.0));  // old failures do not count again
+}
+
+// A wall seen at a grazing angle has one-cell gaps through which the unknown inside a shelf
+// touches the floor: those cells are next to the wall's occupied cells and are no frontier by
+// default, while an opening in the wall wider than the reach still is.
+TEST(FindFrontiers, LeavesGapsInAWallOutByDefault) {
+  GridRaster raster = MakeRaster(40, 50, kUnknown);
+  Fill(&raster, 5, 27, 5, 37, kOccupied);
+  Fill(&raster, 6, 26, 6, 36, kFree);
+  for (int row = 8; row <= 24; row += 2) Fill(&raster, row, row + 1, 36, 37, kUnknown);  // one-cell gaps, right wall
+  FrontierOptions options;
+  options.min_size_cells = 1;
+  EXPECT_TRUE(FindFrontiers(raster, options).empty());
+  options.wall_reach_cells = 0;
+  EXPECT_FALSE(FindFrontiers(raster, options).empty());
+  // A real opening: five cells of the left wall, and the unknown beyond.
+  options.wall_reach_cells = 1;
+  Fill(&raster, 10, 15, 5, 6, kUnknown);
+  const std::vector<Frontier> frontiers = FindFrontiers(raster, options);
+  ASSERT_EQ(frontiers.size(), 1u);
+  EXPECT_EQ(frontiers[0].cells_m.size(), 3u);  // the opening's ends touch the wall
 }
 
 }  // namespace

@@ -8,10 +8,10 @@ namespace contextslam::search {
 namespace {
 
 // A 2 x 2 m room at 5 cm; its left wall is column 0, whose cells end at x = 0.05 m. The robot
-// needs 0.25 + 0.05 m of clearance.
+// needs 0.25 + 0.1 m of clearance.
 TEST(TraversabilityMapTest, CellNextToWallIsNotTraversableOneFarAwayIs) {
   const TraversabilityMap map(testing::Room(40, 40));
-  EXPECT_DOUBLE_EQ(map.required_clearance_m(), 0.30);
+  EXPECT_DOUBLE_EQ(map.required_clearance_m(), 0.35);
   const Eigen::Vector2d next_to_wall(0.075, 1.0);  // the cell beside the wall
   const Eigen::Vector2d away(0.05 + 0.4, 1.0);     // 0.4 m from the wall's face
   EXPECT_FALSE(map.IsTraversable(next_to_wall));
