@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "eval/statistics.h"
@@ -166,6 +167,10 @@ std::string SearchRunText(const SearchRun& run) {
   text << "total: " << run.time_s << " s, " << run.distance_m << " m, " << run.searches.size() << " aisle searches, "
        << run.collisions << " collisions" << (run.finished ? "" : ", stopped: out of time")
        << (run.returned_home ? ", back home" : "") << "\n";
+  text.precision(2);
+  text << "compute per cycle: median " << CycleMs(run.cycle_seconds, 0.5) << " ms, 99th percentile "
+       << CycleMs(run.cycle_seconds, 0.99) << " ms; " << std::setprecision(0)
+       << (run.wall_s > 0.0 ? run.time_s / run.wall_s : 0.0) << "x faster than robot time\n";
   return text.str();
 }
 

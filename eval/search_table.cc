@@ -246,6 +246,7 @@ frontend::Result<std::string> SearchTableMarkdown(const SearchTableSpec& spec, c
   std::ostringstream md;
   struct Totals {
     std::vector<double> attempts, attempts_people, time_per_product, time_per_product_people, searches, total_time;
+    std::vector<double> cycle_median_ms, cycle_p99_ms, speedup;
     int found = 0, wanted = 0, collisions = 0, missing = 0;
   };
   std::map<std::string, Totals> totals;
@@ -292,12 +293,21 @@ frontend::Result<std::string> SearchTableMarkdown(const SearchTableSpec& spec, c
       sum.searches.push_back(run["aisle_searches"].get<double>());
       sum.total_time.push_back(time_s);
       sum.collisions += run["collisions"].get<int>();
+      if (run.contains("compute_per_cycle_ms")) {
+        sum.cycle_median_ms.push_back(run["compute_per_cycle_ms"]["median"].get<double>());
+        sum.cycle_p99_ms.push_back(run["compute_per_cycle_ms"]["p99"].get<double>());
+        if (run["wall_s"].get<double>() > 0.0) sum.speedup.push_back(time_s / run["wall_s"].get<double>());
+      }
       md << " " << Fixed(time_s, 1) << " |\n";
     }
     md << "\nFound " << sum.found << " of " << sum.wanted << " products; collisions " << sum.collisions
        << "; searches per product " << MeanSd(sum.attempts, 2) << " without people, "
        << MeanSd(sum.attempts_people, 2) << " with; time per product (s) " << MeanSd(sum.time_per_product, 1)
        << " without people, " << MeanSd(sum.time_per_product_people, 1) << " with";
+    if (!sum.cycle_median_ms.empty()) {
+      md << "; compute per cycle, per trial: median " << MeanSd(sum.cycle_median_ms, 2) << " ms, 99th percentile "
+         << MeanSd(sum.cycle_p99_ms, 1) << " ms; " << MeanSd(sum.speedup, 0) << "x faster than robot time";
+    }
     if (sum.missing > 0) md << "; " << sum.missing << " trials not run";
     md << ".\n\n";
   }

@@ -101,16 +101,14 @@ VelocityCommand SearchRobot::Update(double time_s, const frontend::SensorFrame* 
     Deliberate(time_s, pose, done || !acting_);
   }
   VelocityCommand command;
-  if (time_s < backing_off_until_s_) {
-    command.v_mps = -options_.back_off_speed_mps;  // backing away from what blocked it
-  } else if (look_heading_) {
+  if (look_heading_) {
     // Turning on the spot to look at a frontier beside or behind the robot.
     const double error = frontend::NormalizeAngle(*look_heading_ - pose.theta_rad);
     command.w_radps = std::clamp(2.0 * error, -options_.follower.max_turn_radps, options_.follower.max_turn_radps);
   } else if (!Done()) {
     command = follower_.Command(pose, last_scan_ ? &*last_scan_ : nullptr);
   }
-  if (follower_.blocked() && time_s >= backing_off_until_s_) {
+  if (follower_.blocked()) {
     if (blocked_since_s_ < 0.0) blocked_since_s_ = time_s;
     const double blocked_for = time_s - blocked_since_s_;
     if (blocked_for >= options_.blocked_fail_s) {
@@ -125,11 +123,8 @@ VelocityCommand SearchRobot::Update(double time_s, const frontend::SensorFrame* 
       command = {};
     } else if (blocked_for >= options_.blocked_replan_s && !replanned_while_blocked_ && !follower_.path().empty()) {
       replanned_while_blocked_ = true;
+      Note("blocked " + Text(blocked_for) + " s: planning around it");
       Refresh(time_s, pose);
-      // Stuck against a corner the path cut: back off first, where the map shows room behind.
-      if (RoomBehind(pose)) backing_off_until_s_ = time_s + options_.back_off_s;
-      Note("blocked " + Text(blocked_for) + " s: " + (time_s < backing_off_until_s_ ? "backing off and " : "") +
-           "planning around it");
       DriveTo(follower_.path().back(), pose);
     }
   } else {
@@ -407,27 +402,6 @@ bool SearchRobot::DriveTo(const Eigen::Vector2d& goal_m, const frontend::Pose2& 
   const std::optional<Path> path = Connect({pose.Translation(), goal_m});
   if (!path) return false;
   follower_.SetPath(*path);
-  return true;
-}
-
-bool SearchRobot::RoomBehind(const frontend::Pose2& pose) const {
-  const double distance = options_.back_off_speed_mps * options_.back_off_s;
-  const GridRaster& raster = map_->raster();
-  const double radius = options_.traversability.robot_radius_m;
-  // The disc swept backwards must hold no occupied cell.
-  for (double d = 0.0; d <= distance + 1e-9; d += 0.5 * raster.resolution_m) {
-    const Eigen::Vector2d centre = pose.TransformPoint({-d, 0.0});
-    int row = 0, col = 0;
-    raster.ToPixel(centre, &row, &col);
-    const int reach = static_cast<int>(std::ceil(radius / raster.resolution_m)) + 1;
-    for (int r = row - reach; r <= row + reach; ++r) {
-      for (int c = col - reach; c <= col + reach; ++c) {
-        if (raster.At(r, c) == kOccupied && (raster.Center(r, c) - centre).norm() <= radius + raster.resolution_m) {
-          return false;
-        }
-      }
-    }
-  }
   return true;
 }
 

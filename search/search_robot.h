@@ -48,9 +48,6 @@ struct SearchRobotOptions {
   // Stopped by an obstacle this long: plan around it; this long again: the action failed.
   double blocked_replan_s = 3.0;
   double blocked_fail_s = 12.0;
-  // Blocked, the robot first backs off this long at this speed where the map shows room.
-  double back_off_s = 1.5;
-  double back_off_speed_mps = 0.1;
   double home_tolerance_m = 0.3;
   // A frontier whose reach point is this close is looked at by turning on the spot, to within
   // this heading.
@@ -146,8 +143,6 @@ class SearchRobot {
   // there counts as a failure against it).
   bool ActionDone(double time_s, const frontend::Pose2& pose);
   bool FrontierStillThere() const;
-  // Whether the map shows room behind the robot for a back-off.
-  bool RoomBehind(const frontend::Pose2& pose) const;
   void SeeTags(double time_s, const frontend::Pose2& pose, const std::vector<TagSighting>& tags);
   std::vector<std::string> WantedCategories() const;
   bool MayHoldWanted(const Aisle& aisle) const;
@@ -182,7 +177,6 @@ class SearchRobot {
   std::vector<int> searches_per_aisle_;  // by aisle id
   std::vector<AisleSearch> searches_;
   double blocked_since_s_ = -1.0;
-  double backing_off_until_s_ = -1.0;
   bool replanned_while_blocked_ = false;
   int plans_ = 0;
   int failed_plans_ = 0;
