@@ -39,6 +39,12 @@ Population PopulateForRun(const World& world, const ClosedLoopOptions& options) 
 // 'value' limited to [-limit, limit]; not a number counts as 0.
 double Limit(double value, double limit) { return std::isfinite(value) ? std::clamp(value, -limit, limit) : 0.0; }
 
+YieldingPeople::Options PeopleOptions() {
+  YieldingPeople::Options options;
+  options.keep_clear_m = kPersonKeepClearM;
+  return options;
+}
+
 }  // namespace
 
 ClosedLoopWorld::ClosedLoopWorld(const World& world, const ClosedLoopOptions& options)
@@ -50,7 +56,7 @@ ClosedLoopWorld::ClosedLoopWorld(const World& world, const ClosedLoopOptions& op
       lidar_rng_(MakeEngine(options.seed, RandomStream::kLidar)),
       odometry_rng_(MakeEngine(options.seed, RandomStream::kOdometry)),
       context_rng_(MakeEngine(options.seed, RandomStream::kContext)),
-      people_(People(std::move(population.people)), kPersonKeepClearM),
+      people_(People(std::move(population.people)), PeopleOptions(), &world_.walls),
       context_camera_(std::move(population.landmarks), world.sensors.context),
       product_camera_(world.products, world.sensors.product_camera),
       lidar_(world.sensors.lidar),

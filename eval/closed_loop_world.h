@@ -57,6 +57,8 @@ constexpr double kPersonKeepClearM = 0.05;
 class ClosedLoopWorld {
  public:
   ClosedLoopWorld(const World& world, const ClosedLoopOptions& options);
+  ClosedLoopWorld(const ClosedLoopWorld&) = delete;  // its people hold its walls
+  ClosedLoopWorld& operator=(const ClosedLoopWorld&) = delete;
 
   // Drives with 'command' (limited to the robot's speed and kMaxTurnRateRadps) for 'duration_s' of
   // robot time (rounded to whole step_s).

@@ -41,6 +41,12 @@ Eigen::Vector2d People::WalkerPosition(std::size_t i, double distance_m, double*
   return a + f * (b - a);
 }
 
+double People::WalkerPeriod(std::size_t i) const {
+  const PersonPath& p = paths_[i];
+  if (p.type != PersonPath::Type::kWalker || p.speed_mps <= 0.0) return 0.0;
+  return 2.0 * walker_cumulative_m_[i].back() / p.speed_mps;
+}
+
 Eigen::Vector2d People::BodyPosition(std::size_t i, double t_s, double* heading_rad) const {
   const PersonPath& p = paths_[i];
   if (p.type == PersonPath::Type::kWalker) return WalkerPosition(i, p.speed_mps * t_s, heading_rad);

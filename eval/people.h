@@ -40,6 +40,10 @@ class People {
   std::size_t size() const { return paths_.size(); }
   const std::vector<PersonPath>& paths() const { return paths_; }
 
+  // A walker's time out along its path and back (its position at t and at period − t is the
+  // same, walked the other way); 0 for a person on a circle, or a walker that stands.
+  double WalkerPeriod(std::size_t i) const;
+
  private:
   // Body position and heading after walking 'distance_m' along walker path 'i'.
   Eigen::Vector2d WalkerPosition(std::size_t i, double distance_m, double* heading_rad) const;

@@ -151,6 +151,64 @@ TEST(ClosedLoopWorldTest, APersonWaitsForAStandingRobotOnItsPath) {
   EXPECT_LT(nearest_m, world.robot.radius_m + kPersonKeepClearM + 0.05);
 }
 
+// A walker whose path runs through a robot that stands still waits a few seconds, then turns
+// back, as a person in a narrow aisle would, instead of waiting for ever.
+TEST(ClosedLoopWorldTest, AWalkerKeptWaitingTurnsBack) {
+  World world = OpenWorld();
+  world.robot.start = {10.0, 10.0, kPi / 2.0};  // facing the walker
+  PersonPath walker;
+  walker.type = PersonPath::Type::kWalker;
+  walker.waypoints_m = {{10.0, 13.0}, {10.0, 6.0}};
+  walker.speed_mps = 0.5;
+  world.people.push_back(walker);
+  ClosedLoopWorld sim(world, ClosedLoopOptions());
+  std::vector<double> nearest;  // per second, the nearest return ahead
+  for (int i = 0; i < 20; ++i) {
+    const StepSensors sensors = sim.Step(0.0, 0.0, 1.0);
+    EXPECT_FALSE(sensors.collided);
+    double n = 1e9;
+    for (const auto& frame : sensors.frames) {
+      for (float r : frame.scan.ranges_m) n = std::min<double>(n, r);
+    }
+    nearest.push_back(n);
+  }
+  EXPECT_EQ(sim.collisions(), 0);
+  const auto closest = std::min_element(nearest.begin(), nearest.end());
+  EXPECT_LT(*closest, world.robot.radius_m + kPersonKeepClearM + 0.05);  // it came up to the robot
+  // It started 3 m off, so it reached the robot after about 5 s; 3 s later it walks away, back
+  // to its path's start 3 m off (and then comes again, its path being out and back).
+  EXPECT_GT(*std::max_element(closest, nearest.end()), *closest + 2.0);
+}
+
+// A walker whose path runs through a standing robot steps aside and walks past it: seen first on
+// the robot's right, then on its left, never touching it.
+TEST(ClosedLoopWorldTest, AWalkerStepsAsideToPassTheRobot) {
+  World world = OpenWorld();
+  world.robot.start = {10.0, 10.0, 0.0};  // facing +x; the walker comes up from -y
+  PersonPath walker;
+  walker.type = PersonPath::Type::kWalker;
+  walker.waypoints_m = {{10.1, 6.0}, {10.1, 16.0}};
+  walker.speed_mps = 0.5;
+  world.people.push_back(walker);
+  ClosedLoopWorld sim(world, ClosedLoopOptions());
+  bool seen_right = false, seen_left_after = false;
+  for (int i = 0; i < 16; ++i) {
+    const StepSensors sensors = sim.Step(0.0, 0.0, 1.0);
+    EXPECT_FALSE(sensors.collided);
+    for (const auto& frame : sensors.frames) {
+      for (std::size_t b = 0; b < frame.scan.size(); ++b) {
+        if (frame.scan.ranges_m[b] > 1.5) continue;
+        const double bearing = frame.scan.BeamAngle(b);
+        if (bearing < -0.5) seen_right = true;
+        if (bearing > 0.5 && seen_right) seen_left_after = true;
+      }
+    }
+  }
+  EXPECT_EQ(sim.collisions(), 0);
+  EXPECT_TRUE(seen_right);
+  EXPECT_TRUE(seen_left_after);
+}
+
 TEST(ClosedLoopWorldTest, DrivingIntoAPersonCountsACollision) {
   World world = OpenWorld();
   PersonPath person;  // standing still 2 m ahead of the robot
