@@ -77,9 +77,8 @@ int RunSearchCommand(const SearchCommandOptions& options) {
   if (!strategy) return Fail("unknown strategy '" + options.strategy + "'");
   auto world = eval::LoadWorld(options.world_path);
   if (!world) return Fail(world.error().ToString());
-  const std::string catalog_path = options.catalog_path.empty()
-                                       ? DefaultCatalogPath(options.world_path, world.value().name)
-                                       : options.catalog_path;
+  const std::string catalog_path =
+      options.catalog_path.empty() ? DefaultCatalogPath(options.world_path, world.value().name) : options.catalog_path;
   auto catalog = search::LoadProductCatalog(catalog_path);
   if (!catalog) return Fail(catalog.error().ToString());
   const std::vector<std::string> products = SplitNames(options.products);
@@ -93,7 +92,8 @@ int RunSearchCommand(const SearchCommandOptions& options) {
     if (auto problem = frontend::PrepareOutputFolder(dir)) return Fail(problem->ToString());
   }
 
-  eval::SearchRunOptions run_options = eval::DefaultSearchOptions(world.value(), *strategy, options.seed, options.people);
+  eval::SearchRunOptions run_options =
+      eval::DefaultSearchOptions(world.value(), *strategy, options.seed, options.people);
   run_options.max_time_s = options.max_time_s;
   std::optional<std::string> frame_error;
   if (!options.frames_dir.empty()) {
@@ -108,7 +108,8 @@ int RunSearchCommand(const SearchCommandOptions& options) {
       std::snprintf(name, sizeof name, "%06d.png", static_cast<int>(time_s + 0.5));
       const std::string path = (std::filesystem::path(options.frames_dir) / name).string();
       auto written = frontend::WriteFileAtomically(
-          path, eval::EncodeSearchPicture(eval::SearchPicture(partial, snapshot.grid, snapshot.landmarks, robot.driven())));
+          path,
+          eval::EncodeSearchPicture(eval::SearchPicture(partial, snapshot.grid, snapshot.landmarks, robot.driven())));
       if (!written) frame_error = written.error().ToString();
     };
   }

@@ -18,7 +18,8 @@ int Fail(const std::string& reason) {
 
 CLI::App* AddSearchTableCommand(CLI::App& app, SearchTableCommandOptions* o) {
   CLI::App* cmd = app.add_subcommand(
-      "search-table", "Run a table of product searches (the paper's Tables 1 and 2) and print it, strategy by strategy");
+      "search-table",
+      "Run a table of product searches (the paper's Tables 1 and 2) and print it, strategy by strategy");
   cmd->add_option("TABLE", o->table_path, "Search table (YAML), e.g. eval/search/table1.yaml")
       ->required()
       ->check(CLI::ExistingFile);
@@ -41,8 +42,8 @@ int RunSearchTableCommand(const SearchTableCommandOptions& options) {
   auto table = eval::SearchTableMarkdown(spec.value(), options.output_dir);
   if (!table) return Fail(table.error().ToString());
   std::cout << table.value();
-  auto written = frontend::WriteFileAtomically((std::filesystem::path(options.output_dir) / "table.md").string(),
-                                               table.value());
+  auto written =
+      frontend::WriteFileAtomically((std::filesystem::path(options.output_dir) / "table.md").string(), table.value());
   if (!written) return Fail(written.error().ToString());
   if (failed.value() > 0) return Fail(std::to_string(failed.value()) + " trials failed to run (see above)");
   return 0;

@@ -48,8 +48,9 @@ cv::Mat SearchPicture(const SearchRun& run, const mapping::OccupancyGrid& grid,
         std::find(run.matched_texts.begin(), run.matched_texts.end(), landmark.text) != run.matched_texts.end();
     const cv::Scalar colour = matched ? kMatchedColour : kContextColour;
     cv::circle(picture, pixel(landmark.mean_m), 3, colour, cv::FILLED);
-    if (matched) cv::putText(picture, landmark.text, pixel(landmark.mean_m) + cv::Point(4, -4),
-                             cv::FONT_HERSHEY_SIMPLEX, 0.35, colour, 1);
+    if (matched)
+      cv::putText(picture, landmark.text, pixel(landmark.mean_m) + cv::Point(4, -4), cv::FONT_HERSHEY_SIMPLEX, 0.35,
+                  colour, 1);
   }
   for (const search::ProductOutcome& product : run.products) {
     if (!product.found) continue;

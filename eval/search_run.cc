@@ -18,7 +18,9 @@ std::vector<search::TagSighting> Tags(const std::vector<ProductSighting>& sighti
 }
 
 // Of the cycle times in milliseconds; 0 for none.
-double CycleMs(const std::vector<double>& seconds, double q) { return seconds.empty() ? 0.0 : 1e3 * Quantile(seconds, q); }
+double CycleMs(const std::vector<double>& seconds, double q) {
+  return seconds.empty() ? 0.0 : 1e3 * Quantile(seconds, q);
+}
 
 }  // namespace
 
@@ -102,11 +104,12 @@ nlohmann::json SearchRunJson(const SearchRun& run, const std::string& world, con
   j["aisle_searches"] = run.searches.size();
   nlohmann::json& products = j["products"] = nlohmann::json::array();
   for (const search::ProductOutcome& p : run.products) {
-    products.push_back({{"name", p.name},
-                        {"found", p.found},
-                        {"attempts", p.attempts},
-                        {"time_s", p.found ? nlohmann::json(p.time_s) : nlohmann::json()},
-                        {"position_m", p.found ? nlohmann::json{p.position_m.x(), p.position_m.y()} : nlohmann::json()}});
+    products.push_back(
+        {{"name", p.name},
+         {"found", p.found},
+         {"attempts", p.attempts},
+         {"time_s", p.found ? nlohmann::json(p.time_s) : nlohmann::json()},
+         {"position_m", p.found ? nlohmann::json{p.position_m.x(), p.position_m.y()} : nlohmann::json()}});
   }
   nlohmann::json& transitions = j["transitions"] = nlohmann::json::array();
   for (const search::Transition& t : run.transitions) {

@@ -46,7 +46,7 @@ struct SearchRun {
   double wall_s = 0.0;      // wall time of the whole run
   bool finished = false;    // the robot ended the search itself (else: out of time)
   bool returned_home = false;
-  frontend::CarmenLog log;  // the whole run, with TRUEPOS
+  frontend::CarmenLog log;        // the whole run, with TRUEPOS
   pipeline::SessionSnapshot map;  // the robot's final map
 };
 

@@ -43,8 +43,9 @@ std::vector<std::string> Texts(const YAML::Node& node, const std::string& name) 
 }
 
 SearchTableSpec ReadTable(const YAML::Node& root, const std::string& file, const fs::path& base) {
-  const MapReader map(root, "", {"world", "people_world", "catalog", "products", "combinations", "trials", "people",
-                                 "people_trials", "strategies", "max_time"});
+  const MapReader map(root, "",
+                      {"world", "people_world", "catalog", "products", "combinations", "trials", "people",
+                       "people_trials", "strategies", "max_time"});
   SearchTableSpec spec;
   spec.file = file;
   const auto path = [&](const std::string& key) { return (base / map.Text(key)).lexically_normal().string(); };
@@ -81,7 +82,8 @@ SearchTableSpec ReadTable(const YAML::Node& root, const std::string& file, const
   }
   if (map.Has("strategies")) spec.strategies = Texts(map.Node("strategies"), "strategies");
   for (const std::string& s : spec.strategies) {
-    if (!StrategyOf(s)) Fail(map.Node("strategies"), "unknown strategy '" + s + "' (context, nearest-aisle, explore-all)");
+    if (!StrategyOf(s))
+      Fail(map.Node("strategies"), "unknown strategy '" + s + "' (context, nearest-aisle, explore-all)");
   }
   spec.max_time_s = map.Positive("max_time", 1800.0);
   return spec;
@@ -189,9 +191,10 @@ std::vector<SearchTrial> ExpandSearchTrials(const SearchTableSpec& spec) {
         trial.combination = static_cast<int>(c) + 1;
         trial.trial = t + 1;
         trial.seed = static_cast<std::uint64_t>(c * spec.trials + t);
-        const bool people = spec.people > 0 && (spec.people_trials == SearchTableSpec::PeopleTrials::kAll ||
-                                                (spec.people_trials == SearchTableSpec::PeopleTrials::kHalf &&
-                                                 t >= spec.trials - spec.trials / 2));
+        const bool people =
+            spec.people > 0 &&
+            (spec.people_trials == SearchTableSpec::PeopleTrials::kAll ||
+             (spec.people_trials == SearchTableSpec::PeopleTrials::kHalf && t >= spec.trials - spec.trials / 2));
         trial.people = people ? 1 + (with_people++ % spec.people) : 0;
         char key[64];
         std::snprintf(key, sizeof key, "%s-%02d-%d", strategy.c_str(), trial.combination, trial.trial);
@@ -301,9 +304,9 @@ frontend::Result<std::string> SearchTableMarkdown(const SearchTableSpec& spec, c
       md << " " << Fixed(time_s, 1) << " |\n";
     }
     md << "\nFound " << sum.found << " of " << sum.wanted << " products; collisions " << sum.collisions
-       << "; searches per product " << MeanSd(sum.attempts, 2) << " without people, "
-       << MeanSd(sum.attempts_people, 2) << " with; time per product (s) " << MeanSd(sum.time_per_product, 1)
-       << " without people, " << MeanSd(sum.time_per_product_people, 1) << " with";
+       << "; searches per product " << MeanSd(sum.attempts, 2) << " without people, " << MeanSd(sum.attempts_people, 2)
+       << " with; time per product (s) " << MeanSd(sum.time_per_product, 1) << " without people, "
+       << MeanSd(sum.time_per_product_people, 1) << " with";
     if (!sum.cycle_median_ms.empty()) {
       md << "; compute per cycle, per trial: median " << MeanSd(sum.cycle_median_ms, 2) << " ms, 99th percentile "
          << MeanSd(sum.cycle_p99_ms, 1) << " ms; " << MeanSd(sum.speedup, 0) << "x faster than robot time";

@@ -48,7 +48,7 @@ class YieldingPeople {
   Options options_;
   const WallBitmap* walls_;
   double t_s_ = 0.0;
-  std::vector<double> side_m_;     // each one's step aside, along the left of its heading
+  std::vector<double> side_m_;           // each one's step aside, along the left of its heading
   std::vector<Eigen::Vector2d> bodies_;  // where each one's body stands now (stepped aside)
   std::vector<double> waited_s_;
   std::vector<double> waiting_s_;  // how long each has waited without a step

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "search/travel_distance.h"
@@ -206,7 +206,8 @@ void SearchRobot::Deliberate(double time_s, const frontend::Pose2& pose, bool ac
   input.at_home = home_ && (pose.Translation() - home_->Translation()).norm() <= options_.home_tolerance_m;
   input.frontier_left = false;
   for (const ReachableFrontier& frontier : frontiers_) {
-    if (!blacklist_.IsBlacklisted(frontier.frontier.goal_m, time_s) && std::isfinite(field.DistanceM(frontier.reach_m))) {
+    if (!blacklist_.IsBlacklisted(frontier.frontier.goal_m, time_s) &&
+        std::isfinite(field.DistanceM(frontier.reach_m))) {
       input.frontier_left = true;
       break;
     }
@@ -273,8 +274,7 @@ bool SearchRobot::StartExplore(double time_s, const frontend::Pose2& pose) {
       turn = std::abs(frontend::NormalizeAngle(std::atan2(towards.y(), towards.x()) - pose.theta_rad));
     }
     candidates.push_back({distance / options_.follower.max_speed_mps + turn / options_.follower.max_turn_radps,
-                          frontier.frontier.goal_m, frontier.reach_m,
-                          frontier.frontier.centroid_m});
+                          frontier.frontier.goal_m, frontier.reach_m, frontier.frontier.centroid_m});
   }
   std::sort(candidates.begin(), candidates.end(), [](auto& a, auto& b) { return a.time_s < b.time_s; });
   for (const Candidate& candidate : candidates) {
@@ -416,9 +416,9 @@ bool SearchRobot::ActionDone(double time_s, const frontend::Pose2& pose) {
   if (action_.kind == Action::Kind::kExplore && explore_goal_) {
     // Explored once no frontier is left near the goal: the robot saw what it went for.
     if (!FrontierStillThere()) return true;
-    const bool arrived =
-        look_heading_ ? std::abs(frontend::NormalizeAngle(*look_heading_ - pose.theta_rad)) <= options_.look_tolerance_rad
-                      : follower_.Finished();
+    const bool arrived = look_heading_ ? std::abs(frontend::NormalizeAngle(*look_heading_ - pose.theta_rad)) <=
+                                             options_.look_tolerance_rad
+                                       : follower_.Finished();
     // There, and the frontier is still there (a door closed by a person, a glass wall):
     // counted against it, so that one that keeps failing is left alone for a while.
     if (arrived) blacklist_.ReportFailure(*explore_goal_, time_s);

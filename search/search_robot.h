@@ -81,7 +81,7 @@ struct ProductOutcome {
 struct AisleSearch {
   int aisle_id = -1;
   double start_s = 0.0;
-  double end_s = -1.0;  // -1 while it runs
+  double end_s = -1.0;             // -1 while it runs
   std::vector<std::string> texts;  // the aisle's context when the search began
 };
 

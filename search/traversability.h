@@ -10,7 +10,7 @@ namespace contextslam::search {
 struct TraversabilityOptions {
   double robot_radius_m = 0.25;
   double safety_margin_m = 0.1;  // kept between the robot's edge and an obstacle
-  bool unknown_is_free = false;   // unknown cells block by default
+  bool unknown_is_free = false;  // unknown cells block by default
 };
 
 // Where the robot's centre may be: free cells farther than robot radius + margin from every

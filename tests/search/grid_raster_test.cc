@@ -1,8 +1,8 @@
 #include "search/grid_raster.h"
 
 #include <gtest/gtest.h>
-#include <opencv2/imgproc.hpp>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace contextslam::search {
 namespace {
@@ -56,7 +56,7 @@ TEST(GridRaster, FillsTheFloorBetweenFarBeamsButNotTheUnknownBeyond) {
   cv::rectangle(raster.state, cv::Rect(14, 10, 6, 6), cv::Scalar(kOccupied), 1);
   raster.state(cv::Rect(15, 11, 4, 4)).setTo(static_cast<std::uint8_t>(kUnknown));
   FillUnseenFloor(&raster, 2, 200);
-  EXPECT_EQ(raster.At(6, 10), kFree);   // between two free rows
+  EXPECT_EQ(raster.At(6, 10), kFree);  // between two free rows
   EXPECT_EQ(raster.At(7, 25), kFree);
   EXPECT_EQ(raster.At(12, 16), kUnknown);  // inside the walls
   EXPECT_EQ(raster.At(15, 35), kUnknown);  // beyond the free area's end
