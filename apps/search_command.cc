@@ -91,6 +91,9 @@ int RunSearchCommand(const SearchCommandOptions& options) {
     std::filesystem::create_directories(dir, error);
     if (auto problem = frontend::PrepareOutputFolder(dir)) return Fail(problem->ToString());
   }
+  // An earlier run's result goes first: a folder with search.json holds one whole run.
+  std::error_code removed;
+  std::filesystem::remove(std::filesystem::path(options.output_dir) / "search.json", removed);
 
   eval::SearchRunOptions run_options =
       eval::DefaultSearchOptions(world.value(), *strategy, options.seed, options.people);

@@ -81,6 +81,8 @@ SearchRun RunSearch(const World& world, const search::ProductCatalog& catalog, c
   run.plans = robot.plans();
   run.failed_plans = robot.failed_plans();
   run.collisions = sim.collisions();
+  run.people = static_cast<int>(sim.people());
+  run.max_time_s = options.max_time_s;
   run.time_s = sim.time_s();
   run.distance_m = sim.distance_m();
   run.returned_home = (sim.true_pose().Translation() - world.robot.home_m).norm() <= 0.5;
@@ -96,6 +98,8 @@ nlohmann::json SearchRunJson(const SearchRun& run, const std::string& world, con
   j["world"] = world;
   j["strategy"] = strategy;
   j["seed"] = seed;
+  j["people"] = run.people;
+  j["max_time_s"] = run.max_time_s;
   j["finished"] = run.finished;
   j["returned_home"] = run.returned_home;
   j["time_s"] = run.time_s;
@@ -122,7 +126,7 @@ nlohmann::json SearchRunJson(const SearchRun& run, const std::string& world, con
   for (const search::RobotEvent& e : run.events) events.push_back({{"time_s", e.time_s}, {"what", e.what}});
   nlohmann::json& searches = j["searches"] = nlohmann::json::array();
   for (const search::AisleSearch& s : run.searches) {
-    searches.push_back({{"aisle", s.aisle_id}, {"start_s", s.start_s}, {"end_s", s.end_s}, {"texts", s.texts}});
+    searches.push_back({{"aisle", s.aisle_id}, {"start_s", s.start_s}, {"end_s", s.end_s < 0.0 ? nlohmann::json() : nlohmann::json(s.end_s)}, {"texts", s.texts}});
   }
   nlohmann::json& aisles = j["aisles"] = nlohmann::json::array();
   for (const search::Aisle& a : run.aisles) {

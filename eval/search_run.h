@@ -39,6 +39,8 @@ struct SearchRun {
   std::vector<double> cycle_seconds;
   std::vector<search::RobotEvent> events;
   int collisions = 0;
+  int people = 0;           // walking in the world
+  double max_time_s = 0.0;  // the limit it ran under
   int plans = 0;
   int failed_plans = 0;
   double time_s = 0.0;      // robot time at the end

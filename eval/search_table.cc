@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -112,6 +113,9 @@ std::string SearchJsonPath(const std::string& dir, const SearchTrial& trial) {
   return (fs::path(dir) / "trials" / trial.key / "search.json").string();
 }
 
+void RunTrial(const SearchTableSpec& spec, const SearchTrial& trial, const std::string& dir,
+              const std::function<void(const std::string&)>& fail);
+
 // The child process of one trial: runs it and writes its folder; exits 0 when written.
 [[noreturn]] void RunTrialProcess(const SearchTableSpec& spec, const SearchTrial& trial, const std::string& dir) {
   const auto fail = [&](const std::string& reason) {
@@ -119,13 +123,25 @@ std::string SearchJsonPath(const std::string& dir, const SearchTrial& trial) {
     std::fflush(nullptr);
     _exit(1);
   };
+  try {
+    RunTrial(spec, trial, dir, fail);
+  } catch (const std::exception& e) {
+    fail(std::string("stopped by an exception: ") + e.what());
+  }
+  std::fflush(nullptr);
+  _exit(0);
+}
+
+void RunTrial(const SearchTableSpec& spec, const SearchTrial& trial, const std::string& dir,
+              const std::function<void(const std::string&)>& fail) {
   const std::string world_path =
       trial.people > 0 && !spec.people_world_path.empty() ? spec.people_world_path : spec.world_path;
   auto world = LoadWorld(world_path);
   if (!world) fail(world.error().ToString());
   auto catalog = search::LoadProductCatalog(spec.catalog_path);
   if (!catalog) fail(catalog.error().ToString());
-  SearchRunOptions options = DefaultSearchOptions(world.value(), *StrategyOf(trial.strategy), trial.seed, trial.people);
+  SearchRunOptions options =
+      DefaultSearchOptions(world.value(), *StrategyOf(trial.strategy), trial.seed, trial.people);
   options.max_time_s = spec.max_time_s;
   const SearchRun run = RunSearch(world.value(), catalog.value(), trial.products, options);
   const fs::path folder = fs::path(dir) / "trials" / trial.key;
@@ -139,13 +155,10 @@ std::string SearchJsonPath(const std::string& dir, const SearchTrial& trial) {
       EncodeSearchPicture(SearchPicture(run, run.map.grid, run.map.landmarks, run.driven)));
   if (!picture) fail(picture.error().ToString());
   nlohmann::json json = SearchRunJson(run, world.value().name, trial.strategy, trial.seed);
-  json["people"] = trial.people;
   json["combination"] = trial.combination;
   json["trial"] = trial.trial;
   auto written = frontend::WriteFileAtomically(SearchJsonPath(dir, trial), json.dump(2) + "\n");
   if (!written) fail(written.error().ToString());
-  std::fflush(nullptr);
-  _exit(0);
 }
 
 std::string Fixed(double value, int digits) {
@@ -211,6 +224,19 @@ frontend::Result<int> RunSearchTable(const SearchTableSpec& spec, const std::str
   std::error_code ec;
   fs::create_directories(fs::path(dir) / "trials", ec);
   if (ec) return frontend::InputError{dir, 0, "cannot create the folder: " + ec.message()};
+  // What every trial needs, checked once here rather than failing in each child.
+  for (const std::string& path : {spec.world_path, spec.people_world_path}) {
+    if (path.empty()) continue;
+    auto world = LoadWorld(path);
+    if (!world) return world.error();
+  }
+  auto catalog = search::LoadProductCatalog(spec.catalog_path);
+  if (!catalog) return catalog.error();
+  const std::vector<std::string> unknown = search::UnknownProducts(catalog.value(), spec.products);
+  if (!unknown.empty()) {
+    return frontend::InputError{spec.file, 0,
+                                "product '" + unknown.front() + "' is not in the catalog " + spec.catalog_path};
+  }
   const std::vector<SearchTrial> trials = ExpandSearchTrials(spec);
   std::vector<const SearchTrial*> todo;
   for (const SearchTrial& trial : trials) {
@@ -250,7 +276,7 @@ frontend::Result<std::string> SearchTableMarkdown(const SearchTableSpec& spec, c
   struct Totals {
     std::vector<double> attempts, attempts_people, time_per_product, time_per_product_people, searches, total_time;
     std::vector<double> cycle_median_ms, cycle_p99_ms, speedup;
-    int found = 0, wanted = 0, collisions = 0, missing = 0;
+    int found = 0, wanted = 0, collisions = 0, missing = 0, unfinished = 0;
   };
   std::map<std::string, Totals> totals;
   for (const std::string& strategy : spec.strategies) {
@@ -272,8 +298,9 @@ frontend::Result<std::string> SearchTableMarkdown(const SearchTableSpec& spec, c
       }
       const nlohmann::json run = nlohmann::json::parse(text.value(), nullptr, false);
       if (run.is_discarded()) return frontend::InputError{SearchJsonPath(dir, trial), 0, "not valid JSON"};
+      try {
       std::map<std::string, nlohmann::json> by_name;
-      for (const auto& p : run["products"]) by_name[p["name"].get<std::string>()] = p;
+      for (const auto& p : run.at("products")) by_name[p.at("name").get<std::string>()] = p;
       for (const std::string& name : spec.products) {
         const auto it = by_name.find(name);
         if (it == by_name.end()) {
@@ -281,8 +308,8 @@ frontend::Result<std::string> SearchTableMarkdown(const SearchTableSpec& spec, c
           continue;
         }
         const nlohmann::json& p = it->second;
-        const bool found = p["found"].get<bool>();
-        const int attempts = p["attempts"].get<int>();
+        const bool found = p.at("found").get<bool>();
+        const int attempts = p.at("attempts").get<int>();
         ++sum.wanted;
         if (found) {
           ++sum.found;
@@ -290,27 +317,33 @@ frontend::Result<std::string> SearchTableMarkdown(const SearchTableSpec& spec, c
         }
         md << " " << (found ? std::to_string(attempts) : "not found") << " |";
       }
-      const double time_s = run["time_s"].get<double>();
+      const double time_s = run.at("time_s").get<double>();
       const double per_product = time_s / static_cast<double>(trial.products.size());
       (trial.people > 0 ? sum.time_per_product_people : sum.time_per_product).push_back(per_product);
-      sum.searches.push_back(run["aisle_searches"].get<double>());
+      sum.searches.push_back(run.at("aisle_searches").get<double>());
       sum.total_time.push_back(time_s);
-      sum.collisions += run["collisions"].get<int>();
+      sum.collisions += run.at("collisions").get<int>();
       if (run.contains("compute_per_cycle_ms")) {
-        sum.cycle_median_ms.push_back(run["compute_per_cycle_ms"]["median"].get<double>());
-        sum.cycle_p99_ms.push_back(run["compute_per_cycle_ms"]["p99"].get<double>());
-        if (run["wall_s"].get<double>() > 0.0) sum.speedup.push_back(time_s / run["wall_s"].get<double>());
+        sum.cycle_median_ms.push_back(run.at("compute_per_cycle_ms").at("median").get<double>());
+        sum.cycle_p99_ms.push_back(run.at("compute_per_cycle_ms").at("p99").get<double>());
+        if (run.at("wall_s").get<double>() > 0.0) sum.speedup.push_back(time_s / run.at("wall_s").get<double>());
       }
-      md << " " << Fixed(time_s, 1) << " |\n";
+      const bool finished = run.value("finished", true);
+      if (!finished) ++sum.unfinished;
+      md << " " << Fixed(time_s, 1) << (finished ? "" : " (out of time)") << " |\n";
+      } catch (const nlohmann::json::exception& e) {
+        return frontend::InputError{SearchJsonPath(dir, trial), 0, std::string("not a search result: ") + e.what()};
+      }
     }
     md << "\nFound " << sum.found << " of " << sum.wanted << " products; collisions " << sum.collisions
-       << "; searches per product " << MeanSd(sum.attempts, 2) << " without people, " << MeanSd(sum.attempts_people, 2)
+       << "; searches per product found " << MeanSd(sum.attempts, 2) << " without people, " << MeanSd(sum.attempts_people, 2)
        << " with; time per product (s) " << MeanSd(sum.time_per_product, 1) << " without people, "
        << MeanSd(sum.time_per_product_people, 1) << " with";
     if (!sum.cycle_median_ms.empty()) {
       md << "; compute per cycle, per trial: median " << MeanSd(sum.cycle_median_ms, 2) << " ms, 99th percentile "
          << MeanSd(sum.cycle_p99_ms, 1) << " ms; " << MeanSd(sum.speedup, 0) << "x faster than robot time";
     }
+    if (sum.unfinished > 0) md << "; " << sum.unfinished << " trials out of time";
     if (sum.missing > 0) md << "; " << sum.missing << " trials not run";
     md << ".\n\n";
   }

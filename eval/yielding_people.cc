@@ -42,14 +42,14 @@ void YieldingPeople::Advance(double t_s, const Eigen::Vector2d& robot_m, double 
     const bool near = ahead && (bodies_[i] - robot_m).norm() < options_.pass_distance_m;
     const double target = near ? (left.dot(robot_m - body) > 0.0 ? -1.0 : 1.0) * options_.max_side_step_m : 0.0;
     const double step = options_.side_step_speed_mps * dt_s;
-    const double side = side_m_[i] + std::clamp(target - side_m_[i], -step, step);
-    if (walls_ == nullptr || !DiscTouchesWalls(*walls_, body + side * left, options_.body_radius_m)) side_m_[i] = side;
-    const Eigen::Vector2d next_body = body + side_m_[i] * left;
+    double side = side_m_[i] + std::clamp(target - side_m_[i], -step, step);
+    if (walls_ != nullptr && DiscTouchesWalls(*walls_, body + side * left, options_.body_radius_m)) side = side_m_[i];
+    const Eigen::Vector2d next_body = body + side * left;
     // Whether the body, not a swinging leg, comes nearer: a person walking away from the robot
     // never waits for it.
     const bool approaching = (next_body - robot_m).norm() < (bodies_[i] - robot_m).norm();
     std::array<Circle, 2> next = people_.PersonLegs(i, clock);
-    for (Circle& leg : next) leg.center_m += side_m_[i] * left;
+    for (Circle& leg : next) leg.center_m += side * left;
     const double next_clearance = LegsClearance(next[0], next[1], robot_m, robot_radius_m);
     // Never onto the robot, whatever the body does.
     if ((next_clearance < options_.keep_clear_m && approaching) || next_clearance < 0.0) {
@@ -61,6 +61,7 @@ void YieldingPeople::Advance(double t_s, const Eigen::Vector2d& robot_m, double 
         const double held = std::fmod(t_s - waited_s_[i], period);
         waited_s_[i] = t_s - (period - held);
         waiting_s_[i] = 0.0;
+        side_m_[i] = -side_m_[i];  // its left is now the other side
       }
       continue;
     }
@@ -70,6 +71,7 @@ void YieldingPeople::Advance(double t_s, const Eigen::Vector2d& robot_m, double 
     legs_[2 * i] = next[0];
     legs_[2 * i + 1] = next[1];
     bodies_[i] = next_body;
+    side_m_[i] = side;  // kept only with the step taken
   }
 }
 

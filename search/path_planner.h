@@ -14,10 +14,12 @@ namespace contextslam::search {
 struct PlannerOptions {
   // OMPL planner in R²: "informed-rrtstar", "rrtstar" or "prmstar".
   std::string planner = "informed-rrtstar";
-  // Sampling stops after this many iterations (deterministic) or this much wall time (a
-  // safety bound), whichever comes first; an exact solution is required.
+  // Sampling stops after this many iterations (deterministic), or after this much wall time, a
+  // bound against a planner that never ends, set far above what the iterations take (about
+  // 40 ms on a store) so that a busy machine does not change the path; an exact solution is
+  // required.
   int max_iterations = 3000;
-  double max_time_s = 0.5;
+  double max_time_s = 10.0;
   double goal_tolerance_m = 0.15;
   std::uint32_t seed = 1;  // same inputs and seed, same path
 };

@@ -97,7 +97,7 @@ VelocityCommand SearchRobot::Update(double time_s, const frontend::SensorFrame* 
   const bool refresh_due = time_s - last_refresh_s_ >= options_.refresh_period_s;
   const bool done = acting_ && ActionDone(time_s, pose);
   if (refresh_due || done || !acting_) {
-    Refresh(time_s, pose);
+    if (last_refresh_s_ != time_s) Refresh(time_s, pose);
     Deliberate(time_s, pose, done || !acting_);
   }
   VelocityCommand command;
@@ -203,7 +203,10 @@ void SearchRobot::Deliberate(double time_s, const frontend::Pose2& pose, bool ac
   input.time_s = time_s;
   input.action_done = action_done;
   input.all_products_found = std::all_of(products_.begin(), products_.end(), [](auto& p) { return p.found; });
-  input.at_home = home_ && (pose.Translation() - home_->Translation()).norm() <= options_.home_tolerance_m;
+  // Home, or as near it as the map lets the robot stand (the planner moves a goal it may not
+  // stand on to the nearest point it may).
+  input.at_home = (home_ && (pose.Translation() - home_->Translation()).norm() <= options_.home_tolerance_m) ||
+                  (action_done && action_.kind == Action::Kind::kReturnHome && acting_ && follower_.Finished());
   input.frontier_left = false;
   for (const ReachableFrontier& frontier : frontiers_) {
     if (!blacklist_.IsBlacklisted(frontier.frontier.goal_m, time_s) &&
@@ -234,6 +237,8 @@ void SearchRobot::StartAction(const Action& action, double time_s, const fronten
   look_heading_.reset();
   action_ = action;
   acting_ = true;
+  blocked_since_s_ = -1.0;
+  replanned_while_blocked_ = false;
   follower_.SetPath({});
   switch (action.kind) {
     case Action::Kind::kExplore:
@@ -245,6 +250,10 @@ void SearchRobot::StartAction(const Action& action, double time_s, const fronten
     case Action::Kind::kReturnHome:
       acting_ = DriveTo(home_->Translation(), pose);
       Note(acting_ ? "return home" : "return home: no path");
+      if (!acting_ && ++home_failures_ >= options_.home_attempts) {
+        Note("home unreachable on the map: stopping here");
+        stopped_ = true;
+      }
       break;
     case Action::Kind::kStop:
       acting_ = false;
@@ -376,33 +385,34 @@ void SearchRobot::ExtendSearch(const frontend::Pose2& pose) {
   if (search_plan_->leg == 1) DriveTo(SearchLegTarget(*search_plan_, 1), pose);
 }
 
-std::optional<Path> SearchRobot::Connect(const std::vector<Eigen::Vector2d>& waypoints) {
-  Path path = {waypoints.front()};
-  for (std::size_t i = 1; i < waypoints.size(); ++i) {
-    if (map_->SegmentTraversable(path.back(), waypoints[i])) {
-      path.push_back(waypoints[i]);
-      continue;
-    }
+bool SearchRobot::DriveTo(const Eigen::Vector2d& goal_m, const frontend::Pose2& pose) {
+  // Straight where the map allows it, planned elsewhere.
+  Path path = {pose.Translation(), goal_m};
+  if (!map_->SegmentTraversable(pose.Translation(), goal_m)) {
     PlannerOptions planner = options_.planner;
     planner.seed = ++plan_seed_;
     ++plans_;
-    const std::optional<Path> leg = PlanPath(*map_, path.back(), waypoints[i], planner);
-    if (!leg) {
+    std::optional<Path> planned = PlanPath(*map_, pose.Translation(), goal_m, planner);
+    if (!planned) {
       ++failed_plans_;
-      if (i == 1) return std::nullopt;  // cannot even get there
-      continue;                         // skip a lane point the map does not allow
+      return false;
     }
-    path.insert(path.end(), leg->begin() + 1, leg->end());
+    path = std::move(*planned);
   }
-  if (path.size() < 2) path.push_back(path.back());
-  return path;
+  follower_.SetPath(std::move(path));
+  return true;
 }
 
-bool SearchRobot::DriveTo(const Eigen::Vector2d& goal_m, const frontend::Pose2& pose) {
-  const std::optional<Path> path = Connect({pose.Translation(), goal_m});
-  if (!path) return false;
-  follower_.SetPath(*path);
-  return true;
+bool SearchRobot::SearchNoLongerUseful(const frontend::Pose2& pose) const {
+  // Only a robot that reads signs knows what an aisle holds. Until it has driven past the
+  // aisle's middle, where its sign hangs, the sign may not be read whole: an aisle is searched
+  // once, so it is not given up on a sign half read.
+  if (options_.deliberation.strategy != SearchStrategy::kContext) return false;
+  const Aisle* aisle = FindAisle(search_plan_->aisle_id);
+  if (aisle == nullptr || aisle->texts.empty() || MayHoldWanted(*aisle)) return false;
+  const Eigen::Vector2d along = search_plan_->far_m - search_plan_->near_m;
+  const double travelled = (pose.Translation() - search_plan_->near_m).dot(along) / along.squaredNorm();
+  return search_plan_->leg >= 2 || travelled >= 0.5;
 }
 
 bool SearchRobot::FrontierStillThere() const {
@@ -421,13 +431,12 @@ bool SearchRobot::ActionDone(double time_s, const frontend::Pose2& pose) {
                                        : follower_.Finished();
     // There, and the frontier is still there (a door closed by a person, a glass wall):
     // counted against it, so that one that keeps failing is left alone for a while.
-    if (arrived) blacklist_.ReportFailure(*explore_goal_, time_s);
-    return arrived;
+    blacklist_.ReportFailure(*explore_goal_, time_s);
+    return true;
   }
+  if (action_.kind == Action::Kind::kSearchAisle && search_plan_ && SearchNoLongerUseful(pose)) return true;
   if (!follower_.Finished()) return false;
   if (action_.kind == Action::Kind::kSearchAisle && search_plan_) {
-    // The aisle is searched whole, whatever is found on the way: a search is one of the few an
-    // aisle gets, and the aisle may hold more than the sign said when it began.
     ++search_plan_->leg;
     return !StartSearchLeg(pose);
   }

@@ -45,10 +45,11 @@ struct SearchRobotOptions {
   double footprint_margin_m = 0.15;
   // An explore goal counts as reached when no frontier is left within this distance of it.
   double frontier_reached_radius_m = 0.6;
-  // Stopped by an obstacle this long: plan around it; this long again: the action failed.
+  // Stopped by an obstacle this long: plan around it; this long in all: the action failed.
   double blocked_replan_s = 3.0;
   double blocked_fail_s = 12.0;
   double home_tolerance_m = 0.3;
+  int home_attempts = 3;  // plans home that may fail before the robot stops where it is
   // A frontier whose reach point is this close is looked at by turning on the spot, to within
   // this heading.
   double look_instead_m = 0.3;
@@ -104,7 +105,8 @@ class SearchRobot {
   // until the next cycle.
   VelocityCommand Update(double time_s, const frontend::SensorFrame* frame, const std::vector<TagSighting>& tags);
 
-  bool Done() const { return deliberation_.state() == SearchState::kDone; }
+  // The search has ended: the deliberation is done, or the robot could not get home.
+  bool Done() const { return stopped_ || deliberation_.state() == SearchState::kDone; }
 
   const std::vector<ProductOutcome>& products() const { return products_; }
   const std::vector<Transition>& transitions() const { return deliberation_.transitions(); }
@@ -143,11 +145,12 @@ class SearchRobot {
   // there counts as a failure against it).
   bool ActionDone(double time_s, const frontend::Pose2& pose);
   bool FrontierStillThere() const;
+  // Whether the aisle search under way may end early: the aisle's sign is read and matches
+  // nothing still wanted (context strategy only).
+  bool SearchNoLongerUseful(const frontend::Pose2& pose) const;
   void SeeTags(double time_s, const frontend::Pose2& pose, const std::vector<TagSighting>& tags);
   std::vector<std::string> WantedCategories() const;
   bool MayHoldWanted(const Aisle& aisle) const;
-  // Waypoints joined by straight segments where they are traversable, by planned paths elsewhere.
-  std::optional<Path> Connect(const std::vector<Eigen::Vector2d>& waypoints);
 
   SearchRobotOptions options_;
   ProductCatalog catalog_;
@@ -174,6 +177,8 @@ class SearchRobot {
   std::optional<Eigen::Vector2d> explore_goal_;
   std::optional<double> look_heading_;  // turning on the spot to look at a frontier
   std::optional<AisleSearchPlan> search_plan_;
+  int home_failures_ = 0;
+  bool stopped_ = false;
   std::vector<int> searches_per_aisle_;  // by aisle id
   std::vector<AisleSearch> searches_;
   double blocked_since_s_ = -1.0;

@@ -98,7 +98,7 @@ TEST(SearchTable, MarkdownShowsAttemptsPerProductAndTheirMeans) {
   EXPECT_THAT(md.value(), HasSubstr("| 1.1 | 0 | 1 | 2 | 100.0 |"));
   EXPECT_THAT(md.value(), HasSubstr("| 1.2 | 1 | (not run) |"));
   // Attempts 1 and 2: mean 1.5, sample standard deviation 0.71; 100 s for two products.
-  EXPECT_THAT(md.value(), HasSubstr("searches per product 1.50 ± 0.71 without people"));
+  EXPECT_THAT(md.value(), HasSubstr("searches per product found 1.50 ± 0.71 without people"));
   EXPECT_THAT(md.value(), HasSubstr("time per product (s) 50.0 ± 0.0 without people"));
   EXPECT_THAT(md.value(), HasSubstr("Found 2 of 2 products"));
   EXPECT_THAT(md.value(), HasSubstr("1 trials not run"));
