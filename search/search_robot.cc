@@ -429,6 +429,10 @@ bool SearchRobot::ActionDone(double time_s, const frontend::Pose2& pose) {
     const bool arrived = look_heading_ ? std::abs(frontend::NormalizeAngle(*look_heading_ - pose.theta_rad)) <=
                                              options_.look_tolerance_rad
                                        : follower_.Finished();
+    if (!arrived) return false;
+    // Judged on the map as it is now, not as it was at the last refresh.
+    Refresh(time_s, pose);
+    if (!FrontierStillThere()) return true;
     // There, and the frontier is still there (a door closed by a person, a glass wall):
     // counted against it, so that one that keeps failing is left alone for a while.
     blacklist_.ReportFailure(*explore_goal_, time_s);

@@ -60,6 +60,37 @@ TEST(SearchCommandTest, FindsOneProductInTheStoreAndItsRecordMapsAgain) {
   EXPECT_LT(figures["rmse_m"].get<double>(), 0.3) << eval.output;
 }
 
+// A table of one trial per strategy: every trial runs, and the table shows its attempts.
+TEST(SearchCommandTest, SearchTableRunsEveryTrialAndPrintsTheTable) {
+  testing::TempDir dir;
+  const std::string table = dir.Write("table.yaml", "world: " + kWorlds + "store-like.yaml\ncatalog: " +
+                                                        std::string(CONTEXTSLAM_SOURCE_DIR) +
+                                                        "/eval/search/store-like-products.yaml\n"
+                                                        "products: [pasta]\nstrategies: [context, nearest-aisle]\n");
+  const RunResult run = RunContextslam("search-table " + table + " -o " + dir.File("out") + " --jobs 2");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("### context"));
+  EXPECT_THAT(run.output, HasSubstr("### nearest-aisle"));
+  EXPECT_THAT(run.output, HasSubstr("| context | 1/1 |"));
+  EXPECT_THAT(run.output, HasSubstr("| nearest-aisle | 1/1 |"));
+  for (const std::string key : {"context-01-1", "nearest-aisle-01-1"}) {
+    const nlohmann::json result = ReadJson(dir.File("out/trials/" + key + "/search.json"));
+    ASSERT_FALSE(result.is_discarded()) << key;
+    EXPECT_TRUE(result["products"][0]["found"].get<bool>()) << key;
+  }
+  std::ifstream written(dir.File("out/table.md"));
+  const std::string text((std::istreambuf_iterator<char>(written)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(run.output, HasSubstr(text.substr(0, 200)));
+  // A product the catalog does not have stops the table before any trial runs.
+  const std::string bad = dir.Write("bad.yaml", "world: " + kWorlds + "store-like.yaml\ncatalog: " +
+                                                    std::string(CONTEXTSLAM_SOURCE_DIR) +
+                                                    "/eval/search/store-like-products.yaml\nproducts: [unicorns]\n");
+  const RunResult refused = RunContextslam("search-table " + bad + " -o " + dir.File("bad"));
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_THAT(refused.output, HasSubstr("'unicorns'"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("bad/trials/context-01-1")));
+}
+
 TEST(SearchCommandTest, RejectsAProductTheCatalogDoesNotHave) {
   testing::TempDir dir;
   const RunResult run =
