@@ -61,6 +61,7 @@ SearchRun RunSearch(const World& world, const search::ProductCatalog& catalog, c
       for (const frontend::SensorFrame& frame : sensors.frames) command = robot.Update(frame.timestamp_s, &frame, tags);
     }
     run.truth.push_back({sim.time_s(), sim.true_pose()});
+    if (sensors.collided) run.collision_poses.push_back(run.truth.back());
     if (options.every_second && sim.time_s() + 1e-9 >= next_second) {
       options.every_second(sim.time_s(), robot, sim);
       next_second += 1.0;
@@ -105,6 +106,10 @@ nlohmann::json SearchRunJson(const SearchRun& run, const std::string& world, con
   j["time_s"] = run.time_s;
   j["distance_m"] = run.distance_m;
   j["collisions"] = run.collisions;
+  nlohmann::json& contacts = j["collision_poses"] = nlohmann::json::array();
+  for (const frontend::StampedPose& c : run.collision_poses) {
+    contacts.push_back({{"time_s", c.timestamp_s}, {"truth", {c.pose.x_m, c.pose.y_m, c.pose.theta_rad}}});
+  }
   j["aisle_searches"] = run.searches.size();
   nlohmann::json& products = j["products"] = nlohmann::json::array();
   for (const search::ProductOutcome& p : run.products) {

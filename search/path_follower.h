@@ -24,6 +24,8 @@ struct FollowerOptions {
   double turn_in_place_rad = 0.8;
   double robot_radius_m = 0.25;
   double safety_distance_m = 0.15;  // stop for an obstacle this close to the robot's edge ahead
+  // and this far beside its width: an edge grazed while turning onto a corner counts too.
+  double side_margin_m = 0.05;
 };
 
 // Pure pursuit along a path, with a stop for obstacles in the latest scan.
