@@ -27,6 +27,11 @@ Deliberation::Deliberation(const DeliberationOptions& options) : options_(option
 
 int Deliberation::Searches(const AisleStatus& aisle) const {
   const auto counted = completed_searches_.find(aisle.id);
+  const auto failed = failed_searches_.find(aisle.id);
+  // An aisle the robot failed to search this often is given up on, as if searched.
+  if (failed != failed_searches_.end() && failed->second >= options_.max_failed_searches_per_aisle) {
+    return std::max(aisle.searches, options_.max_searches_per_aisle);
+  }
   return std::max(aisle.searches, counted == completed_searches_.end() ? 0 : counted->second);
 }
 
@@ -61,6 +66,14 @@ Action Deliberation::Step(const DeliberationInput& input) {
       case SearchState::kSearchAisle: {
         if (!input.action_done) return current_;
         const int aisle = current_.aisle_id;
+        if (input.action_failed) {
+          // Not searched: the robot did not get there (no path, or blocked on the way).
+          const int failures = ++failed_searches_[aisle];
+          MoveTo(SearchState::kExplore, t,
+                 "aisle " + std::to_string(aisle) + " not reached (" + std::to_string(failures) + " of " +
+                     std::to_string(options_.max_failed_searches_per_aisle) + " tries)");
+          continue;
+        }
         const int searches = ++completed_searches_[aisle];
         const AisleStatus* status = Find(input, aisle);
         if (options_.strategy == SearchStrategy::kContext && status != nullptr && status->of_interest &&

@@ -31,6 +31,9 @@ struct DeliberationInput {
   bool frontier_left = true;  // a reachable, not blacklisted frontier exists
   bool all_products_found = false;
   bool action_done = false;  // the action last asked for has ended (reached, searched, failed)
+  // With action_done: it ended without being carried out (no path, blocked on the way); a
+  // search that failed is not a search.
+  bool action_failed = false;
   bool at_home = false;
 };
 
@@ -50,6 +53,8 @@ struct Transition {
 struct DeliberationOptions {
   SearchStrategy strategy = SearchStrategy::kContext;
   int max_searches_per_aisle = 1;  // n of the paper
+  // Searches of an aisle that may fail (it could not be reached) before it is given up on.
+  int max_failed_searches_per_aisle = 3;
 };
 
 class Deliberation {
@@ -79,6 +84,7 @@ class Deliberation {
   std::vector<Transition> transitions_;
   Action current_;
   std::map<int, int> completed_searches_;  // aisle id -> searches that ended
+  std::map<int, int> failed_searches_;     // aisle id -> searches that did not get there
   std::string next_reason_;
 };
 

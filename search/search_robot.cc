@@ -101,14 +101,21 @@ VelocityCommand SearchRobot::Update(double time_s, const frontend::SensorFrame* 
     Deliberate(time_s, pose, done || !acting_);
   }
   VelocityCommand command;
-  if (look_heading_) {
+  if (escape_) {
+    command = EscapeCommand(pose);
+  } else if (look_heading_) {
     // Turning on the spot to look at a frontier beside or behind the robot.
     const double error = frontend::NormalizeAngle(*look_heading_ - pose.theta_rad);
     command.w_radps = std::clamp(2.0 * error, -options_.follower.max_turn_radps, options_.follower.max_turn_radps);
   } else if (!Done()) {
     command = follower_.Command(pose, last_scan_ ? &*last_scan_ : nullptr);
   }
-  if (follower_.blocked()) {
+  if (escape_ && escape_->done) {
+    escape_.reset();
+    Refresh(time_s, pose);
+    if (!follower_.path().empty()) DriveTo(follower_.path().back(), pose);
+  }
+  if (follower_.blocked() && !escape_) {
     if (blocked_since_s_ < 0.0) blocked_since_s_ = time_s;
     const double blocked_for = time_s - blocked_since_s_;
     if (blocked_for >= options_.blocked_fail_s) {
@@ -116,6 +123,7 @@ VelocityCommand SearchRobot::Update(double time_s, const frontend::SensorFrame* 
       // this action and decide again.
       if (explore_goal_) blacklist_.ReportFailure(*explore_goal_, time_s);
       Note("blocked " + Text(blocked_for) + " s: action given up");
+      action_failed_ = true;
       blocked_since_s_ = -1.0;
       replanned_while_blocked_ = false;
       Refresh(time_s, pose);
@@ -123,9 +131,15 @@ VelocityCommand SearchRobot::Update(double time_s, const frontend::SensorFrame* 
       command = {};
     } else if (blocked_for >= options_.blocked_replan_s && !replanned_while_blocked_ && !follower_.path().empty()) {
       replanned_while_blocked_ = true;
-      Note("blocked " + Text(blocked_for) + " s: planning around it");
-      Refresh(time_s, pose);
-      DriveTo(follower_.path().back(), pose);
+      // Pinned against a corner the path cut: first out into the open, forwards (the robot does
+      // not reverse), then a new plan from there.
+      escape_ = StartEscape(pose);
+      Note("blocked " + Text(blocked_for) + " s: " + (escape_ ? "moving into the open and " : "") +
+           "planning around it");
+      if (!escape_) {
+        Refresh(time_s, pose);
+        DriveTo(follower_.path().back(), pose);
+      }
     }
   } else {
     blocked_since_s_ = -1.0;
@@ -202,6 +216,7 @@ void SearchRobot::Deliberate(double time_s, const frontend::Pose2& pose, bool ac
   DeliberationInput input;
   input.time_s = time_s;
   input.action_done = action_done;
+  input.action_failed = action_done && action_failed_;
   input.all_products_found = std::all_of(products_.begin(), products_.end(), [](auto& p) { return p.found; });
   // Home, or as near it as the map lets the robot stand (the planner moves a goal it may not
   // stand on to the nearest point it may).
@@ -231,14 +246,15 @@ void SearchRobot::Deliberate(double time_s, const frontend::Pose2& pose, bool ac
 }
 
 void SearchRobot::StartAction(const Action& action, double time_s, const frontend::Pose2& pose) {
-  if (search_plan_ && !searches_.empty() && searches_.back().end_s < 0.0) searches_.back().end_s = time_s;
-  search_plan_.reset();
+  EndSearch(time_s, search_plan_ && search_plan_->entered && !action_failed_);
+  action_failed_ = false;
   explore_goal_.reset();
   look_heading_.reset();
   action_ = action;
   acting_ = true;
   blocked_since_s_ = -1.0;
   replanned_while_blocked_ = false;
+  escape_.reset();
   follower_.SetPath({});
   switch (action.kind) {
     case Action::Kind::kExplore:
@@ -257,8 +273,9 @@ void SearchRobot::StartAction(const Action& action, double time_s, const fronten
       break;
     case Action::Kind::kStop:
       acting_ = false;
-      break;
+      return;
   }
+  action_failed_ = !acting_;  // could not even set off
 }
 
 bool SearchRobot::StartExplore(double time_s, const frontend::Pose2& pose) {
@@ -315,16 +332,7 @@ const Aisle* SearchRobot::FindAisle(int id) const {
 bool SearchRobot::StartAisleSearch(int aisle_id, double time_s, const frontend::Pose2& pose) {
   const Aisle* aisle = FindAisle(aisle_id);
   if (aisle == nullptr) return false;
-  if (aisle_id >= static_cast<int>(searches_per_aisle_.size())) searches_per_aisle_.resize(aisle_id + 1, 0);
-  ++searches_per_aisle_[aisle_id];
-  searches_.push_back({aisle_id, time_s, -1.0, aisle->texts});
-  // An attempt for each product still wanted that the robot believes the aisle may hold; a
-  // strategy that reads no sign believes any aisle may hold anything.
-  const bool reads_signs = options_.deliberation.strategy == SearchStrategy::kContext;
-  for (std::size_t i = 0; i < wanted_.size(); ++i) {
-    if (products_[i].found) continue;
-    if (!reads_signs || AisleMayHold(*aisle, LikelyCategories(catalog_, *wanted_[i]))) ++products_[i].attempts;
-  }
+  searches_.push_back({aisle_id, time_s, -1.0, false, aisle->texts});
   const TravelDistanceField field(*map_, Snapped(*map_, pose.Translation()));
   AisleSearchPlan plan;
   plan.aisle_id = aisle_id;
@@ -354,9 +362,38 @@ Eigen::Vector2d SearchRobot::SearchLegTarget(const AisleSearchPlan& plan, int le
   return Snapped(*map_, targets[std::clamp(leg, 0, 3)]);
 }
 
+void SearchRobot::CountAttempts(const Aisle& aisle) {
+  // An attempt for each product still wanted that the robot believes the aisle may hold; a
+  // strategy that reads no sign believes any aisle may hold anything.
+  const bool reads_signs = options_.deliberation.strategy == SearchStrategy::kContext;
+  for (std::size_t i = 0; i < wanted_.size(); ++i) {
+    if (products_[i].found) continue;
+    if (!reads_signs || AisleMayHold(aisle, LikelyCategories(catalog_, *wanted_[i]))) ++products_[i].attempts;
+  }
+}
+
+void SearchRobot::EndSearch(double time_s, bool completed) {
+  if (!search_plan_) return;
+  if (!searches_.empty() && searches_.back().end_s < 0.0) {
+    searches_.back().end_s = time_s;
+    searches_.back().completed = completed;
+  }
+  const int id = search_plan_->aisle_id;
+  if (completed) {
+    if (id >= static_cast<int>(searches_per_aisle_.size())) searches_per_aisle_.resize(id + 1, 0);
+    ++searches_per_aisle_[id];
+  }
+  search_plan_.reset();
+}
+
 bool SearchRobot::StartSearchLeg(const frontend::Pose2& pose) {
   // A leg that cannot be driven is skipped; the search ends when none is left.
   for (; search_plan_->leg < 4; ++search_plan_->leg) {
+    if (search_plan_->leg >= 1 && !search_plan_->entered) {
+      // In the aisle: the search has begun.
+      search_plan_->entered = true;
+      if (const Aisle* aisle = FindAisle(search_plan_->aisle_id)) CountAttempts(*aisle);
+    }
     if (DriveTo(SearchLegTarget(*search_plan_, search_plan_->leg), pose)) return true;
     Note("search aisle " + std::to_string(search_plan_->aisle_id) + ": no path to " +
          Point(SearchLegTarget(*search_plan_, search_plan_->leg)));
@@ -413,6 +450,50 @@ bool SearchRobot::SearchNoLongerUseful(const frontend::Pose2& pose) const {
   const Eigen::Vector2d along = search_plan_->far_m - search_plan_->near_m;
   const double travelled = (pose.Translation() - search_plan_->near_m).dot(along) / along.squaredNorm();
   return search_plan_->leg >= 2 || travelled >= 0.5;
+}
+
+std::optional<SearchRobot::Escape> SearchRobot::StartEscape(const frontend::Pose2& pose) const {
+  if (!last_scan_) return std::nullopt;
+  // The heading whose robot-wide corridor runs farthest free in the last scan.
+  const frontend::LaserScan& scan = *last_scan_;
+  const double half_width = options_.follower.robot_radius_m + options_.follower.side_margin_m;
+  double best_free = 0.0, best_heading = 0.0;
+  for (int k = -12; k <= 12; ++k) {
+    const double direction = k * M_PI / 12.0;  // robot frame, every 15°
+    double free = options_.escape_distance_m + options_.follower.robot_radius_m + 0.5;
+    const Eigen::Vector2d along(std::cos(direction), std::sin(direction));
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      if (!scan.IsValid(i) || scan.IsNoReturn(i) || !std::isfinite(scan.ranges_m[i])) continue;
+      const double a = scan.BeamAngle(i), r = scan.ranges_m[i];
+      const Eigen::Vector2d hit = scan.laser_offset.TransformPoint({r * std::cos(a), r * std::sin(a)});
+      const double ahead = hit.dot(along), aside = std::abs(hit.x() * along.y() - hit.y() * along.x());
+      if (ahead > 0.0 && aside <= half_width) free = std::min(free, ahead);
+    }
+    if (free > best_free + 1e-9) {
+      best_free = free;
+      best_heading = pose.theta_rad + direction;
+    }
+  }
+  const double needed = options_.escape_distance_m + options_.follower.robot_radius_m + options_.follower.safety_distance_m;
+  if (best_free < needed) return std::nullopt;
+  Escape escape;
+  escape.heading_rad = frontend::NormalizeAngle(best_heading);
+  escape.from_m = pose.Translation();
+  return escape;
+}
+
+VelocityCommand SearchRobot::EscapeCommand(const frontend::Pose2& pose) {
+  VelocityCommand command;
+  const double error = frontend::NormalizeAngle(escape_->heading_rad - pose.theta_rad);
+  if (std::abs(error) > 0.1) {
+    command.w_radps = std::clamp(2.0 * error, -options_.follower.max_turn_radps, options_.follower.max_turn_radps);
+  } else if ((pose.Translation() - escape_->from_m).norm() < options_.escape_distance_m) {
+    command.v_mps = 0.2;
+    command.w_radps = 2.0 * error;
+  } else {
+    escape_->done = true;
+  }
+  return command;
 }
 
 bool SearchRobot::FrontierStillThere() const {

@@ -48,6 +48,8 @@ struct SearchRobotOptions {
   // Stopped by an obstacle this long: plan around it; this long in all: the action failed.
   double blocked_replan_s = 3.0;
   double blocked_fail_s = 12.0;
+  // Blocked, it first drives this far out towards the freest heading of its scan.
+  double escape_distance_m = 0.3;
   double home_tolerance_m = 0.3;
   int home_attempts = 3;  // plans home that may fail before the robot stops where it is
   // A frontier whose reach point is this close is looked at by turning on the spot, to within
@@ -83,6 +85,7 @@ struct AisleSearch {
   int aisle_id = -1;
   double start_s = 0.0;
   double end_s = -1.0;             // -1 while it runs
+  bool completed = false;          // driven (else given up: not reached, or blocked in it)
   std::vector<std::string> texts;  // the aisle's context when the search began
 };
 
@@ -135,16 +138,28 @@ class SearchRobot {
     Eigen::Vector2d near_m, far_m;  // the centre line's ends, the robot entering at near
     double width_m = 0.0;
     int leg = 0;  // 0: to the first lane, 1: along it, 2: across, 3: back along the second
+    bool entered = false;  // the robot reached the first lane: the search has begun
   };
   Eigen::Vector2d SearchLegTarget(const AisleSearchPlan& plan, int leg) const;
   bool StartSearchLeg(const frontend::Pose2& pose);
   void ExtendSearch(const frontend::Pose2& pose);
+  void CountAttempts(const Aisle& aisle);
+  // Closes the search under way; 'completed' counts it as one of the aisle's searches.
+  void EndSearch(double time_s, bool completed);
   const Aisle* FindAisle(int id) const;
   bool DriveTo(const Eigen::Vector2d& goal_m, const frontend::Pose2& pose);
   // Whether the action under way has ended (an explore goal that ends with its frontier still
   // there counts as a failure against it).
   bool ActionDone(double time_s, const frontend::Pose2& pose);
   bool FrontierStillThere() const;
+  // Getting out of a corner: turning to the freest heading of the last scan, then forwards.
+  struct Escape {
+    double heading_rad = 0.0;
+    Eigen::Vector2d from_m = Eigen::Vector2d::Zero();
+    bool done = false;
+  };
+  std::optional<Escape> StartEscape(const frontend::Pose2& pose) const;
+  VelocityCommand EscapeCommand(const frontend::Pose2& pose);
   // Whether the aisle search under way may end early: the aisle's sign is read and matches
   // nothing still wanted (context strategy only).
   bool SearchNoLongerUseful(const frontend::Pose2& pose) const;
@@ -177,7 +192,9 @@ class SearchRobot {
   std::optional<Eigen::Vector2d> explore_goal_;
   std::optional<double> look_heading_;  // turning on the spot to look at a frontier
   std::optional<AisleSearchPlan> search_plan_;
+  std::optional<Escape> escape_;
   int home_failures_ = 0;
+  bool action_failed_ = false;  // the action under way could not be carried out
   bool stopped_ = false;
   std::vector<int> searches_per_aisle_;  // by aisle id
   std::vector<AisleSearch> searches_;
