@@ -111,8 +111,8 @@ nlohmann::json SearchRunJson(const SearchRun& run, const std::string& world, con
     contacts.push_back({{"time_s", c.timestamp_s}, {"truth", {c.pose.x_m, c.pose.y_m, c.pose.theta_rad}}});
   }
   // Searches driven; those given up (not reached, blocked) are listed under "searches" only.
-  j["aisle_searches"] = std::count_if(run.searches.begin(), run.searches.end(),
-                                      [](const search::AisleSearch& s) { return s.completed; });
+  j["aisle_searches"] =
+      std::count_if(run.searches.begin(), run.searches.end(), [](const search::AisleSearch& s) { return s.completed; });
   nlohmann::json& products = j["products"] = nlohmann::json::array();
   for (const search::ProductOutcome& p : run.products) {
     products.push_back(
@@ -133,8 +133,11 @@ nlohmann::json SearchRunJson(const SearchRun& run, const std::string& world, con
   for (const search::RobotEvent& e : run.events) events.push_back({{"time_s", e.time_s}, {"what", e.what}});
   nlohmann::json& searches = j["searches"] = nlohmann::json::array();
   for (const search::AisleSearch& s : run.searches) {
-    searches.push_back({{"aisle", s.aisle_id}, {"start_s", s.start_s}, {"end_s", s.end_s < 0.0 ? nlohmann::json() : nlohmann::json(s.end_s)},
-                         {"completed", s.completed}, {"texts", s.texts}});
+    searches.push_back({{"aisle", s.aisle_id},
+                        {"start_s", s.start_s},
+                        {"end_s", s.end_s < 0.0 ? nlohmann::json() : nlohmann::json(s.end_s)},
+                        {"completed", s.completed},
+                        {"texts", s.texts}});
   }
   nlohmann::json& aisles = j["aisles"] = nlohmann::json::array();
   for (const search::Aisle& a : run.aisles) {
@@ -179,8 +182,8 @@ std::string SearchRunText(const SearchRun& run) {
     if (p.found) text << ", " << p.time_s << " s";
     text << "\n";
   }
-  const auto driven = std::count_if(run.searches.begin(), run.searches.end(),
-                                    [](const search::AisleSearch& s) { return s.completed; });
+  const auto driven =
+      std::count_if(run.searches.begin(), run.searches.end(), [](const search::AisleSearch& s) { return s.completed; });
   text << "total: " << run.time_s << " s, " << run.distance_m << " m, " << driven << " aisle searches, "
        << run.collisions << " collisions" << (run.finished ? "" : ", stopped: out of time")
        << (run.returned_home ? ", back home" : "") << "\n";

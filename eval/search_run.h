@@ -40,8 +40,8 @@ struct SearchRun {
   std::vector<search::RobotEvent> events;
   int collisions = 0;
   std::vector<frontend::StampedPose> collision_poses;  // the true pose at the end of each step with a contact
-  int people = 0;           // walking in the world
-  double max_time_s = 0.0;  // the limit it ran under
+  int people = 0;                                      // walking in the world
+  double max_time_s = 0.0;                             // the limit it ran under
   int plans = 0;
   int failed_plans = 0;
   double time_s = 0.0;      // robot time at the end

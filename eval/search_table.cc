@@ -140,8 +140,7 @@ void RunTrial(const SearchTableSpec& spec, const SearchTrial& trial, const std::
   if (!world) fail(world.error().ToString());
   auto catalog = search::LoadProductCatalog(spec.catalog_path);
   if (!catalog) fail(catalog.error().ToString());
-  SearchRunOptions options =
-      DefaultSearchOptions(world.value(), *StrategyOf(trial.strategy), trial.seed, trial.people);
+  SearchRunOptions options = DefaultSearchOptions(world.value(), *StrategyOf(trial.strategy), trial.seed, trial.people);
   options.max_time_s = spec.max_time_s;
   const SearchRun run = RunSearch(world.value(), catalog.value(), trial.products, options);
   const fs::path folder = fs::path(dir) / "trials" / trial.key;
@@ -299,46 +298,46 @@ frontend::Result<std::string> SearchTableMarkdown(const SearchTableSpec& spec, c
       const nlohmann::json run = nlohmann::json::parse(text.value(), nullptr, false);
       if (run.is_discarded()) return frontend::InputError{SearchJsonPath(dir, trial), 0, "not valid JSON"};
       try {
-      std::map<std::string, nlohmann::json> by_name;
-      for (const auto& p : run.at("products")) by_name[p.at("name").get<std::string>()] = p;
-      for (const std::string& name : spec.products) {
-        const auto it = by_name.find(name);
-        if (it == by_name.end()) {
-          md << " |";
-          continue;
+        std::map<std::string, nlohmann::json> by_name;
+        for (const auto& p : run.at("products")) by_name[p.at("name").get<std::string>()] = p;
+        for (const std::string& name : spec.products) {
+          const auto it = by_name.find(name);
+          if (it == by_name.end()) {
+            md << " |";
+            continue;
+          }
+          const nlohmann::json& p = it->second;
+          const bool found = p.at("found").get<bool>();
+          const int attempts = p.at("attempts").get<int>();
+          ++sum.wanted;
+          if (found) {
+            ++sum.found;
+            (trial.people > 0 ? sum.attempts_people : sum.attempts).push_back(attempts);
+          }
+          md << " " << (found ? std::to_string(attempts) : "not found") << " |";
         }
-        const nlohmann::json& p = it->second;
-        const bool found = p.at("found").get<bool>();
-        const int attempts = p.at("attempts").get<int>();
-        ++sum.wanted;
-        if (found) {
-          ++sum.found;
-          (trial.people > 0 ? sum.attempts_people : sum.attempts).push_back(attempts);
+        const double time_s = run.at("time_s").get<double>();
+        const double per_product = time_s / static_cast<double>(trial.products.size());
+        (trial.people > 0 ? sum.time_per_product_people : sum.time_per_product).push_back(per_product);
+        sum.searches.push_back(run.at("aisle_searches").get<double>());
+        sum.total_time.push_back(time_s);
+        sum.collisions += run.at("collisions").get<int>();
+        if (run.contains("compute_per_cycle_ms")) {
+          sum.cycle_median_ms.push_back(run.at("compute_per_cycle_ms").at("median").get<double>());
+          sum.cycle_p99_ms.push_back(run.at("compute_per_cycle_ms").at("p99").get<double>());
+          if (run.at("wall_s").get<double>() > 0.0) sum.speedup.push_back(time_s / run.at("wall_s").get<double>());
         }
-        md << " " << (found ? std::to_string(attempts) : "not found") << " |";
-      }
-      const double time_s = run.at("time_s").get<double>();
-      const double per_product = time_s / static_cast<double>(trial.products.size());
-      (trial.people > 0 ? sum.time_per_product_people : sum.time_per_product).push_back(per_product);
-      sum.searches.push_back(run.at("aisle_searches").get<double>());
-      sum.total_time.push_back(time_s);
-      sum.collisions += run.at("collisions").get<int>();
-      if (run.contains("compute_per_cycle_ms")) {
-        sum.cycle_median_ms.push_back(run.at("compute_per_cycle_ms").at("median").get<double>());
-        sum.cycle_p99_ms.push_back(run.at("compute_per_cycle_ms").at("p99").get<double>());
-        if (run.at("wall_s").get<double>() > 0.0) sum.speedup.push_back(time_s / run.at("wall_s").get<double>());
-      }
-      const bool finished = run.value("finished", true);
-      if (!finished) ++sum.unfinished;
-      md << " " << Fixed(time_s, 1) << (finished ? "" : " (out of time)") << " |\n";
+        const bool finished = run.value("finished", true);
+        if (!finished) ++sum.unfinished;
+        md << " " << Fixed(time_s, 1) << (finished ? "" : " (out of time)") << " |\n";
       } catch (const nlohmann::json::exception& e) {
         return frontend::InputError{SearchJsonPath(dir, trial), 0, std::string("not a search result: ") + e.what()};
       }
     }
     md << "\nFound " << sum.found << " of " << sum.wanted << " products; collisions " << sum.collisions
-       << "; searches per product found " << MeanSd(sum.attempts, 2) << " without people, " << MeanSd(sum.attempts_people, 2)
-       << " with; time per product (s) " << MeanSd(sum.time_per_product, 1) << " without people, "
-       << MeanSd(sum.time_per_product_people, 1) << " with";
+       << "; searches per product found " << MeanSd(sum.attempts, 2) << " without people, "
+       << MeanSd(sum.attempts_people, 2) << " with; time per product (s) " << MeanSd(sum.time_per_product, 1)
+       << " without people, " << MeanSd(sum.time_per_product_people, 1) << " with";
     if (!sum.cycle_median_ms.empty()) {
       md << "; compute per cycle, per trial: median " << MeanSd(sum.cycle_median_ms, 2) << " ms, 99th percentile "
          << MeanSd(sum.cycle_p99_ms, 1) << " ms; " << MeanSd(sum.speedup, 0) << "x faster than robot time";

@@ -88,7 +88,8 @@ VelocityCommand PathFollower::Command(const frontend::Pose2& pose, const fronten
   // near a wall is closer to it than the safety distance).
   const double reach =
       std::min(options_.robot_radius_m + options_.safety_distance_m, to_goal + options_.robot_radius_m);
-  if (command.v_mps > 0.0 && scan != nullptr && ObstacleAhead(*scan, options_.robot_radius_m + options_.side_margin_m, reach)) {
+  if (command.v_mps > 0.0 && scan != nullptr &&
+      ObstacleAhead(*scan, options_.robot_radius_m + options_.side_margin_m, reach)) {
     // Stopped, it turns on the spot towards the carrot: an obstacle beside the path (a corner
     // the robot came too close to) then leaves the way ahead, while one on the path stays.
     command.v_mps = 0.0;

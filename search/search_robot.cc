@@ -474,7 +474,8 @@ std::optional<SearchRobot::Escape> SearchRobot::StartEscape(const frontend::Pose
       best_heading = pose.theta_rad + direction;
     }
   }
-  const double needed = options_.escape_distance_m + options_.follower.robot_radius_m + options_.follower.safety_distance_m;
+  const double needed =
+      options_.escape_distance_m + options_.follower.robot_radius_m + options_.follower.safety_distance_m;
   if (best_free < needed) return std::nullopt;
   Escape escape;
   escape.heading_rad = frontend::NormalizeAngle(best_heading);

@@ -63,10 +63,10 @@ TEST(SearchCommandTest, FindsOneProductInTheStoreAndItsRecordMapsAgain) {
 // A table of one trial per strategy: every trial runs, and the table shows its attempts.
 TEST(SearchCommandTest, SearchTableRunsEveryTrialAndPrintsTheTable) {
   testing::TempDir dir;
-  const std::string table = dir.Write("table.yaml", "world: " + kWorlds + "store-like.yaml\ncatalog: " +
-                                                        std::string(CONTEXTSLAM_SOURCE_DIR) +
-                                                        "/eval/search/store-like-products.yaml\n"
-                                                        "products: [pasta]\nstrategies: [context, nearest-aisle]\n");
+  const std::string table =
+      dir.Write("table.yaml", "world: " + kWorlds + "store-like.yaml\ncatalog: " + std::string(CONTEXTSLAM_SOURCE_DIR) +
+                                  "/eval/search/store-like-products.yaml\n"
+                                  "products: [pasta]\nstrategies: [context, nearest-aisle]\n");
   const RunResult run = RunContextslam("search-table " + table + " -o " + dir.File("out") + " --jobs 2");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("### context"));
@@ -82,9 +82,9 @@ TEST(SearchCommandTest, SearchTableRunsEveryTrialAndPrintsTheTable) {
   const std::string text((std::istreambuf_iterator<char>(written)), std::istreambuf_iterator<char>());
   EXPECT_THAT(run.output, HasSubstr(text.substr(0, 200)));
   // A product the catalog does not have stops the table before any trial runs.
-  const std::string bad = dir.Write("bad.yaml", "world: " + kWorlds + "store-like.yaml\ncatalog: " +
-                                                    std::string(CONTEXTSLAM_SOURCE_DIR) +
-                                                    "/eval/search/store-like-products.yaml\nproducts: [unicorns]\n");
+  const std::string bad =
+      dir.Write("bad.yaml", "world: " + kWorlds + "store-like.yaml\ncatalog: " + std::string(CONTEXTSLAM_SOURCE_DIR) +
+                                "/eval/search/store-like-products.yaml\nproducts: [unicorns]\n");
   const RunResult refused = RunContextslam("search-table " + bad + " -o " + dir.File("bad"));
   EXPECT_NE(refused.exit_code, 0);
   EXPECT_THAT(refused.output, HasSubstr("'unicorns'"));

@@ -193,3 +193,29 @@ TEST(Deliberation, ExploreAllExploresFirstThenSearchesAislesNearestFirstUpToNTim
 
 }  // namespace
 }  // namespace contextslam::search
+
+namespace contextslam::search {
+namespace {
+
+// A search that never got to its aisle (no path, blocked on the way) is not a search: the
+// aisle is tried again, and given up on after max_failed_searches_per_aisle failures.
+TEST(Deliberation, ASearchThatFailedIsTriedAgainThenGivenUp) {
+  DeliberationOptions options;
+  options.max_failed_searches_per_aisle = 2;
+  Deliberation d(options);
+  ExpectAction(&d, Input(1.0, {Aisle(0, true, 4.0)}), Kind::kSearchAisle, 0);
+  DeliberationInput failed = Input(2.0, {Aisle(0, true, 4.0)}, true, true);
+  failed.action_failed = true;
+  ExpectAction(&d, failed, Kind::kSearchAisle, 0);  // not searched: tried again
+  failed.time_s = 3.0;
+  ExpectAction(&d, failed, Kind::kExplore);  // two failures: given up, as if searched
+  ExpectTransitions(d, {{1.0, State::kExplore, State::kAisleFound, "aisle 0"},
+                        {1.0, State::kAisleFound, State::kSearchAisle, "aisle 0"},
+                        {2.0, State::kSearchAisle, State::kExplore, "not reached (1 of 2"},
+                        {2.0, State::kExplore, State::kAisleFound, "aisle 0"},
+                        {2.0, State::kAisleFound, State::kSearchAisle, "aisle 0"},
+                        {3.0, State::kSearchAisle, State::kExplore, "not reached (2 of 2"}});
+}
+
+}  // namespace
+}  // namespace contextslam::search
