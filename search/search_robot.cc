@@ -1,0 +1,532 @@
+#include "search/search_robot.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "search/travel_distance.h"
+
+namespace contextslam::search {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+// The traversable point nearest 'p' within half a metre, or 'p' itself.
+Eigen::Vector2d Snapped(const TraversabilityMap& map, const Eigen::Vector2d& p) {
+  Eigen::Vector2d out = p;
+  if (!map.IsTraversable(p)) map.NearestTraversable(p, 0.5, &out);
+  return out;
+}
+
+std::string Text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", value);
+  return text;
+}
+
+std::string Point(const Eigen::Vector2d& p) { return "(" + Text(p.x()) + ", " + Text(p.y()) + ")"; }
+
+// Marks the unknown cells within 'radius_m' of 'center_m' free: the robot stands there, so
+// nothing is there, though its own laser never saw the floor under and behind it.
+void ClearFootprint(const Eigen::Vector2d& center_m, double radius_m, GridRaster* raster) {
+  int row = 0, col = 0;
+  raster->ToPixel(center_m, &row, &col);
+  const int reach = static_cast<int>(std::ceil(radius_m / raster->resolution_m));
+  for (int r = row - reach; r <= row + reach; ++r) {
+    for (int c = col - reach; c <= col + reach; ++c) {
+      if (!raster->Contains(r, c) || raster->At(r, c) != kUnknown) continue;
+      if ((raster->Center(r, c) - center_m).norm() <= radius_m) raster->state(r, c) = kFree;
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> UnknownProducts(const ProductCatalog& catalog, const std::vector<std::string>& wanted) {
+  std::vector<std::string> unknown;
+  for (const std::string& name : wanted) {
+    if (catalog.Find(name) == nullptr) unknown.push_back(name);
+  }
+  return unknown;
+}
+
+SearchRobot::SearchRobot(const SearchRobotOptions& options, ProductCatalog catalog,
+                         const std::vector<std::string>& wanted)
+    : options_(options),
+      catalog_(std::move(catalog)),
+      session_(std::make_unique<pipeline::SlamSession>(options.session)),
+      deliberation_(options.deliberation),
+      aisle_tracker_(options.aisles),
+      blacklist_(options.blacklist),
+      follower_(options.follower),
+      plan_seed_(options.planner.seed) {
+  for (const std::string& name : wanted) {
+    const CatalogProduct* product = catalog_.Find(name);
+    if (product == nullptr) continue;
+    wanted_.push_back(product);
+    products_.push_back({product->name});
+  }
+}
+
+SearchRobot::~SearchRobot() = default;
+
+VelocityCommand SearchRobot::Update(double time_s, const frontend::SensorFrame* frame,
+                                    const std::vector<TagSighting>& tags) {
+  const auto start = std::chrono::steady_clock::now();
+  now_s_ = time_s;
+  if (frame != nullptr) {
+    session_->AddFrame(*frame);
+    last_scan_ = frame->scan;
+  }
+  if (session_->frames() == 0) return {};  // nothing known yet: stand still
+  const frontend::Pose2 pose = session_->CurrentPose();
+  if (!home_) home_ = pose;
+  if (frame != nullptr) driven_.push_back({time_s, pose});
+  SeeTags(time_s, pose, tags);
+
+  if (Done()) {
+    cycle_seconds_.push_back(Seconds(start));
+    return {};
+  }
+  const bool refresh_due = time_s - last_refresh_s_ >= options_.refresh_period_s;
+  const bool done = acting_ && ActionDone(time_s, pose);
+  if (refresh_due || done || !acting_) {
+    if (last_refresh_s_ != time_s) Refresh(time_s, pose);
+    Deliberate(time_s, pose, done || !acting_);
+  }
+  VelocityCommand command;
+  if (escape_) {
+    command = EscapeCommand(pose);
+  } else if (look_heading_) {
+    // Turning on the spot to look at a frontier beside or behind the robot.
+    const double error = frontend::NormalizeAngle(*look_heading_ - pose.theta_rad);
+    command.w_radps = std::clamp(2.0 * error, -options_.follower.max_turn_radps, options_.follower.max_turn_radps);
+  } else if (!Done()) {
+    command = follower_.Command(pose, last_scan_ ? &*last_scan_ : nullptr);
+  }
+  if (escape_ && escape_->done) {
+    escape_.reset();
+    Refresh(time_s, pose);
+    if (!follower_.path().empty()) DriveTo(follower_.path().back(), pose);
+  }
+  if (follower_.blocked() && !escape_) {
+    if (blocked_since_s_ < 0.0) blocked_since_s_ = time_s;
+    const double blocked_for = time_s - blocked_since_s_;
+    if (blocked_for >= options_.blocked_fail_s) {
+      // Something stays in the way (a person who does not move, a wall the map missed): give up
+      // this action and decide again.
+      if (explore_goal_) blacklist_.ReportFailure(*explore_goal_, time_s);
+      Note("blocked " + Text(blocked_for) + " s: action given up");
+      action_failed_ = true;
+      blocked_since_s_ = -1.0;
+      replanned_while_blocked_ = false;
+      Refresh(time_s, pose);
+      Deliberate(time_s, pose, true);
+      command = {};
+    } else if (blocked_for >= options_.blocked_replan_s && !replanned_while_blocked_ && !follower_.path().empty()) {
+      replanned_while_blocked_ = true;
+      // Pinned against a corner the path cut: first out into the open, forwards (the robot does
+      // not reverse), then a new plan from there.
+      escape_ = StartEscape(pose);
+      Note("blocked " + Text(blocked_for) + " s: " + (escape_ ? "moving into the open and " : "") +
+           "planning around it");
+      if (!escape_) {
+        Refresh(time_s, pose);
+        DriveTo(follower_.path().back(), pose);
+      }
+    }
+  } else {
+    blocked_since_s_ = -1.0;
+    replanned_while_blocked_ = false;
+  }
+  cycle_seconds_.push_back(Seconds(start));
+  return command;
+}
+
+void SearchRobot::SeeTags(double time_s, const frontend::Pose2& pose, const std::vector<TagSighting>& tags) {
+  for (const TagSighting& tag : tags) {
+    for (std::size_t i = 0; i < wanted_.size(); ++i) {
+      ProductOutcome& outcome = products_[i];
+      if (outcome.found || wanted_[i]->tag != tag.tag) continue;
+      outcome.found = true;
+      outcome.time_s = time_s;
+      outcome.attempts = std::max(outcome.attempts, 1);
+      outcome.position_m = pose.TransformPoint(tag.position_m);
+    }
+  }
+}
+
+void SearchRobot::Refresh(double time_s, const frontend::Pose2& pose) {
+  last_refresh_s_ = time_s;
+  const pipeline::SessionSnapshot snapshot = session_->Snapshot();
+  landmarks_ = snapshot.landmarks;
+  GridRaster raster = RasterizeGrid(snapshot.grid, options_.raster);
+  ClearFootprint(pose.Translation(), options_.traversability.robot_radius_m + options_.footprint_margin_m, &raster);
+  map_ = std::make_shared<TraversabilityMap>(std::move(raster), options_.traversability);
+  frontiers_.clear();
+  for (Frontier& frontier : FindFrontiers(map_->raster(), options_.frontiers)) {
+    // A frontier's goal lies next to the unknown, where the robot may not stand: it drives to
+    // the nearest point it may stand on instead, or not at all.
+    Eigen::Vector2d reach;
+    if (!map_->NearestTraversable(frontier.goal_m, options_.frontier_reach_m, &reach)) continue;
+    frontiers_.push_back({std::move(frontier), reach});
+  }
+  aisle_tracker_.Update(map_->raster(), landmarks_);
+  ExtendSearch(pose);
+  if (acting_ && !follower_.Finished() && PathBlocked(*map_, follower_.path(), follower_.next_index())) {
+    // The map changed under the path (a person stepped in, a wall appeared): plan again.
+    Note("path blocked on the map: planning again");
+    DriveTo(follower_.path().back(), pose);
+  }
+}
+
+std::vector<std::string> SearchRobot::WantedCategories() const {
+  std::vector<std::string> categories;
+  for (std::size_t i = 0; i < wanted_.size(); ++i) {
+    if (products_[i].found) continue;
+    for (const std::string& c : LikelyCategories(catalog_, *wanted_[i])) categories.push_back(c);
+  }
+  return categories;
+}
+
+bool SearchRobot::MayHoldWanted(const Aisle& aisle) const { return AisleMayHold(aisle, WantedCategories()); }
+
+std::vector<std::string> SearchRobot::MatchedTexts() const {
+  std::vector<std::string> categories;
+  for (const CatalogProduct* product : wanted_) {
+    for (const std::string& c : LikelyCategories(catalog_, *product)) categories.push_back(c);
+  }
+  std::vector<std::string> matched;
+  for (const mapping::ContextLandmark& landmark : landmarks_) {
+    Aisle one;
+    one.texts = {landmark.text};
+    if (AisleMayHold(one, categories)) matched.push_back(landmark.text);
+  }
+  return matched;
+}
+
+void SearchRobot::Deliberate(double time_s, const frontend::Pose2& pose, bool action_done) {
+  const TravelDistanceField field(*map_, Snapped(*map_, pose.Translation()));
+  DeliberationInput input;
+  input.time_s = time_s;
+  input.action_done = action_done;
+  input.action_failed = action_done && action_failed_;
+  input.all_products_found = std::all_of(products_.begin(), products_.end(), [](auto& p) { return p.found; });
+  // Home, or as near it as the map lets the robot stand (the planner moves a goal it may not
+  // stand on to the nearest point it may).
+  input.at_home = (home_ && (pose.Translation() - home_->Translation()).norm() <= options_.home_tolerance_m) ||
+                  (action_done && action_.kind == Action::Kind::kReturnHome && acting_ && follower_.Finished());
+  input.frontier_left = false;
+  for (const ReachableFrontier& frontier : frontiers_) {
+    if (!blacklist_.IsBlacklisted(frontier.frontier.goal_m, time_s) &&
+        std::isfinite(field.DistanceM(frontier.reach_m))) {
+      input.frontier_left = true;
+      break;
+    }
+  }
+  for (const Aisle& aisle : aisle_tracker_.aisles()) {
+    AisleStatus status;
+    status.id = aisle.id;
+    status.of_interest = MayHoldWanted(aisle);
+    status.searches = aisle.id < static_cast<int>(searches_per_aisle_.size()) ? searches_per_aisle_[aisle.id] : 0;
+    status.travel_m = std::min(field.DistanceM(Snapped(*map_, aisle.entrance_a_m)),
+                               field.DistanceM(Snapped(*map_, aisle.entrance_b_m)));
+    if (!std::isfinite(status.travel_m)) continue;  // not reachable on today's map
+    input.aisles.push_back(status);
+  }
+  const Action action = deliberation_.Step(input);
+  const bool changed = !acting_ || action.kind != action_.kind || action.aisle_id != action_.aisle_id;
+  if (changed || action_done) StartAction(action, time_s, pose);
+}
+
+void SearchRobot::StartAction(const Action& action, double time_s, const frontend::Pose2& pose) {
+  EndSearch(time_s, search_plan_ && search_plan_->entered && !action_failed_);
+  action_failed_ = false;
+  explore_goal_.reset();
+  look_heading_.reset();
+  action_ = action;
+  acting_ = true;
+  blocked_since_s_ = -1.0;
+  replanned_while_blocked_ = false;
+  escape_.reset();
+  follower_.SetPath({});
+  switch (action.kind) {
+    case Action::Kind::kExplore:
+      acting_ = StartExplore(time_s, pose);
+      break;
+    case Action::Kind::kSearchAisle:
+      acting_ = StartAisleSearch(action.aisle_id, time_s, pose);
+      break;
+    case Action::Kind::kReturnHome:
+      acting_ = DriveTo(home_->Translation(), pose);
+      Note(acting_ ? "return home" : "return home: no path");
+      if (!acting_ && ++home_failures_ >= options_.home_attempts) {
+        Note("home unreachable on the map: stopping here");
+        stopped_ = true;
+      }
+      break;
+    case Action::Kind::kStop:
+      acting_ = false;
+      return;
+  }
+  action_failed_ = !acting_;  // could not even set off
+}
+
+bool SearchRobot::StartExplore(double time_s, const frontend::Pose2& pose) {
+  const TravelDistanceField field(*map_, Snapped(*map_, pose.Translation()));
+  // The frontier of least estimated travel time: path length over speed, plus the turn to
+  // set off towards it.
+  struct Candidate {
+    double time_s;
+    Eigen::Vector2d goal_m;   // the frontier's
+    Eigen::Vector2d reach_m;  // where the robot drives to see it
+    Eigen::Vector2d centroid_m;
+  };
+  std::vector<Candidate> candidates;
+  for (const ReachableFrontier& frontier : frontiers_) {
+    if (blacklist_.IsBlacklisted(frontier.frontier.goal_m, time_s)) continue;
+    const double distance = field.DistanceM(frontier.reach_m);
+    if (!std::isfinite(distance)) continue;
+    const std::vector<Eigen::Vector2d> cells = field.PathTo(frontier.reach_m);
+    double turn = 0.0;
+    if (cells.size() > 1) {
+      const Eigen::Vector2d towards = cells[std::min<std::size_t>(cells.size() - 1, 10)] - cells.front();
+      turn = std::abs(frontend::NormalizeAngle(std::atan2(towards.y(), towards.x()) - pose.theta_rad));
+    }
+    candidates.push_back({distance / options_.follower.max_speed_mps + turn / options_.follower.max_turn_radps,
+                          frontier.frontier.goal_m, frontier.reach_m, frontier.frontier.centroid_m});
+  }
+  std::sort(candidates.begin(), candidates.end(), [](auto& a, auto& b) { return a.time_s < b.time_s; });
+  for (const Candidate& candidate : candidates) {
+    if ((candidate.reach_m - pose.Translation()).norm() <= options_.look_instead_m) {
+      // Where the robot would stand to see it is where it stands: it turns to look instead.
+      const Eigen::Vector2d towards = candidate.centroid_m - pose.Translation();
+      look_heading_ = std::atan2(towards.y(), towards.x());
+      explore_goal_ = candidate.goal_m;
+      Note("explore: look towards " + Point(candidate.centroid_m));
+      return true;
+    }
+    if (DriveTo(candidate.reach_m, pose)) {
+      explore_goal_ = candidate.goal_m;
+      Note("explore: drive to " + Point(candidate.reach_m) + " for the frontier at " + Point(candidate.goal_m));
+      return true;
+    }
+    Note("explore: no path to " + Point(candidate.reach_m));
+    blacklist_.ReportFailure(candidate.goal_m, time_s);
+  }
+  return false;
+}
+
+const Aisle* SearchRobot::FindAisle(int id) const {
+  const auto& aisles = aisle_tracker_.aisles();
+  const auto it = std::find_if(aisles.begin(), aisles.end(), [&](const Aisle& a) { return a.id == id; });
+  return it == aisles.end() ? nullptr : &*it;
+}
+
+bool SearchRobot::StartAisleSearch(int aisle_id, double time_s, const frontend::Pose2& pose) {
+  const Aisle* aisle = FindAisle(aisle_id);
+  if (aisle == nullptr) return false;
+  searches_.push_back({aisle_id, time_s, -1.0, false, aisle->texts});
+  const TravelDistanceField field(*map_, Snapped(*map_, pose.Translation()));
+  AisleSearchPlan plan;
+  plan.aisle_id = aisle_id;
+  plan.near_m = aisle->entrance_a_m;
+  plan.far_m = aisle->entrance_b_m;
+  if (field.DistanceM(Snapped(*map_, plan.far_m)) < field.DistanceM(Snapped(*map_, plan.near_m))) {
+    std::swap(plan.near_m, plan.far_m);
+  }
+  plan.width_m = aisle->width_m;
+  search_plan_ = plan;
+  Note("search aisle " + std::to_string(aisle_id) + ": from " + Point(plan.near_m) + " to " + Point(plan.far_m) +
+       " along one shelf and back along the other");
+  return StartSearchLeg(pose);
+}
+
+// Down one side of the aisle and back along the other, close enough to each shelf for the
+// product camera, which looks ahead, to see the tags on it: four legs, to the first lane's
+// start, along it, across, and back along the second.
+Eigen::Vector2d SearchRobot::SearchLegTarget(const AisleSearchPlan& plan, int leg) const {
+  const Eigen::Vector2d along = (plan.far_m - plan.near_m).normalized();
+  const Eigen::Vector2d across(-along.y(), along.x());
+  const double clearance = map_->required_clearance_m() + options_.lane_margin_m;
+  const double offset = std::max(0.0, 0.5 * plan.width_m - clearance);
+  const Eigen::Vector2d in = plan.near_m + clearance * along, out = plan.far_m - clearance * along;
+  const Eigen::Vector2d targets[4] = {in + offset * across, out + offset * across, out - offset * across,
+                                      in - offset * across};
+  return Snapped(*map_, targets[std::clamp(leg, 0, 3)]);
+}
+
+void SearchRobot::CountAttempts(const Aisle& aisle) {
+  // An attempt for each product still wanted that the robot believes the aisle may hold; a
+  // strategy that reads no sign believes any aisle may hold anything.
+  const bool reads_signs = options_.deliberation.strategy == SearchStrategy::kContext;
+  for (std::size_t i = 0; i < wanted_.size(); ++i) {
+    if (products_[i].found) continue;
+    if (!reads_signs || AisleMayHold(aisle, LikelyCategories(catalog_, *wanted_[i]))) ++products_[i].attempts;
+  }
+}
+
+void SearchRobot::EndSearch(double time_s, bool completed) {
+  if (!search_plan_) return;
+  if (!searches_.empty() && searches_.back().end_s < 0.0) {
+    searches_.back().end_s = time_s;
+    searches_.back().completed = completed;
+  }
+  const int id = search_plan_->aisle_id;
+  if (completed) {
+    if (id >= static_cast<int>(searches_per_aisle_.size())) searches_per_aisle_.resize(id + 1, 0);
+    ++searches_per_aisle_[id];
+  }
+  search_plan_.reset();
+}
+
+bool SearchRobot::StartSearchLeg(const frontend::Pose2& pose) {
+  // A leg that cannot be driven is skipped; the search ends when none is left.
+  for (; search_plan_->leg < 4; ++search_plan_->leg) {
+    if (search_plan_->leg >= 1 && !search_plan_->entered) {
+      // In the aisle: the search has begun.
+      search_plan_->entered = true;
+      if (const Aisle* aisle = FindAisle(search_plan_->aisle_id)) CountAttempts(*aisle);
+    }
+    if (DriveTo(SearchLegTarget(*search_plan_, search_plan_->leg), pose)) return true;
+    Note("search aisle " + std::to_string(search_plan_->aisle_id) + ": no path to " +
+         Point(SearchLegTarget(*search_plan_, search_plan_->leg)));
+  }
+  return false;
+}
+
+void SearchRobot::ExtendSearch(const frontend::Pose2& pose) {
+  // The aisle was found before the robot saw its end: while the robot has not turned at the
+  // far end, the far end follows the aisle as the map shows more of it.
+  if (!search_plan_ || search_plan_->leg > 1) return;
+  const Aisle* aisle = FindAisle(search_plan_->aisle_id);
+  if (aisle == nullptr) return;
+  // Only outwards, along the line the search set out on: a detection that shortens or turns
+  // the aisle does not pull the robot back.
+  const Eigen::Vector2d along = (search_plan_->far_m - search_plan_->near_m).normalized();
+  const double reach_a = (aisle->entrance_a_m - search_plan_->near_m).dot(along);
+  const double reach_b = (aisle->entrance_b_m - search_plan_->near_m).dot(along);
+  const Eigen::Vector2d far = reach_a > reach_b ? aisle->entrance_a_m : aisle->entrance_b_m;
+  const double old_reach = (search_plan_->far_m - search_plan_->near_m).norm();
+  if (std::max(reach_a, reach_b) < old_reach + options_.search_extension_m) return;
+  const Eigen::Vector2d old_far = search_plan_->far_m;
+  search_plan_->far_m = far;
+  Note("search aisle " + std::to_string(search_plan_->aisle_id) + ": its far end moves from " + Point(old_far) +
+       " to " + Point(far));
+  if (search_plan_->leg == 1) DriveTo(SearchLegTarget(*search_plan_, 1), pose);
+}
+
+bool SearchRobot::DriveTo(const Eigen::Vector2d& goal_m, const frontend::Pose2& pose) {
+  // Straight where the map allows it, planned elsewhere.
+  Path path = {pose.Translation(), goal_m};
+  if (!map_->SegmentTraversable(pose.Translation(), goal_m)) {
+    PlannerOptions planner = options_.planner;
+    planner.seed = ++plan_seed_;
+    ++plans_;
+    std::optional<Path> planned = PlanPath(*map_, pose.Translation(), goal_m, planner);
+    if (!planned) {
+      ++failed_plans_;
+      return false;
+    }
+    path = std::move(*planned);
+  }
+  follower_.SetPath(std::move(path));
+  return true;
+}
+
+bool SearchRobot::SearchNoLongerUseful(const frontend::Pose2& pose) const {
+  // Only a robot that reads signs knows what an aisle holds. Until it has driven past the
+  // aisle's middle, where its sign hangs, the sign may not be read whole: an aisle is searched
+  // once, so it is not given up on a sign half read.
+  if (options_.deliberation.strategy != SearchStrategy::kContext) return false;
+  const Aisle* aisle = FindAisle(search_plan_->aisle_id);
+  if (aisle == nullptr || aisle->texts.empty() || MayHoldWanted(*aisle)) return false;
+  const Eigen::Vector2d along = search_plan_->far_m - search_plan_->near_m;
+  const double travelled = (pose.Translation() - search_plan_->near_m).dot(along) / along.squaredNorm();
+  return search_plan_->leg >= 2 || travelled >= 0.5;
+}
+
+std::optional<SearchRobot::Escape> SearchRobot::StartEscape(const frontend::Pose2& pose) const {
+  if (!last_scan_) return std::nullopt;
+  // The heading whose robot-wide corridor runs farthest free in the last scan.
+  const frontend::LaserScan& scan = *last_scan_;
+  const double half_width = options_.follower.robot_radius_m + options_.follower.side_margin_m;
+  double best_free = 0.0, best_heading = 0.0;
+  for (int k = -12; k <= 12; ++k) {
+    const double direction = k * M_PI / 12.0;  // robot frame, every 15°
+    double free = options_.escape_distance_m + options_.follower.robot_radius_m + 0.5;
+    const Eigen::Vector2d along(std::cos(direction), std::sin(direction));
+    for (std::size_t i = 0; i < scan.size(); ++i) {
+      if (!scan.IsValid(i) || scan.IsNoReturn(i) || !std::isfinite(scan.ranges_m[i])) continue;
+      const double a = scan.BeamAngle(i), r = scan.ranges_m[i];
+      const Eigen::Vector2d hit = scan.laser_offset.TransformPoint({r * std::cos(a), r * std::sin(a)});
+      const double ahead = hit.dot(along), aside = std::abs(hit.x() * along.y() - hit.y() * along.x());
+      if (ahead > 0.0 && aside <= half_width) free = std::min(free, ahead);
+    }
+    if (free > best_free + 1e-9) {
+      best_free = free;
+      best_heading = pose.theta_rad + direction;
+    }
+  }
+  const double needed =
+      options_.escape_distance_m + options_.follower.robot_radius_m + options_.follower.safety_distance_m;
+  if (best_free < needed) return std::nullopt;
+  Escape escape;
+  escape.heading_rad = frontend::NormalizeAngle(best_heading);
+  escape.from_m = pose.Translation();
+  return escape;
+}
+
+VelocityCommand SearchRobot::EscapeCommand(const frontend::Pose2& pose) {
+  VelocityCommand command;
+  const double error = frontend::NormalizeAngle(escape_->heading_rad - pose.theta_rad);
+  if (std::abs(error) > 0.1) {
+    command.w_radps = std::clamp(2.0 * error, -options_.follower.max_turn_radps, options_.follower.max_turn_radps);
+  } else if ((pose.Translation() - escape_->from_m).norm() < options_.escape_distance_m) {
+    command.v_mps = 0.2;
+    command.w_radps = 2.0 * error;
+  } else {
+    escape_->done = true;
+  }
+  return command;
+}
+
+bool SearchRobot::FrontierStillThere() const {
+  for (const ReachableFrontier& frontier : frontiers_) {
+    if ((frontier.frontier.goal_m - *explore_goal_).norm() <= options_.frontier_reached_radius_m) return true;
+  }
+  return false;
+}
+
+bool SearchRobot::ActionDone(double time_s, const frontend::Pose2& pose) {
+  if (action_.kind == Action::Kind::kExplore && explore_goal_) {
+    // Explored once no frontier is left near the goal: the robot saw what it went for.
+    if (!FrontierStillThere()) return true;
+    const bool arrived = look_heading_ ? std::abs(frontend::NormalizeAngle(*look_heading_ - pose.theta_rad)) <=
+                                             options_.look_tolerance_rad
+                                       : follower_.Finished();
+    if (!arrived) return false;
+    // Judged on the map as it is now, not as it was at the last refresh.
+    Refresh(time_s, pose);
+    if (!FrontierStillThere()) return true;
+    // There, and the frontier is still there (a door closed by a person, a glass wall):
+    // counted against it, so that one that keeps failing is left alone for a while.
+    blacklist_.ReportFailure(*explore_goal_, time_s);
+    return true;
+  }
+  if (action_.kind == Action::Kind::kSearchAisle && search_plan_ && SearchNoLongerUseful(pose)) return true;
+  if (!follower_.Finished()) return false;
+  if (action_.kind == Action::Kind::kSearchAisle && search_plan_) {
+    ++search_plan_->leg;
+    return !StartSearchLeg(pose);
+  }
+  return true;
+}
+
+}  // namespace contextslam::search
