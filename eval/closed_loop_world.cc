@@ -8,21 +8,13 @@
 #include "eval/people.h"
 #include "eval/random_engine.h"
 #include "eval/robot_contact.h"
+#include "eval/sensor_schedule.h"
 
 namespace contextslam::eval {
 namespace {
 
 using frontend::MessageStamp;
 using frontend::Pose2;
-
-// Due when the clock has reached the count-th tick of a 'rate_hz' stream (as in Simulate).
-bool Due(double t_s, std::size_t count, double rate_hz) { return t_s + 1e-9 >= static_cast<double>(count) / rate_hz; }
-
-std::string Number(double value) {
-  std::ostringstream s;
-  s << value;
-  return s.str();
-}
 
 // The world's people and landmarks for the run: the world stream draws them as in Simulate, and
 // only the first 'options.people' people are kept.
@@ -71,7 +63,7 @@ ClosedLoopWorld::ClosedLoopWorld(const World& world, const ClosedLoopOptions& op
   add_param("simulator_world", world_.name.empty() ? "unnamed" : world_.name);
   add_param("simulator_mode", "closed-loop");
   add_param("simulator_seed", std::to_string(options_.seed));
-  add_param("robot_front_laser_max", Number(world_.sensors.lidar.max_range_m));
+  add_param("robot_front_laser_max", ParamNumber(world_.sensors.lidar.max_range_m));
   EmitDueMessages();  // the sensors at time 0, before the first command
 }
 

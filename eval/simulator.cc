@@ -9,6 +9,7 @@
 #include "eval/people.h"
 #include "eval/random_engine.h"
 #include "eval/route_follower.h"
+#include "eval/sensor_schedule.h"
 #include "eval/world_population.h"
 
 namespace contextslam::eval {
@@ -17,15 +18,6 @@ namespace {
 using frontend::CarmenMessage;
 using frontend::MessageStamp;
 using frontend::Pose2;
-
-// Due when the clock has reached the count-th tick of a 'rate_hz' stream.
-bool Due(double t_s, std::size_t count, double rate_hz) { return t_s + 1e-9 >= static_cast<double>(count) / rate_hz; }
-
-std::string Number(double value) {
-  std::ostringstream s;
-  s << value;
-  return s.str();
-}
 
 }  // namespace
 
@@ -63,7 +55,7 @@ frontend::Result<Simulation> Simulate(const World& world, const SimulatorOptions
   add_param("simulator_world", world.name.empty() ? "unnamed" : world.name);
   add_param("simulator_route", std::to_string(options.route));
   add_param("simulator_seed", std::to_string(options.seed));
-  add_param("robot_front_laser_max", Number(world.sensors.lidar.max_range_m));
+  add_param("robot_front_laser_max", ParamNumber(world.sensors.lidar.max_range_m));
   SimulationSummary& summary = sim.summary;
   summary.people = population.people.size();
   summary.landmarks = population.landmarks.size();

@@ -64,7 +64,7 @@ void FillUnseenFloor(GridRaster* raster, int gap_cells, int hole_max_cells) {
       if (label == 0) continue;
       ++size[label];
       if (r == 0 || c == 0 || r == rows - 1 || c == cols - 1) outside[label] = true;
-      for (const auto [dr, dc] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+      for (const auto& [dr, dc] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
         const int nr = r + dr, nc = c + dc;
         if (nr < 0 || nc < 0 || nr >= rows || nc >= cols) continue;
         if (state(nr, nc) == kFree) ++free_border[label];
