@@ -30,13 +30,6 @@ std::vector<std::string> SplitNames(const std::string& list) {
   return names;
 }
 
-std::optional<search::SearchStrategy> ParseStrategy(const std::string& name) {
-  if (name == "context") return search::SearchStrategy::kContext;
-  if (name == "nearest-aisle") return search::SearchStrategy::kNearestAisle;
-  if (name == "explore-all") return search::SearchStrategy::kExploreAll;
-  return std::nullopt;
-}
-
 }  // namespace
 
 std::string DefaultCatalogPath(const std::string& world_path, const std::string& world_name) {
@@ -73,7 +66,7 @@ CLI::App* AddSearchCommand(CLI::App& app, SearchCommandOptions* o) {
 }
 
 int RunSearchCommand(const SearchCommandOptions& options) {
-  const std::optional<search::SearchStrategy> strategy = ParseStrategy(options.strategy);
+  const std::optional<search::SearchStrategy> strategy = search::ParseSearchStrategy(options.strategy);
   if (!strategy) return Fail("unknown strategy '" + options.strategy + "'");
   auto world = eval::LoadWorld(options.world_path);
   if (!world) return Fail(world.error().ToString());

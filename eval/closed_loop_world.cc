@@ -116,16 +116,9 @@ void ClosedLoopWorld::EmitDueMessages() {
   }
   if (Due(t, scans_, world_.sensors.lidar.rate_hz)) {
     log_.messages.emplace_back(frontend::CarmenTruePose{stamp, true_pose_, odom});
-    frontend::CarmenLaser m;
-    m.type = frontend::LaserMessageType::kRobotLaser1;
-    m.stamp = stamp;
-    m.scan = lidar_.Scan(world_.walls, people_.legs(), true_pose_, t, lidar_rng_);
-    m.robot_pose = odom;
-    m.recorded_laser_pose = odom;
-    m.recorded_max_range_m = world_.sensors.lidar.max_range_m;
-    m.accuracy = world_.sensors.lidar.sigma_m;
-    m.laser_tv = command_.v_mps;
-    m.laser_rv = command_.w_radps;
+    frontend::CarmenLaser m =
+        RobotLaserMessage(stamp, lidar_.Scan(world_.walls, people_.legs(), true_pose_, t, lidar_rng_), odom,
+                          world_.sensors.lidar, command_.v_mps, command_.w_radps);
     unreturned_frames_.push_back(frame_builder_.MakeFrame(m, m.scan));
     log_.messages.emplace_back(std::move(m));
     ++scans_;

@@ -26,13 +26,6 @@ namespace contextslam::eval {
 namespace fs = std::filesystem;
 namespace {
 
-std::optional<search::SearchStrategy> StrategyOf(const std::string& name) {
-  if (name == "context") return search::SearchStrategy::kContext;
-  if (name == "nearest-aisle") return search::SearchStrategy::kNearestAisle;
-  if (name == "explore-all") return search::SearchStrategy::kExploreAll;
-  return std::nullopt;
-}
-
 std::vector<std::string> Texts(const YAML::Node& node, const std::string& name) {
   const YAML::Node list = ListNode(node, name);
   std::vector<std::string> texts;
@@ -83,7 +76,7 @@ SearchTableSpec ReadTable(const YAML::Node& root, const std::string& file, const
   }
   if (map.Has("strategies")) spec.strategies = Texts(map.Node("strategies"), "strategies");
   for (const std::string& s : spec.strategies) {
-    if (!StrategyOf(s))
+    if (!search::ParseSearchStrategy(s))
       Fail(map.Node("strategies"), "unknown strategy '" + s + "' (context, nearest-aisle, explore-all)");
   }
   spec.max_time_s = map.Positive("max_time", 1800.0);
@@ -140,7 +133,8 @@ void RunTrial(const SearchTableSpec& spec, const SearchTrial& trial, const std::
   if (!world) fail(world.error().ToString());
   auto catalog = search::LoadProductCatalog(spec.catalog_path);
   if (!catalog) fail(catalog.error().ToString());
-  SearchRunOptions options = DefaultSearchOptions(world.value(), *StrategyOf(trial.strategy), trial.seed, trial.people);
+  SearchRunOptions options =
+      DefaultSearchOptions(world.value(), *search::ParseSearchStrategy(trial.strategy), trial.seed, trial.people);
   options.max_time_s = spec.max_time_s;
   const SearchRun run = RunSearch(world.value(), catalog.value(), trial.products, options);
   const fs::path folder = fs::path(dir) / "trials" / trial.key;

@@ -79,10 +79,9 @@ frontend::Result<Simulation> Simulate(const World& world, const SimulatorOptions
     if (Due(t, summary.scans, world.sensors.lidar.rate_hz)) {
       log.messages.emplace_back(frontend::CarmenTruePose{stamp, truth, odom});
       people.Legs(t, &legs);
-      frontend::CarmenLaser m;
-      m.type = frontend::LaserMessageType::kRobotLaser1;
-      m.stamp = stamp;
-      m.scan = lidar.Scan(world.walls, legs, truth, t, lidar_rng, options.leg_labels ? &hit_legs : nullptr);
+      frontend::CarmenLaser m = RobotLaserMessage(
+          stamp, lidar.Scan(world.walls, legs, truth, t, lidar_rng, options.leg_labels ? &hit_legs : nullptr), odom,
+          world.sensors.lidar, command.v_mps, command.w_radps);
       if (options.leg_labels) {
         // People::Legs lists two legs per person, in person order.
         std::vector<LegHit>& hits = sim.leg_hits.emplace_back(hit_legs.size());
@@ -90,12 +89,6 @@ frontend::Result<Simulation> Simulate(const World& world, const SimulatorOptions
           if (hit_legs[i] != kNoLeg) hits[i] = {hit_legs[i] / 2, hit_legs[i] % 2};
         }
       }
-      m.robot_pose = odom;
-      m.recorded_laser_pose = odom;
-      m.recorded_max_range_m = world.sensors.lidar.max_range_m;
-      m.accuracy = world.sensors.lidar.sigma_m;
-      m.laser_tv = command.v_mps;
-      m.laser_rv = command.w_radps;
       log.messages.emplace_back(std::move(m));
       ++summary.scans;
     }

@@ -11,7 +11,9 @@ target_sources(contextslam_search PRIVATE
   path_follower.cc
   path_planner.cc
   product_catalog.cc
+  scan_corridor.cc
   search_robot.cc
+  search_robot_aisle_search.cc
   travel_distance.cc
   traversability.cc
 )

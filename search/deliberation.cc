@@ -7,6 +7,14 @@
 #include <limits>
 
 namespace contextslam::search {
+
+std::optional<SearchStrategy> ParseSearchStrategy(const std::string& name) {
+  if (name == "context") return SearchStrategy::kContext;
+  if (name == "nearest-aisle") return SearchStrategy::kNearestAisle;
+  if (name == "explore-all") return SearchStrategy::kExploreAll;
+  return std::nullopt;
+}
+
 const char* SearchStateName(SearchState state) {
   switch (state) {
     case SearchState::kExplore:

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@ enum class SearchStrategy {
   kNearestAisle,  // ignore the signs: search every aisle, nearest first, as found
   kExploreAll,    // explore until no frontier remains, then search aisles nearest first
 };
+
+// The strategy of a command-line name ("context", "nearest-aisle", "explore-all"), or nothing.
+std::optional<SearchStrategy> ParseSearchStrategy(const std::string& name);
 
 // What the deliberation knows of one aisle at a step.
 struct AisleStatus {

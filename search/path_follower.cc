@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "search/scan_corridor.h"
+
 namespace contextslam::search {
 namespace {
 
@@ -27,19 +29,6 @@ Eigen::Vector2d CircleExit(const Eigen::Vector2d& a, const Eigen::Vector2d& b, c
   const double t = (-qb + std::sqrt(discriminant)) / (2.0 * qa);
   if (t < 0.0 || t > 1.0) return b;
   return a + t * d;
-}
-
-// Whether a beam of 'scan' ends ahead of the robot, within its width, and no farther than
-// 'reach_m' ahead of its centre (robot frame: x forward).
-bool ObstacleAhead(const frontend::LaserScan& scan, double half_width_m, double reach_m) {
-  for (std::size_t i = 0; i < scan.size(); ++i) {
-    if (!scan.IsValid(i) || scan.IsNoReturn(i) || !std::isfinite(scan.ranges_m[i])) continue;
-    const double range = scan.ranges_m[i], angle = scan.BeamAngle(i);
-    const Eigen::Vector2d hit =
-        scan.laser_offset.TransformPoint(Eigen::Vector2d(range * std::cos(angle), range * std::sin(angle)));
-    if (hit.x() > 0.0 && hit.x() <= reach_m && std::abs(hit.y()) <= half_width_m) return true;
-  }
-  return false;
 }
 
 }  // namespace
@@ -89,7 +78,7 @@ VelocityCommand PathFollower::Command(const frontend::Pose2& pose, const fronten
   const double reach =
       std::min(options_.robot_radius_m + options_.safety_distance_m, to_goal + options_.robot_radius_m);
   if (command.v_mps > 0.0 && scan != nullptr &&
-      ObstacleAhead(*scan, options_.robot_radius_m + options_.side_margin_m, reach)) {
+      FreeCorridorLength(*scan, 0.0, options_.robot_radius_m + options_.side_margin_m) <= reach) {
     // Stopped, it turns on the spot towards the carrot: an obstacle beside the path (a corner
     // the robot came too close to) then leaves the way ahead, while one on the path stays.
     command.v_mps = 0.0;

@@ -120,13 +120,16 @@ std::vector<std::string> LikelyCategories(const ProductCatalog& catalog, const C
 }
 
 // Section 3.6.2: Levenshtein distance below 2, ignoring case (OCR and catalogs disagree on it).
-bool AisleMayHold(const Aisle& aisle, const std::vector<std::string>& categories) {
-  for (const std::string& text : aisle.texts) {
-    for (const std::string& category : categories) {
-      if (frontend::perception::EditDistance(UpperCase(text), UpperCase(category)) < 2) return true;
-    }
+bool TextMayName(const std::string& text, const std::vector<std::string>& categories) {
+  for (const std::string& category : categories) {
+    if (frontend::perception::EditDistance(UpperCase(text), UpperCase(category)) < 2) return true;
   }
   return false;
+}
+
+bool AisleMayHold(const Aisle& aisle, const std::vector<std::string>& categories) {
+  return std::any_of(aisle.texts.begin(), aisle.texts.end(),
+                     [&](const std::string& text) { return TextMayName(text, categories); });
 }
 
 }  // namespace contextslam::search

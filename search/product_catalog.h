@@ -32,5 +32,7 @@ std::vector<std::string> LikelyCategories(const ProductCatalog& catalog, const C
 // Section 3.6.2: whether 'aisle' may hold a product of one of 'categories': some context text
 // of the aisle within Levenshtein distance < 2 of a category.
 bool AisleMayHold(const Aisle& aisle, const std::vector<std::string>& categories);
+// The same for one text: within Levenshtein distance < 2 of one of 'categories'.
+bool TextMayName(const std::string& text, const std::vector<std::string>& categories);
 
 }  // namespace contextslam::search

@@ -4,33 +4,21 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 
+#include "search/scan_corridor.h"
+#include "search/search_robot_support.h"
 #include "search/travel_distance.h"
 
 namespace contextslam::search {
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
+using robot_support::Point;
+using robot_support::Snapped;
+using robot_support::Text;
 
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
-
-// The traversable point nearest 'p' within half a metre, or 'p' itself.
-Eigen::Vector2d Snapped(const TraversabilityMap& map, const Eigen::Vector2d& p) {
-  Eigen::Vector2d out = p;
-  if (!map.IsTraversable(p)) map.NearestTraversable(p, 0.5, &out);
-  return out;
-}
-
-std::string Text(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f", value);
-  return text;
-}
-
-std::string Point(const Eigen::Vector2d& p) { return "(" + Text(p.x()) + ", " + Text(p.y()) + ")"; }
 
 // Marks the unknown cells within 'radius_m' of 'center_m' free: the robot stands there, so
 // nothing is there, though its own laser never saw the floor under and behind it.
@@ -169,6 +157,7 @@ void SearchRobot::Refresh(double time_s, const frontend::Pose2& pose) {
   GridRaster raster = RasterizeGrid(snapshot.grid, options_.raster);
   ClearFootprint(pose.Translation(), options_.traversability.robot_radius_m + options_.footprint_margin_m, &raster);
   map_ = std::make_shared<TraversabilityMap>(std::move(raster), options_.traversability);
+  field_.emplace(*map_, Snapped(*map_, pose.Translation()));
   frontiers_.clear();
   for (Frontier& frontier : FindFrontiers(map_->raster(), options_.frontiers)) {
     // A frontier's goal lies next to the unknown, where the robot may not stand: it drives to
@@ -204,15 +193,13 @@ std::vector<std::string> SearchRobot::MatchedTexts() const {
   }
   std::vector<std::string> matched;
   for (const mapping::ContextLandmark& landmark : landmarks_) {
-    Aisle one;
-    one.texts = {landmark.text};
-    if (AisleMayHold(one, categories)) matched.push_back(landmark.text);
+    if (TextMayName(landmark.text, categories)) matched.push_back(landmark.text);
   }
   return matched;
 }
 
 void SearchRobot::Deliberate(double time_s, const frontend::Pose2& pose, bool action_done) {
-  const TravelDistanceField field(*map_, Snapped(*map_, pose.Translation()));
+  const TravelDistanceField& field = *field_;  // from where the robot stood at this refresh
   DeliberationInput input;
   input.time_s = time_s;
   input.action_done = action_done;
@@ -279,7 +266,7 @@ void SearchRobot::StartAction(const Action& action, double time_s, const fronten
 }
 
 bool SearchRobot::StartExplore(double time_s, const frontend::Pose2& pose) {
-  const TravelDistanceField field(*map_, Snapped(*map_, pose.Translation()));
+  const TravelDistanceField& field = *field_;  // from where the robot stood at this refresh
   // The frontier of least estimated travel time: path length over speed, plus the turn to
   // set off towards it.
   struct Candidate {
@@ -323,105 +310,6 @@ bool SearchRobot::StartExplore(double time_s, const frontend::Pose2& pose) {
   return false;
 }
 
-const Aisle* SearchRobot::FindAisle(int id) const {
-  const auto& aisles = aisle_tracker_.aisles();
-  const auto it = std::find_if(aisles.begin(), aisles.end(), [&](const Aisle& a) { return a.id == id; });
-  return it == aisles.end() ? nullptr : &*it;
-}
-
-bool SearchRobot::StartAisleSearch(int aisle_id, double time_s, const frontend::Pose2& pose) {
-  const Aisle* aisle = FindAisle(aisle_id);
-  if (aisle == nullptr) return false;
-  searches_.push_back({aisle_id, time_s, -1.0, false, aisle->texts});
-  const TravelDistanceField field(*map_, Snapped(*map_, pose.Translation()));
-  AisleSearchPlan plan;
-  plan.aisle_id = aisle_id;
-  plan.near_m = aisle->entrance_a_m;
-  plan.far_m = aisle->entrance_b_m;
-  if (field.DistanceM(Snapped(*map_, plan.far_m)) < field.DistanceM(Snapped(*map_, plan.near_m))) {
-    std::swap(plan.near_m, plan.far_m);
-  }
-  plan.width_m = aisle->width_m;
-  search_plan_ = plan;
-  Note("search aisle " + std::to_string(aisle_id) + ": from " + Point(plan.near_m) + " to " + Point(plan.far_m) +
-       " along one shelf and back along the other");
-  return StartSearchLeg(pose);
-}
-
-// Down one side of the aisle and back along the other, close enough to each shelf for the
-// product camera, which looks ahead, to see the tags on it: four legs, to the first lane's
-// start, along it, across, and back along the second.
-Eigen::Vector2d SearchRobot::SearchLegTarget(const AisleSearchPlan& plan, int leg) const {
-  const Eigen::Vector2d along = (plan.far_m - plan.near_m).normalized();
-  const Eigen::Vector2d across(-along.y(), along.x());
-  const double clearance = map_->required_clearance_m() + options_.lane_margin_m;
-  const double offset = std::max(0.0, 0.5 * plan.width_m - clearance);
-  const Eigen::Vector2d in = plan.near_m + clearance * along, out = plan.far_m - clearance * along;
-  const Eigen::Vector2d targets[4] = {in + offset * across, out + offset * across, out - offset * across,
-                                      in - offset * across};
-  return Snapped(*map_, targets[std::clamp(leg, 0, 3)]);
-}
-
-void SearchRobot::CountAttempts(const Aisle& aisle) {
-  // An attempt for each product still wanted that the robot believes the aisle may hold; a
-  // strategy that reads no sign believes any aisle may hold anything.
-  const bool reads_signs = options_.deliberation.strategy == SearchStrategy::kContext;
-  for (std::size_t i = 0; i < wanted_.size(); ++i) {
-    if (products_[i].found) continue;
-    if (!reads_signs || AisleMayHold(aisle, LikelyCategories(catalog_, *wanted_[i]))) ++products_[i].attempts;
-  }
-}
-
-void SearchRobot::EndSearch(double time_s, bool completed) {
-  if (!search_plan_) return;
-  if (!searches_.empty() && searches_.back().end_s < 0.0) {
-    searches_.back().end_s = time_s;
-    searches_.back().completed = completed;
-  }
-  const int id = search_plan_->aisle_id;
-  if (completed) {
-    if (id >= static_cast<int>(searches_per_aisle_.size())) searches_per_aisle_.resize(id + 1, 0);
-    ++searches_per_aisle_[id];
-  }
-  search_plan_.reset();
-}
-
-bool SearchRobot::StartSearchLeg(const frontend::Pose2& pose) {
-  // A leg that cannot be driven is skipped; the search ends when none is left.
-  for (; search_plan_->leg < 4; ++search_plan_->leg) {
-    if (search_plan_->leg >= 1 && !search_plan_->entered) {
-      // In the aisle: the search has begun.
-      search_plan_->entered = true;
-      if (const Aisle* aisle = FindAisle(search_plan_->aisle_id)) CountAttempts(*aisle);
-    }
-    if (DriveTo(SearchLegTarget(*search_plan_, search_plan_->leg), pose)) return true;
-    Note("search aisle " + std::to_string(search_plan_->aisle_id) + ": no path to " +
-         Point(SearchLegTarget(*search_plan_, search_plan_->leg)));
-  }
-  return false;
-}
-
-void SearchRobot::ExtendSearch(const frontend::Pose2& pose) {
-  // The aisle was found before the robot saw its end: while the robot has not turned at the
-  // far end, the far end follows the aisle as the map shows more of it.
-  if (!search_plan_ || search_plan_->leg > 1) return;
-  const Aisle* aisle = FindAisle(search_plan_->aisle_id);
-  if (aisle == nullptr) return;
-  // Only outwards, along the line the search set out on: a detection that shortens or turns
-  // the aisle does not pull the robot back.
-  const Eigen::Vector2d along = (search_plan_->far_m - search_plan_->near_m).normalized();
-  const double reach_a = (aisle->entrance_a_m - search_plan_->near_m).dot(along);
-  const double reach_b = (aisle->entrance_b_m - search_plan_->near_m).dot(along);
-  const Eigen::Vector2d far = reach_a > reach_b ? aisle->entrance_a_m : aisle->entrance_b_m;
-  const double old_reach = (search_plan_->far_m - search_plan_->near_m).norm();
-  if (std::max(reach_a, reach_b) < old_reach + options_.search_extension_m) return;
-  const Eigen::Vector2d old_far = search_plan_->far_m;
-  search_plan_->far_m = far;
-  Note("search aisle " + std::to_string(search_plan_->aisle_id) + ": its far end moves from " + Point(old_far) +
-       " to " + Point(far));
-  if (search_plan_->leg == 1) DriveTo(SearchLegTarget(*search_plan_, 1), pose);
-}
-
 bool SearchRobot::DriveTo(const Eigen::Vector2d& goal_m, const frontend::Pose2& pose) {
   // Straight where the map allows it, planned elsewhere.
   Path path = {pose.Translation(), goal_m};
@@ -440,45 +328,31 @@ bool SearchRobot::DriveTo(const Eigen::Vector2d& goal_m, const frontend::Pose2& 
   return true;
 }
 
-bool SearchRobot::SearchNoLongerUseful(const frontend::Pose2& pose) const {
-  // Only a robot that reads signs knows what an aisle holds. Until it has driven past the
-  // aisle's middle, where its sign hangs, the sign may not be read whole: an aisle is searched
-  // once, so it is not given up on a sign half read.
-  if (options_.deliberation.strategy != SearchStrategy::kContext) return false;
-  const Aisle* aisle = FindAisle(search_plan_->aisle_id);
-  if (aisle == nullptr || aisle->texts.empty() || MayHoldWanted(*aisle)) return false;
-  const Eigen::Vector2d along = search_plan_->far_m - search_plan_->near_m;
-  const double travelled = (pose.Translation() - search_plan_->near_m).dot(along) / along.squaredNorm();
-  return search_plan_->leg >= 2 || travelled >= 0.5;
-}
-
 std::optional<SearchRobot::Escape> SearchRobot::StartEscape(const frontend::Pose2& pose) const {
   if (!last_scan_) return std::nullopt;
-  // The heading whose robot-wide corridor runs farthest free in the last scan.
+  // The heading nearest the robot's own, in steps of 15° each way, whose robot-wide corridor
+  // runs free far enough in the last scan; only headings the scan sees (its fan less half a
+  // radian each side: a corridor there still lies in view), never into its blind sector.
   const frontend::LaserScan& scan = *last_scan_;
   const double half_width = options_.follower.robot_radius_m + options_.follower.side_margin_m;
-  double best_free = 0.0, best_heading = 0.0;
-  for (int k = -12; k <= 12; ++k) {
-    const double direction = k * M_PI / 12.0;  // robot frame, every 15°
-    double free = options_.escape_distance_m + options_.follower.robot_radius_m + 0.5;
-    const Eigen::Vector2d along(std::cos(direction), std::sin(direction));
-    for (std::size_t i = 0; i < scan.size(); ++i) {
-      if (!scan.IsValid(i) || scan.IsNoReturn(i) || !std::isfinite(scan.ranges_m[i])) continue;
-      const double a = scan.BeamAngle(i), r = scan.ranges_m[i];
-      const Eigen::Vector2d hit = scan.laser_offset.TransformPoint({r * std::cos(a), r * std::sin(a)});
-      const double ahead = hit.dot(along), aside = std::abs(hit.x() * along.y() - hit.y() * along.x());
-      if (ahead > 0.0 && aside <= half_width) free = std::min(free, ahead);
-    }
-    if (free > best_free + 1e-9) {
-      best_free = free;
-      best_heading = pose.theta_rad + direction;
-    }
-  }
   const double needed =
       options_.escape_distance_m + options_.follower.robot_radius_m + options_.follower.safety_distance_m;
-  if (best_free < needed) return std::nullopt;
+  const double last_angle = scan.BeamAngle(scan.size() == 0 ? 0 : scan.size() - 1);
+  const double seen = std::min(std::abs(scan.angle_min_rad), std::abs(last_angle)) - 0.5;
+  std::optional<double> heading;
+  for (int step = 0; step <= 12 && !heading; ++step) {
+    for (const int k : {step, -step}) {
+      const double direction = k * M_PI / 12.0;
+      if (std::abs(direction) > seen) continue;
+      if (FreeCorridorLength(scan, direction, half_width) >= needed) {
+        heading = pose.theta_rad + direction;
+        break;
+      }
+    }
+  }
+  if (!heading) return std::nullopt;
   Escape escape;
-  escape.heading_rad = frontend::NormalizeAngle(best_heading);
+  escape.heading_rad = frontend::NormalizeAngle(*heading);
   escape.from_m = pose.Translation();
   return escape;
 }

@@ -22,6 +22,7 @@
 #include "search/path_follower.h"
 #include "search/path_planner.h"
 #include "search/product_catalog.h"
+#include "search/travel_distance.h"
 #include "search/traversability.h"
 
 namespace contextslam::search {
@@ -48,7 +49,7 @@ struct SearchRobotOptions {
   // Stopped by an obstacle this long: plan around it; this long in all: the action failed.
   double blocked_replan_s = 3.0;
   double blocked_fail_s = 12.0;
-  // Blocked, it first drives this far out towards the freest heading of its scan.
+  // Blocked, it first drives this far out along the nearest heading its scan shows free.
   double escape_distance_m = 0.3;
   double home_tolerance_m = 0.3;
   int home_attempts = 3;  // plans home that may fail before the robot stops where it is
@@ -152,7 +153,8 @@ class SearchRobot {
   // there counts as a failure against it).
   bool ActionDone(double time_s, const frontend::Pose2& pose);
   bool FrontierStillThere() const;
-  // Getting out of a corner: turning to the freest heading of the last scan, then forwards.
+  // Getting out of a corner: turning to the nearest heading the last scan shows free, then
+  // forwards.
   struct Escape {
     double heading_rad = 0.0;
     Eigen::Vector2d from_m = Eigen::Vector2d::Zero();
@@ -180,6 +182,9 @@ class SearchRobot {
   std::optional<frontend::Pose2> home_;
   std::optional<frontend::LaserScan> last_scan_;
   std::shared_ptr<TraversabilityMap> map_;
+  // Path lengths over map_ from the robot's pose at the refresh that made map_: deliberation
+  // and the action it starts read the same field in the same cycle.
+  std::optional<TravelDistanceField> field_;
   struct ReachableFrontier {
     Frontier frontier;
     Eigen::Vector2d reach_m;  // the traversable point nearest its goal
