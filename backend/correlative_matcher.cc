@@ -73,14 +73,12 @@ void ScoreWindow(const LikelihoodField& field, const std::vector<Eigen::Vector2d
     // field read row by row, where candidate by candidate they would be scattered. Every
     // candidate still sums its points in their order, so the scores are the same to the bit.
     for (const Eigen::Vector2i& c : cells) {
-      const bool inside =
-          c.x() - reach >= 0 && c.y() - reach >= 0 && c.x() + reach < field.width() && c.y() + reach < field.height();
       for (int iy = 0; iy < side; ++iy) {
         const int y = c.y() - reach + iy * step_cells;
         double* sum = sums.data() + static_cast<std::size_t>(iy) * side;
         int* count = known.data() + static_cast<std::size_t>(iy) * side;
-        if (inside) {
-          AddRow(field.Row(y) + (c.x() - reach), step_cells, side, sum, count);
+        if (const float* row = field.RowSpan(c.x() - reach, c.x() + reach, y)) {
+          AddRow(row, step_cells, side, sum, count);
         } else {
           for (int ix = 0; ix < side; ++ix) {
             const float value = field.ValueOfCell(c.x() - reach + ix * step_cells, y);

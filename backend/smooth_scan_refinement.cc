@@ -15,33 +15,6 @@
 namespace contextslam::backend {
 namespace {
 
-// The likelihood field of a grid as a dense array for ceres::BiCubicInterpolator: cell (x, y)
-// is sample (row y − min_y, column x − min_x), its value at the cell centre.
-struct DenseField {
-  int min_x = 0, min_y = 0, width = 0, height = 0;
-  double resolution = 0.05;
-  std::vector<double> values;
-};
-
-// From the distances CellDistancesToObstacles gives over the grid's known bounds 'box'.
-DenseField MakeDenseField(const mapping::OccupancyGrid& grid, const mapping::CellBox& box,
-                          const std::vector<float>& distance, double sigma_m) {
-  DenseField field;
-  if (box.empty) return field;
-  field.min_x = box.min.x;
-  field.min_y = box.min.y;
-  field.width = box.Width();
-  field.height = box.Height();
-  field.resolution = grid.resolution();
-  field.values.resize(distance.size());
-  const double k = 1.0 / (2.0 * sigma_m * sigma_m);
-  for (std::size_t i = 0; i < distance.size(); ++i) {
-    const double d = distance[i] * field.resolution;
-    field.values[i] = std::exp(-d * d * k);
-  }
-  return field;
-}
-
 // Pulls the pose towards where it started: w_t (x − x₀), w_t (y − y₀), w_r (θ − θ₀).
 struct StartResidual {
   frontend::Pose2 start;
@@ -55,10 +28,11 @@ struct StartResidual {
   }
 };
 
-// Where world points fall in 'dense': cell (x, y) is sample (row y − min_y, column x − min_x),
-// its value at the cell centre.
-FieldPlacement PlacementOf(const DenseField& dense) {
-  return {1.0 / dense.resolution, dense.min_y + 0.5, dense.min_x + 0.5};
+// Where world points fall in a field's samples: field cell (x, y) is sample (row y, column x), its
+// value at the cell centre, and field cell (0, 0) is the grid cell CellOf(0, 0) says.
+FieldPlacement PlacementOf(const LikelihoodField& field) {
+  const Eigen::Vector2i origin = field.CellOf(Eigen::Vector2d::Zero());
+  return {1.0 / field.resolution(), 0.5 - origin.y(), 0.5 - origin.x()};
 }
 
 // Mean field value of the end points 'points' at 'pose'.
@@ -77,31 +51,19 @@ double MeanField(const FieldInterpolator& field, const FieldPlacement& placement
 
 }  // namespace
 
-// The likelihood field of the grid ready for interpolation; built in place, as the interpolator
-// points into the samples.
-// The likelihood field of the grid ready for interpolation, and for the recovery's search the
-// same field as a LikelihoodField, both from one distance transform. Built in place, as the
-// interpolator points into the samples.
+// The likelihood field of the grid, unknown cells keeping their values (the alignment reads
+// across walls), under bicubic interpolation for the alignment and cell by cell for the
+// recovery's search. Built in place, as the interpolator points into the field.
 struct ScanAligner::Field {
   Field(const mapping::OccupancyGrid& grid, const SmoothRefinementOptions& options)
-      : box(grid.KnownBounds()),
-        distance(box.empty ? std::vector<float>{} : CellDistancesToObstacles(grid, box, options.occupied_log_odds)),
-        dense(MakeDenseField(grid, box, distance, options.field_sigma_m)),
-        samples(dense.values.data(), 0, dense.height, 0, dense.width),
+      : field(grid, options.occupied_log_odds, options.field_sigma_m, LikelihoodField::Unknown::kUnknownKeepsValue),
+        samples(field),
         interpolator(samples),
-        placement(PlacementOf(dense)) {
-    if (options.recovery_below > 0.0 && !box.empty) {
-      lookup = LikelihoodField(grid, box, distance, options.field_sigma_m);
-    }
-    distance = {};  // no longer needed
-  }
-  mapping::CellBox box;
-  std::vector<float> distance;  // in cells, over 'box'
-  DenseField dense;
-  FieldGrid samples;
+        placement(PlacementOf(field)) {}
+  LikelihoodField field;
+  FieldSamples samples;
   FieldInterpolator interpolator;
   FieldPlacement placement;
-  LikelihoodField lookup;
 };
 
 ScanAligner::ScanAligner(const mapping::OccupancyGrid& grid, const mapping::ScanMatcherOptions& beams,
@@ -113,7 +75,7 @@ ScanAligner::ScanAligner(const mapping::OccupancyGrid& grid, const mapping::Scan
 
 ScanAligner::~ScanAligner() = default;
 
-bool ScanAligner::usable() const { return field_ != nullptr && !field_->dense.values.empty(); }
+bool ScanAligner::usable() const { return field_ != nullptr && !field_->field.empty(); }
 
 std::optional<frontend::Pose2> ScanAligner::Align(const std::vector<frontend::SensorFrame>& frames,
                                                   const std::vector<frontend::StampedPose>& poses,
@@ -143,7 +105,7 @@ std::optional<frontend::Pose2> ScanAligner::Align(const std::vector<frontend::Se
   auto solve = [&](const frontend::Pose2& from) -> std::optional<frontend::Pose2> {
     double pose[3] = {from.x_m, from.y_m, from.theta_rad};
     ceres::Problem problem;
-    problem.AddResidualBlock(FieldAlignmentResidual::Create(field, placement, scan.end_points), nullptr, pose);
+    problem.AddResidualBlock(FieldAlignmentResidual<>::Create(field, placement, scan.end_points), nullptr, pose);
     problem.AddResidualBlock(new ceres::AutoDiffCostFunction<StartResidual, 3, 3>(
                                  new StartResidual{from, options_.translation_weight, options_.rotation_weight}),
                              nullptr, pose);
@@ -167,7 +129,7 @@ std::optional<frontend::Pose2> ScanAligner::Align(const std::vector<frontend::Se
   if (fit < options_.recovery_below) {
     // A poor fit, even aligned: also align from the best pose of an exhaustive search around
     // the start, and keep whichever alignment fits the map better.
-    const CorrelativeMatch match = SearchCorrelative(field_->lookup, scan.end_points, start, options_.recovery_search);
+    const CorrelativeMatch match = SearchCorrelative(field_->field, scan.end_points, start, options_.recovery_search);
     const std::optional<frontend::Pose2> recovered = match.ok ? solve(match.pose) : std::nullopt;
     if (recovered && MeanField(field, placement, scan.end_points, *recovered) > fit + options_.recovery_margin) {
       result = recovered;

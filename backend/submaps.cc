@@ -32,6 +32,7 @@ std::vector<Submap> BuildSubmaps(const std::vector<frontend::SensorFrame>& frame
       for (std::size_t f = keyframes[submap.first_keyframe]; f <= keyframes[submap.last_keyframe]; ++f) insert(f);
     }
     submap.field = LikelihoodField(submap.grid, options.occupied_log_odds, options.field_sigma_m);
+    submap.grid.DropTilesWithoutHits();  // from here on the grid is only matched against
   };
   tbb::task_arena arena(std::max(1, options.threads));
   arena.execute([&] {

@@ -37,6 +37,7 @@ struct SubmapOptions {
 struct Submap {
   std::size_t first_keyframe = 0;  // positions in the keyframe list, both included
   std::size_t last_keyframe = 0;
+  // Only the tiles that hold a hit (OccupancyGrid::DropTilesWithoutHits): enough to match on.
   mapping::OccupancyGrid grid;
   LikelihoodField field;
   // field.MaxPooled, for wide searches: built when the first one needs it.

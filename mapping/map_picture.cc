@@ -39,8 +39,8 @@ std::string RenderMapPng(const GridImage& image, const std::vector<PictureTrajec
     lookup.at<std::uint8_t>(v) = v == GridImage::kOccupied ? 0 : v == GridImage::kFree ? 255 : 215;
   }
   cv::LUT(grey, lookup, shades);
-  cv::Mat enlarged;
-  cv::resize(shades, enlarged, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  cv::Mat enlarged = shades;  // a large map is drawn at one pixel a cell: no copy
+  if (scale > 1) cv::resize(shades, enlarged, cv::Size(), scale, scale, cv::INTER_NEAREST);
   const int header_px = 28;
   cv::Mat canvas(enlarged.rows + header_px, enlarged.cols, CV_8UC3, cv::Scalar(255, 255, 255));
   cv::cvtColor(enlarged, canvas(cv::Rect(0, header_px, enlarged.cols, enlarged.rows)), cv::COLOR_GRAY2BGR);

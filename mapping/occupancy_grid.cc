@@ -92,6 +92,14 @@ void OccupancyGrid::AddHit(const Eigen::Vector2d& hit) {
   SetHitBit(&tile, ox, oy);
 }
 
+void OccupancyGrid::DropTilesWithoutHits() {
+  for (auto& tile : tiles_) {
+    if (tile && std::none_of(tile->cells.begin(), tile->cells.end(), [](const GridCell& c) { return c.hits > 0; })) {
+      tile.reset();
+    }
+  }
+}
+
 CellBox OccupancyGrid::KnownBounds() const {
   CellBox box;
   for (int row = 0; row < tiles_high_; ++row) {

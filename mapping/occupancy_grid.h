@@ -176,6 +176,11 @@ class OccupancyGrid {
   // The smallest box holding every cell with non-zero log-odds.
   CellBox KnownBounds() const;
 
+  // Forgets every tile in which no beam ever ended. What a scan matcher reads, the hit cells,
+  // stays as it was; only free space is no longer told from unknown there. For grids kept only
+  // to match against (a long-range laser clears far more tiles than it hits walls in).
+  void DropTilesWithoutHits();
+
   // Number of tiles allocated, and whether 'cell' of this grid and of 'other' are stored in the
   // very same tile (shared, not yet copied).
   std::size_t TileCount() const;

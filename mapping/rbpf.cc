@@ -241,6 +241,13 @@ const Particle& Rbpf::BestParticle() const {
                            [](const Particle& a, const Particle& b) { return a.log_weight < b.log_weight; });
 }
 
+void Rbpf::KeepOnlyBestParticle() {
+  if (particles_.size() <= 1) return;
+  Particle best = BestParticle();
+  particles_.clear();
+  particles_.push_back(std::move(best));
+}
+
 MappingResult Rbpf::Result() const {
   MappingResult result{OccupancyGrid(options_.grid), {}};
   if (particles_.empty()) return result;

@@ -93,6 +93,9 @@ class Rbpf {
 
   // The particle of highest weight.
   const Particle& BestParticle() const;
+  // Drops every particle but the best, and with them their maps: for when no frame follows and
+  // only the best particle is read (a large map's particles hold hundreds of MB).
+  void KeepOnlyBestParticle();
 
   // The best particle's grid and one pose per frame fed: poses of filter updates from its
   // trajectory; poses of frames in between from scan-matched odometry, with the correction

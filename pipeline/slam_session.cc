@@ -1,5 +1,7 @@
 #include "pipeline/slam_session.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cassert>
 #include <chrono>
@@ -214,6 +216,11 @@ frontend::Result<SessionProduct> SlamSession::Finish(const SessionOptions& optio
     product.map = {result.grid, result.trajectory, {}, false};
     return product;
   }
+  // No frame follows: the other particles' maps only take memory. Their tiles are small blocks
+  // the allocator would otherwise keep for itself; hand them back before the final stages and
+  // the pictures take their own.
+  s.filter->KeepOnlyBestParticle();
+  malloc_trim(0);
   const FilterStageResult filtered = PlaceFilterScans(s.frames, *s.filter, options);
   product.map = filtered.map;
   product.filter_report = filtered.report;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -8,10 +9,27 @@
 #include <ceres/cubic_interpolation.h>
 #include <Eigen/Core>
 
+#include "backend/likelihood_field.h"
+
 namespace contextslam::backend {
 
-using FieldGrid = ceres::Grid2D<double, 1>;
-using FieldInterpolator = ceres::BiCubicInterpolator<FieldGrid>;
+// A likelihood field's cells as ceres::BiCubicInterpolator reads them: sample (row, column) is
+// field cell (column, row), an unknown cell by the value it keeps (LikelihoodField::UnknownValue),
+// and beyond the field the nearest cell on its border, as ceres::Grid2D reads.
+class FieldSamples {
+ public:
+  enum { DATA_DIMENSION = 1 };
+  explicit FieldSamples(const LikelihoodField& field) : field_(field) {}
+  void GetValue(int row, int column, double* value) const {
+    const int x = std::clamp(column, 0, std::max(0, field_.width() - 1));
+    const int y = std::clamp(row, 0, std::max(0, field_.height() - 1));
+    *value = LikelihoodField::UnknownValue(field_.ValueOfCell(x, y));
+  }
+
+ private:
+  const LikelihoodField& field_;
+};
+using FieldInterpolator = ceres::BiCubicInterpolator<FieldSamples>;
 
 // Where a world point falls in a field sampled on a grid: world (x, y) metres is the
 // interpolator's row y · inverse_resolution − row_origin, column x · inverse_resolution −
@@ -27,9 +45,11 @@ struct FieldPlacement {
 //   r_i = (1 − F(R(yaw) p_i + t)) / √n,   n the number of points,
 // so rᵀr is the mean squared misfit whatever the beam count. Autodiff: the interpolator returns
 // F's derivatives with its value, so dual numbers cost no more than a Jacobian written out.
+// 'Interpolator' is any ceres bicubic interpolator of a 2D grid of samples.
+template <typename Interpolator = FieldInterpolator>
 class FieldAlignmentResidual {
  public:
-  FieldAlignmentResidual(const FieldInterpolator& field, const FieldPlacement& placement,
+  FieldAlignmentResidual(const Interpolator& field, const FieldPlacement& placement,
                          const std::vector<Eigen::Vector2d>& points)
       : field_(field), placement_(placement), points_(points) {}
 
@@ -50,14 +70,14 @@ class FieldAlignmentResidual {
     return true;
   }
 
-  static ceres::CostFunction* Create(const FieldInterpolator& field, const FieldPlacement& placement,
+  static ceres::CostFunction* Create(const Interpolator& field, const FieldPlacement& placement,
                                      const std::vector<Eigen::Vector2d>& points) {
     return new ceres::AutoDiffCostFunction<FieldAlignmentResidual, ceres::DYNAMIC, 3>(
         new FieldAlignmentResidual(field, placement, points), static_cast<int>(points.size()));
   }
 
  private:
-  const FieldInterpolator& field_;
+  const Interpolator& field_;
   FieldPlacement placement_;
   const std::vector<Eigen::Vector2d>& points_;
 };

@@ -13,6 +13,7 @@ contextslam_add_test(backend_tests
     graph_solver_test.cc
     graph_travel_test.cc
     keyframes_test.cc
+    likelihood_field_test.cc
     loop_closures_test.cc
     map_consistency_test.cc
     odometry_calibration_test.cc

@@ -16,6 +16,9 @@ namespace {
 constexpr int kRows = 60, kColumns = 80;
 // Cells of 0.05 m whose centres are samples: world (x, y) is column 20 x − 0.5, row 20 y − 0.5.
 const FieldPlacement kPlacement{20.0, 0.5, 0.5};
+using DenseGrid = ceres::Grid2D<double, 1>;
+using DenseInterpolator = ceres::BiCubicInterpolator<DenseGrid>;
+using Residual = FieldAlignmentResidual<DenseInterpolator>;
 
 // Samples of 'f(row, column)' over the grid, and an interpolator over them.
 struct SampledField {
@@ -26,8 +29,8 @@ struct SampledField {
     }
   }
   std::vector<double> values;
-  FieldGrid grid{values.data(), 0, kRows, 0, kColumns};
-  FieldInterpolator interpolator{grid};
+  DenseGrid grid{values.data(), 0, kRows, 0, kColumns};
+  DenseInterpolator interpolator{grid};
 };
 
 // F falls by 0.02 per column away from column 40, the world line x = 2.025 m: a linear field,
@@ -39,7 +42,7 @@ const std::vector<Eigen::Vector2d> kLinePoints = {{0.0, 0.3}, {0.2, 0.3}, {0.4, 
 
 Eigen::VectorXd Evaluate(const SampledField& field, const std::vector<Eigen::Vector2d>& points,
                          const Eigen::Vector3d& pose) {
-  std::unique_ptr<ceres::CostFunction> cost(FieldAlignmentResidual::Create(field.interpolator, kPlacement, points));
+  std::unique_ptr<ceres::CostFunction> cost(Residual::Create(field.interpolator, kPlacement, points));
   return testing::Residuals(*cost, {pose.data()});
 }
 
@@ -72,11 +75,9 @@ TEST(FieldAlignmentResidualTest, JacobiansMatchCentralNumericDifferences) {
   for (int i = 0; i < 8; ++i) {
     // Every point stays inside the samples (4 m × 3 m); half the headings are near ±π.
     const Eigen::Vector3d pose(x(rng), y(rng), i < 4 ? yaw(rng) : M_PI + near_pi(rng));
-    std::unique_ptr<ceres::CostFunction> autodiff(
-        FieldAlignmentResidual::Create(field.interpolator, kPlacement, points));
-    const ceres::NumericDiffCostFunction<FieldAlignmentResidual, ceres::CENTRAL, ceres::DYNAMIC, 3> numeric(
-        new FieldAlignmentResidual(field.interpolator, kPlacement, points), ceres::TAKE_OWNERSHIP,
-        static_cast<int>(points.size()));
+    std::unique_ptr<ceres::CostFunction> autodiff(Residual::Create(field.interpolator, kPlacement, points));
+    const ceres::NumericDiffCostFunction<Residual, ceres::CENTRAL, ceres::DYNAMIC, 3> numeric(
+        new Residual(field.interpolator, kPlacement, points), ceres::TAKE_OWNERSHIP, static_cast<int>(points.size()));
     testing::ExpectSameJacobians(*autodiff, numeric, {pose.data()}, 1e-6);
   }
 }
