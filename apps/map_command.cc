@@ -1,5 +1,6 @@
 #include "apps/map_command.h"
 
+#include <malloc.h>
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -99,13 +100,14 @@ Files ProductFiles(const pipeline::MapProduct& product, const mapping::GridImage
   return files;
 }
 
-// Every file of DIR but report.json.
+// Every file of DIR but report.json, from the product and the images of its maps ('filter_image'
+// of product.filter, when there is one).
 Files OutputFiles(const pipeline::SessionProduct& product, const mapping::GridImage& image,
-                  const pipeline::SlamConfig& config, const std::string& method, const std::string& title) {
+                  const mapping::GridImage& filter_image, const pipeline::SlamConfig& config, const std::string& method,
+                  const std::string& title) {
   Files files = ProductFiles(product.map, image, config, method, title, "");
   if (!product.filter) return files;
   files.emplace_back("graph.g2o", backend::FormatG2o(*product.graph));
-  const mapping::GridImage filter_image = mapping::RenderGridImage(product.filter->grid, config.map_image);
   for (auto& file : ProductFiles(*product.filter, filter_image, config, "filter", title, "filter/")) {
     files.push_back(file);
   }
@@ -233,10 +235,17 @@ int RunMapCommand(const MapCommandOptions& options) {
   const double mapping_s = SecondsSince(mapping_start);
 
   const auto output_start = Clock::now();
-  const pipeline::SessionProduct& p = product.value();
+  pipeline::SessionProduct& p = product.value();
   const std::string title = std::filesystem::path(options.log_path).filename().string();
   const mapping::GridImage image = mapping::RenderGridImage(p.map.grid, config.value().map_image);
-  const Files files = OutputFiles(p, image, config.value(), options.method, title);
+  const mapping::GridImage filter_image =
+      p.filter ? mapping::RenderGridImage(p.filter->grid, config.value().map_image) : mapping::GridImage{};
+  // The grids are drawn: hand their memory back before the files are made (a building's two
+  // grids are hundreds of MB, its pictures tens).
+  p.map.grid = mapping::OccupancyGrid();
+  if (p.filter) p.filter->grid = mapping::OccupancyGrid();
+  malloc_trim(0);
+  const Files files = OutputFiles(p, image, filter_image, config.value(), options.method, title);
   nlohmann::json report = {
       {"input", options.log_path},
       {"method", options.method},

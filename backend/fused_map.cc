@@ -117,6 +117,7 @@ mapping::MappingResult BuildFusedMap(const std::vector<frontend::SensorFrame>& f
   for (int round = 0; refine && round < options.rounds; ++round) {
     const ScanAligner aligner(target, beams, options.refinement);
     if (!aligner.usable()) break;
+    target = mapping::OccupancyGrid(grid_options);  // the aligner holds its field: free the grid before the next
     if (round + 1 == options.rounds) {
       mapping::MappingResult result{
           AlignAndInsert(frames, nullptr, aligner, grid_options, insertion_options, options.refinement.threads,

@@ -54,7 +54,9 @@ std::optional<ScanClosure> MatchScanToSubmap(Submap& submap, const mapping::Prep
   }
   const CorrelativeMatch coarse = SearchCorrelative(submap.field, scan.end_points, start, options.search);
   if (!coarse.ok || coarse.score < options.min_score) return std::nullopt;
-  const mapping::ScanMatch fine = matcher.Match(submap.grid, coarse.pose, scan);
+  // The grid is made whole only for the fine match: kept whole, the submaps' grids would hold
+  // most of a large map's memory.
+  const mapping::ScanMatch fine = matcher.Match(submap.hits.ToGrid(), coarse.pose, scan);
   if (!fine.ok) return ScanClosure{coarse.pose, coarse.score, widened};
   // The fine match must not leave the coarse cell it started in: a longer slide is the hill
   // climbing escaping to another optimum that the exhaustive search already ranked lower.

@@ -18,21 +18,21 @@ std::vector<Submap> BuildSubmaps(const std::vector<frontend::SensorFrame>& frame
   const std::size_t span = static_cast<std::size_t>(std::max(1, options.keyframes));
   for (std::size_t first = 0; first + 1 < keyframes.size(); first += span) {
     const std::size_t last = std::min(first + span, keyframes.size() - 1);
-    submaps.push_back(
-        {first, last, mapping::OccupancyGrid(grid_options), LikelihoodField{}, LikelihoodField{}, nullptr});
+    submaps.push_back({first, last, {}, LikelihoodField{}, LikelihoodField{}, nullptr});
   }
   auto build = [&](Submap& submap) {
+    mapping::OccupancyGrid grid(grid_options);
     const frontend::Pose2 anchor = trajectory[keyframes[submap.first_keyframe]].pose;
     auto insert = [&](std::size_t f) {
-      mapping::InsertScan(anchor.Between(trajectory[f].pose), frames[f].scan, insertion_options, &submap.grid);
+      mapping::InsertScan(anchor.Between(trajectory[f].pose), frames[f].scan, insertion_options, &grid);
     };
     if (options.keyframe_scans_only) {
       for (std::size_t k = submap.first_keyframe; k <= submap.last_keyframe; ++k) insert(keyframes[k]);
     } else {
       for (std::size_t f = keyframes[submap.first_keyframe]; f <= keyframes[submap.last_keyframe]; ++f) insert(f);
     }
-    submap.field = LikelihoodField(submap.grid, options.occupied_log_odds, options.field_sigma_m);
-    submap.grid.DropTilesWithoutHits();  // from here on the grid is only matched against
+    submap.field = LikelihoodField(grid, options.occupied_log_odds, options.field_sigma_m);
+    submap.hits = mapping::HitCells(grid);
   };
   tbb::task_arena arena(std::max(1, options.threads));
   arena.execute([&] {

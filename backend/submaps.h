@@ -9,6 +9,7 @@
 #include "backend/likelihood_field.h"
 #include "frontend/sensor_frame.h"
 #include "frontend/trajectory_io.h"
+#include "mapping/hit_cells.h"
 #include "mapping/occupancy_grid.h"
 #include "mapping/scan_inserter.h"
 
@@ -37,8 +38,8 @@ struct SubmapOptions {
 struct Submap {
   std::size_t first_keyframe = 0;  // positions in the keyframe list, both included
   std::size_t last_keyframe = 0;
-  // Only the tiles that hold a hit (OccupancyGrid::DropTilesWithoutHits): enough to match on.
-  mapping::OccupancyGrid grid;
+  // The submap's grid as its hit cells, all a match reads (HitCells::ToGrid gives the grid).
+  mapping::HitCells hits;
   LikelihoodField field;
   // field.MaxPooled, for wide searches: built when the first one needs it.
   LikelihoodField pooled_field;

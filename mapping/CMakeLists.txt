@@ -6,6 +6,7 @@ target_sources(contextslam_mapping PRIVATE
   dead_reckoning_mapper.cc
   gaussian_proposal.cc
   grid_image.cc
+  hit_cells.cc
   map_picture.cc
   motion_model.cc
   occupancy_grid.cc

@@ -13,6 +13,25 @@ namespace {
 
 constexpr int kTargetSizePx = 1000;  // enlarge until the longer side reaches about this
 constexpr int kMaxScale = 8;
+// A map longer than this is drawn reduced by a whole factor: a building seen by a long-range
+// laser would otherwise be a picture of hundreds of MB to draw and a PNG nobody can open.
+constexpr int kMaxSizePx = 4096;
+
+// 'image' reduced by 'factor': each pixel a block of factor × factor cells, occupied if any of
+// them is, else free if any is, else unknown, so that walls a cell thick stay drawn.
+cv::Mat Reduced(const GridImage& image, int factor) {
+  cv::Mat reduced((image.height + factor - 1) / factor, (image.width + factor - 1) / factor, CV_8UC1,
+                  cv::Scalar(GridImage::kUnknown));
+  for (int r = 0; r < image.height; ++r) {
+    auto* out = reduced.ptr<std::uint8_t>(r / factor);
+    for (int c = 0; c < image.width; ++c) {
+      const std::uint8_t v = image.At(c, r);
+      std::uint8_t& o = out[c / factor];
+      if (v == GridImage::kOccupied || (v == GridImage::kFree && o != GridImage::kOccupied)) o = v;
+    }
+  }
+  return reduced;
+}
 
 cv::Scalar Bgr(const std::array<std::uint8_t, 3>& rgb) { return {double(rgb[2]), double(rgb[1]), double(rgb[0])}; }
 
@@ -30,8 +49,12 @@ double ScaleBarLength(double width_m) {
 std::string RenderMapPng(const GridImage& image, const std::vector<PictureTrajectory>& trajectories,
                          const std::vector<PictureLandmark>& landmarks, const std::string& title) {
   const int longer = std::max(image.width, image.height);
-  const int scale = std::clamp(kTargetSizePx / std::max(1, longer), 1, kMaxScale);
-  cv::Mat grey(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.pixels.data()));
+  const int enlarge = std::clamp(kTargetSizePx / std::max(1, longer), 1, kMaxScale);
+  const int reduce = std::max(1, (longer + kMaxSizePx - 1) / kMaxSizePx);
+  const double scale = reduce > 1 ? 1.0 / reduce : enlarge;  // picture pixels per cell
+  cv::Mat grey = reduce > 1
+                     ? Reduced(image, reduce)
+                     : cv::Mat(image.height, image.width, CV_8UC1, const_cast<std::uint8_t*>(image.pixels.data()));
   cv::Mat shades;
   // Unknown lighter than map_server's 205 so that walls and free space stand out.
   cv::Mat lookup(1, 256, CV_8U);
@@ -40,7 +63,7 @@ std::string RenderMapPng(const GridImage& image, const std::vector<PictureTrajec
   }
   cv::LUT(grey, lookup, shades);
   cv::Mat enlarged = shades;  // a large map is drawn at one pixel a cell: no copy
-  if (scale > 1) cv::resize(shades, enlarged, cv::Size(), scale, scale, cv::INTER_NEAREST);
+  if (enlarge > 1) cv::resize(shades, enlarged, cv::Size(), enlarge, enlarge, cv::INTER_NEAREST);
   const int header_px = 28;
   cv::Mat canvas(enlarged.rows + header_px, enlarged.cols, CV_8UC3, cv::Scalar(255, 255, 255));
   cv::cvtColor(enlarged, canvas(cv::Rect(0, header_px, enlarged.cols, enlarged.rows)), cv::COLOR_GRAY2BGR);
@@ -54,7 +77,7 @@ std::string RenderMapPng(const GridImage& image, const std::vector<PictureTrajec
   auto fixed = [](const cv::Point2d& p) {
     return cv::Point(cvRound(p.x * (1 << kShift)), cvRound(p.y * (1 << kShift)));
   };
-  const int thickness = std::max(1, scale / 2);
+  const int thickness = std::max(1, enlarge / 2);
   int legend_x = 8;
   for (const auto& trajectory : trajectories) {
     const cv::Scalar colour = Bgr(trajectory.rgb);

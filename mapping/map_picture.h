@@ -25,7 +25,8 @@ struct PictureLandmark {
 
 // The map as a person looks at it: walls black, free space white, unknown grey, each
 // trajectory a coloured line (start green dot, end red dot), landmarks as orange diamonds with
-// their text, a legend and a scale bar. Small maps are enlarged so details stay visible.
+// their text, a legend and a scale bar. Small maps are enlarged so details stay visible, maps
+// longer than 4096 cells reduced (a pixel showing a wall if any of its cells is one).
 // Returns the PNG file's bytes.
 std::string RenderMapPng(const GridImage& image, const std::vector<PictureTrajectory>& trajectories,
                          const std::vector<PictureLandmark>& landmarks, const std::string& title);

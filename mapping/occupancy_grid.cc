@@ -92,37 +92,27 @@ void OccupancyGrid::AddHit(const Eigen::Vector2d& hit) {
   SetHitBit(&tile, ox, oy);
 }
 
-void OccupancyGrid::DropTilesWithoutHits() {
-  for (auto& tile : tiles_) {
-    if (tile && std::none_of(tile->cells.begin(), tile->cells.end(), [](const GridCell& c) { return c.hits > 0; })) {
-      tile.reset();
-    }
-  }
+void OccupancyGrid::SetCell(const CellIndex& cell, const GridCell& content) {
+  Tile& tile = MutableTile(TileOf(cell.x), TileOf(cell.y));
+  const int ox = OffsetInTile(cell.x), oy = OffsetInTile(cell.y);
+  tile.cells[oy * kTileSize + ox] = content;
+  SetHitBit(&tile, ox, oy);
 }
 
 CellBox OccupancyGrid::KnownBounds() const {
   CellBox box;
-  for (int row = 0; row < tiles_high_; ++row) {
-    for (int col = 0; col < tiles_wide_; ++col) {
-      const auto& tile = tiles_[static_cast<std::size_t>(row) * tiles_wide_ + col];
-      if (!tile) continue;
-      for (int j = 0; j < kTileSize; ++j) {
-        for (int i = 0; i < kTileSize; ++i) {
-          if (tile->cells[j * kTileSize + i].log_odds == 0.0f) continue;
-          const CellIndex cell{(tile_min_x_ + col) * kTileSize + i, (tile_min_y_ + row) * kTileSize + j};
-          if (box.empty) {
-            box.min = box.max = cell;
-            box.empty = false;
-          } else {
-            box.min.x = std::min(box.min.x, cell.x);
-            box.min.y = std::min(box.min.y, cell.y);
-            box.max.x = std::max(box.max.x, cell.x);
-            box.max.y = std::max(box.max.y, cell.y);
-          }
-        }
-      }
+  ForEachStoredCell([&](const CellIndex& cell, const GridCell& content) {
+    if (content.log_odds == 0.0f) return;
+    if (box.empty) {
+      box.min = box.max = cell;
+      box.empty = false;
+      return;
     }
-  }
+    box.min.x = std::min(box.min.x, cell.x);
+    box.min.y = std::min(box.min.y, cell.y);
+    box.max.x = std::max(box.max.x, cell.x);
+    box.max.y = std::max(box.max.y, cell.y);
+  });
   return box;
 }
 

@@ -176,10 +176,16 @@ class OccupancyGrid {
   // The smallest box holding every cell with non-zero log-odds.
   CellBox KnownBounds() const;
 
-  // Forgets every tile in which no beam ever ended. What a scan matcher reads, the hit cells,
-  // stays as it was; only free space is no longer told from unknown there. For grids kept only
-  // to match against (a long-range laser clears far more tiles than it hits walls in).
-  void DropTilesWithoutHits();
+  // Sets the whole content of 'cell' (log-odds taken as they are); grows the grid and copies a
+  // shared tile first.
+  void SetCell(const CellIndex& cell, const GridCell& content);
+  // Calls visit(cell, content) for every cell a beam ended in (hits > 0), tile by tile.
+  template <typename Visit>
+  void ForEachHitCell(Visit&& visit) const {
+    ForEachStoredCell([&](const CellIndex& cell, const GridCell& content) {
+      if (content.hits > 0) visit(cell, content);
+    });
+  }
 
   // Number of tiles allocated, and whether 'cell' of this grid and of 'other' are stored in the
   // very same tile (shared, not yet copied).
@@ -195,6 +201,22 @@ class OccupancyGrid {
     return static_cast<long>(row) * tiles_wide_ + col;
   }
   static const GridCell kUnknownCell;
+  // Calls visit(cell, content) for every cell of every tile allocated, tile by tile.
+  template <typename Visit>
+  void ForEachStoredCell(Visit&& visit) const {
+    for (int row = 0; row < tiles_high_; ++row) {
+      for (int col = 0; col < tiles_wide_; ++col) {
+        const auto& tile = tiles_[static_cast<std::size_t>(row) * tiles_wide_ + col];
+        if (!tile) continue;
+        for (int j = 0; j < kTileSize; ++j) {
+          for (int i = 0; i < kTileSize; ++i) {
+            visit(CellIndex{(tile_min_x_ + col) * kTileSize + i, (tile_min_y_ + row) * kTileSize + j},
+                  tile->cells[j * kTileSize + i]);
+          }
+        }
+      }
+    }
+  }
   // Makes tile (tx, ty) exist and be owned by this grid alone; returns it.
   Tile& MutableTile(int tx, int ty);
   // Brings the hit bit of cell (ox, oy) of 'tile' up to date with the cell.

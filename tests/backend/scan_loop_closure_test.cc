@@ -40,7 +40,7 @@ struct FarOffScan {
   }
   Submap SceneSubmap() const {
     Submap submap;
-    submap.grid = scene.grid;
+    submap.hits = mapping::HitCells(scene.grid);
     submap.field = LikelihoodField(scene.grid, 0.0, 0.05);
     return submap;
   }

@@ -30,7 +30,8 @@ TEST(SubmapsTest, RunsOfKeyframesSharingTheirBoundaryInTheAnchorsFrame) {
   EXPECT_EQ(submaps[1].last_keyframe, 8u);
   // The room's corner (0, 0) in the second submap's frame: the anchor is frame 4 at (2.2, 1.5, 0.1).
   const Eigen::Vector2d corner = trajectory[4].pose.Inverse().TransformPoint({0.0, 0.0});
-  EXPECT_GT(submaps[1].grid.LogOdds(submaps[1].grid.WorldToCell(corner + Eigen::Vector2d(0.01, 0.01))), 0.0f);
+  const mapping::OccupancyGrid grid = submaps[1].hits.ToGrid();
+  EXPECT_GT(grid.LogOdds(grid.WorldToCell(corner + Eigen::Vector2d(0.01, 0.01))), 0.0f);
   EXPECT_FLOAT_EQ(submaps[1].field.At(corner + Eigen::Vector2d(0.01, 0.01)), 1.0f);
 }
 
@@ -51,10 +52,15 @@ TEST(SubmapsTest, HoldOnlyTheKeyframesScansWhenTold) {
   options.keyframe_scans_only = true;
   const std::vector<Submap> keyframes_only = BuildSubmaps(frames, trajectory, keyframes, options, {}, {});
   ASSERT_EQ(keyframes_only.size(), 1u);
-  EXPECT_LE(keyframes_only[0].grid.LogOdds(keyframes_only[0].grid.WorldToCell(shifted_wall)), 0.0f);
+  // Open floor to the keyframes: known, and half a metre from their wall.
+  EXPECT_GE(keyframes_only[0].field.At(shifted_wall), 0.0f);
+  EXPECT_LT(keyframes_only[0].field.At(shifted_wall), 0.01f);
+  EXPECT_EQ(keyframes_only[0].hits.ToGrid().Cell(keyframes_only[0].hits.ToGrid().WorldToCell(shifted_wall)).hits, 0);
   options.keyframe_scans_only = false;
   const std::vector<Submap> every_frame = BuildSubmaps(frames, trajectory, keyframes, options, {}, {});
-  EXPECT_GT(every_frame[0].grid.LogOdds(every_frame[0].grid.WorldToCell(shifted_wall)), 0.0f);
+  const mapping::OccupancyGrid grid = every_frame[0].hits.ToGrid();
+  EXPECT_GT(grid.LogOdds(grid.WorldToCell(shifted_wall)), 0.0f);
+  EXPECT_FLOAT_EQ(every_frame[0].field.At(shifted_wall), 1.0f);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@ contextslam_add_test(mapping_tests
     dead_reckoning_mapper_test.cc
     gaussian_proposal_test.cc
     grid_image_test.cc
+    hit_cells_test.cc
     map_picture_test.cc
     motion_model_test.cc
     non_positive_exp_test.cc

@@ -188,36 +188,3 @@ TEST(OccupancyGridTest, HitBitsFromAnyColumnJoinTheTilesOfTheRow) {
 
 }  // namespace
 }  // namespace contextslam::mapping
-
-namespace contextslam::mapping {
-namespace {
-
-TEST(OccupancyGridTest, DroppingTilesWithoutHitsKeepsEveryHitCellAsItWas) {
-  OccupancyGrid grid;
-  // Free space over 4 × 1 tiles, and hits in the first tile only.
-  for (int x = 0; x < 4 * OccupancyGrid::kTileSize; ++x) {
-    for (int y = 0; y < 10; ++y) grid.AddLogOdds({x, y}, -0.4f);
-  }
-  for (int i = 0; i < 20; ++i) grid.AddHit(grid.CellCenter({i, 5}) + Eigen::Vector2d(0.01, -0.01));
-  grid.AddHit(grid.CellCenter({3, 3}));
-  grid.AddLogOdds({3, 3}, -4.0f);  // a hit cell that is free now: its tile stays all the same
-  const OccupancyGrid before = grid;
-  grid.DropTilesWithoutHits();
-  EXPECT_EQ(before.TileCount(), 4u);
-  EXPECT_EQ(grid.TileCount(), 1u);
-  for (int y = 0; y < 10; ++y) {
-    for (int x = 0; x < OccupancyGrid::kTileSize; ++x) {
-      const GridCell& a = before.Cell({x, y});
-      const GridCell& b = grid.Cell({x, y});
-      ASSERT_EQ(a.log_odds, b.log_odds);
-      ASSERT_EQ(a.hits, b.hits);
-      ASSERT_EQ(a.hit_dx, b.hit_dx);
-      ASSERT_EQ(a.hit_dy, b.hit_dy);
-    }
-  }
-  EXPECT_FALSE(grid.IsKnown({100, 5}));  // free, in a dropped tile
-  EXPECT_EQ(grid.HitBitsFrom(100, 5), 0u);
-}
-
-}  // namespace
-}  // namespace contextslam::mapping
