@@ -15,8 +15,9 @@ namespace contextslam::backend {
 // matching", ICRA 2009): per cell exp(-d² / (2σ²)), d the distance from the cell to the nearest
 // occupied cell, so scoring a candidate pose costs one lookup per beam.
 //
-// Stored by tiles of the grid's size, like the grid itself: a tile every cell of which is unknown
-// is not stored at all, so the field takes memory for the area seen, not for its bounding box (a
+// Stored by tiles of the grid's size, like the grid itself: a tile with nothing to hold (every
+// cell unknown, and, when unknown cells keep values, no wall within the kernel's reach) is not
+// stored at all, so the field takes memory for the area seen, not for its bounding box (a
 // building's corridors seen by a long-range laser fill a fraction of it).
 class LikelihoodField {
  public:
