@@ -57,11 +57,9 @@ double MeanField(const FieldInterpolator& field, const FieldPlacement& placement
 struct ScanAligner::Field {
   Field(const mapping::OccupancyGrid& grid, const SmoothRefinementOptions& options)
       : field(grid, options.occupied_log_odds, options.field_sigma_m, LikelihoodField::Unknown::kUnknownKeepsValue),
-        samples(field),
-        interpolator(samples),
+        interpolator(field),
         placement(PlacementOf(field)) {}
   LikelihoodField field;
-  FieldSamples samples;
   FieldInterpolator interpolator;
   FieldPlacement placement;
 };

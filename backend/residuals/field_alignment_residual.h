@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -13,23 +14,55 @@
 
 namespace contextslam::backend {
 
-// A likelihood field's cells as ceres::BiCubicInterpolator reads them: sample (row, column) is
-// field cell (column, row), an unknown cell by the value it keeps (LikelihoodField::UnknownValue),
-// and beyond the field the nearest cell on its border, as ceres::Grid2D reads.
-class FieldSamples {
+// A likelihood field under bicubic interpolation, exactly as ceres::BiCubicInterpolator reads a
+// grid whose sample (row, column) is field cell (column, row), an unknown cell by the value it
+// keeps (LikelihoodField::UnknownValue), and beyond the field the nearest cell on its border.
+// Ceres' interpolator asks for its 16 samples one by one, each a tile lookup; this one reads the
+// 4 × 4 block a row span at a time, one lookup per row where the block lies in one tile.
+class FieldInterpolator {
  public:
-  enum { DATA_DIMENSION = 1 };
-  explicit FieldSamples(const LikelihoodField& field) : field_(field) {}
-  void GetValue(int row, int column, double* value) const {
-    const int x = std::clamp(column, 0, std::max(0, field_.width() - 1));
-    const int y = std::clamp(row, 0, std::max(0, field_.height() - 1));
-    *value = LikelihoodField::UnknownValue(field_.ValueOfCell(x, y));
+  explicit FieldInterpolator(const LikelihoodField& field) : field_(field) {}
+
+  void Evaluate(double r, double c, double* f, double* dfdr, double* dfdc) const {
+    const int row = static_cast<int>(std::floor(r));
+    const int col = static_cast<int>(std::floor(c));
+    using Sample = Eigen::Matrix<double, 1, 1>;
+    std::array<Sample, 4> along_rows, row_slopes;  // per row: the value and d/dc at column c
+    for (int i = 0; i < 4; ++i) {
+      std::array<Sample, 4> p;
+      Block(row - 1 + i, col - 1, p);
+      ceres::CubicHermiteSpline<1>(p[0], p[1], p[2], p[3], c - col, along_rows[i].data(), row_slopes[i].data());
+    }
+    ceres::CubicHermiteSpline<1>(along_rows[0], along_rows[1], along_rows[2], along_rows[3], r - row, f, dfdr);
+    if (dfdc != nullptr) {
+      ceres::CubicHermiteSpline<1>(row_slopes[0], row_slopes[1], row_slopes[2], row_slopes[3], r - row, dfdc, nullptr);
+    }
+  }
+  void Evaluate(const double& r, const double& c, double* f) const { Evaluate(r, c, f, nullptr, nullptr); }
+  template <typename JetT>
+  void Evaluate(const JetT& r, const JetT& c, JetT* f) const {
+    double value = 0.0, dfdr = 0.0, dfdc = 0.0;
+    Evaluate(r.a, c.a, &value, &dfdr, &dfdc);
+    f->a = value;
+    f->v = dfdr * r.v + dfdc * c.v;
   }
 
  private:
+  // Samples (row, col) … (row, col + 3), clamped to the field as ceres::Grid2D clamps.
+  void Block(int row, int col, std::array<Eigen::Matrix<double, 1, 1>, 4>& p) const {
+    const int y = std::clamp(row, 0, std::max(0, field_.height() - 1));
+    if (const float* span = field_.RowSpan(col, col + 3, y)) {
+      for (int j = 0; j < 4; ++j) p[j](0) = LikelihoodField::UnknownValue(span[j]);
+      return;
+    }
+    for (int j = 0; j < 4; ++j) {
+      const int x = std::clamp(col + j, 0, std::max(0, field_.width() - 1));
+      p[j](0) = LikelihoodField::UnknownValue(field_.ValueOfCell(x, y));
+    }
+  }
+
   const LikelihoodField& field_;
 };
-using FieldInterpolator = ceres::BiCubicInterpolator<FieldSamples>;
 
 // Where a world point falls in a field sampled on a grid: world (x, y) metres is the
 // interpolator's row y · inverse_resolution − row_origin, column x · inverse_resolution −

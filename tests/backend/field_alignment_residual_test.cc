@@ -1,6 +1,7 @@
 // The residuals of a scan's end points on a smooth likelihood field.
 #include "backend/residuals/field_alignment_residual.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -9,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/backend/residual_test_helpers.h"
+#include "tests/backend/wall_scene.h"
 
 namespace contextslam::backend {
 namespace {
@@ -79,6 +81,46 @@ TEST(FieldAlignmentResidualTest, JacobiansMatchCentralNumericDifferences) {
     const ceres::NumericDiffCostFunction<Residual, ceres::CENTRAL, ceres::DYNAMIC, 3> numeric(
         new Residual(field.interpolator, kPlacement, points), ceres::TAKE_OWNERSHIP, static_cast<int>(points.size()));
     testing::ExpectSameJacobians(*autodiff, numeric, {pose.data()}, 1e-6);
+  }
+}
+
+// A likelihood field's cells one by one, as ceres::BiCubicInterpolator reads a grid: the
+// reference FieldInterpolator must reproduce.
+class CellByCell {
+ public:
+  enum { DATA_DIMENSION = 1 };
+  explicit CellByCell(const LikelihoodField& field) : field_(field) {}
+  void GetValue(int row, int column, double* value) const {
+    const int x = std::clamp(column, 0, field_.width() - 1);
+    const int y = std::clamp(row, 0, field_.height() - 1);
+    *value = LikelihoodField::UnknownValue(field_.ValueOfCell(x, y));
+  }
+
+ private:
+  const LikelihoodField& field_;
+};
+
+TEST(FieldInterpolatorTest, GivesCeresBicubicValuesAndSlopesAcrossTileBordersUnknownCellsAndTheEdge) {
+  const test::Scene scene = test::MakeScene();  // two tiles wide: blocks cross the tile border
+  for (const auto unknown :
+       {LikelihoodField::Unknown::kUnknownIsMinusOne, LikelihoodField::Unknown::kUnknownKeepsValue}) {
+    const LikelihoodField field(scene.grid, 0.0, 0.1, unknown);
+    const CellByCell cells(field);
+    const ceres::BiCubicInterpolator<CellByCell> reference(cells);
+    const FieldInterpolator interpolator(field);
+    std::mt19937 rng(3);
+    // From 3 cells outside the field on every side: the clamped border too.
+    std::uniform_real_distribution<double> row(-3.0, field.height() + 3.0), column(-3.0, field.width() + 3.0);
+    for (int i = 0; i < 20000; ++i) {
+      const double r = row(rng), c = column(rng);
+      double f = 0, dfdr = 0, dfdc = 0, g = 0, dgdr = 0, dgdc = 0;
+      reference.Evaluate(r, c, &f, &dfdr, &dfdc);
+      interpolator.Evaluate(r, c, &g, &dgdr, &dgdc);
+      // The same samples through the same arithmetic: equal to the last bit.
+      ASSERT_EQ(f, g) << "at row " << r << ", column " << c;
+      ASSERT_EQ(dfdr, dgdr) << "at row " << r << ", column " << c;
+      ASSERT_EQ(dfdc, dgdc) << "at row " << r << ", column " << c;
+    }
   }
 }
 
