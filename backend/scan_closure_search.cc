@@ -84,7 +84,7 @@ void ClosurePrematcher::Prepare(std::size_t first, std::size_t last,
   for (std::size_t k = first; k <= last; ++k) {
     if (k % stride == 0) queries_[k - first] = query_of(k);
   }
-  // The pooled fields the wide searches read are built first, each once.
+  // The fields and pooled fields the searches read are built first, each once.
   std::vector<std::size_t> to_pool;
   std::vector<std::pair<std::size_t, std::size_t>> jobs;  // (query, candidate)
   for (std::size_t q = 0; q < queries_.size(); ++q) {
@@ -104,13 +104,21 @@ void ClosurePrematcher::Prepare(std::size_t first, std::size_t last,
   }
   std::sort(to_pool.begin(), to_pool.end());
   to_pool.erase(std::unique(to_pool.begin(), to_pool.end()), to_pool.end());
+  std::vector<std::size_t> to_field;
+  for (const auto& [q, i] : jobs) {
+    const std::size_t s = queries_[q]->candidates[i].submap;
+    if (!(*submaps)[s].field) to_field.push_back(s);
+  }
+  std::sort(to_field.begin(), to_field.end());
+  to_field.erase(std::unique(to_field.begin(), to_field.end()), to_field.end());
   arena_.execute([&] {
+    tbb::parallel_for(std::size_t{0}, to_field.size(), [&](std::size_t i) { FieldOf((*submaps)[to_field[i]]); });
     tbb::parallel_for(std::size_t{0}, to_pool.size(), [&](std::size_t i) {
       Submap& submap = (*submaps)[to_pool[i]];
       if (o.wide_branch_and_bound) {
-        submap.pyramid = std::make_shared<FieldPyramid>(submap.field, o.wide_pyramid_depth);
+        submap.pyramid = std::make_shared<FieldPyramid>(*submap.field, o.wide_pyramid_depth);
       } else {
-        submap.pooled_field = submap.field.MaxPooled(o.wide_cells);
+        submap.pooled_field = submap.field->MaxPooled(o.wide_cells);
       }
     });
     tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {

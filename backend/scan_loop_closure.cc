@@ -29,30 +29,31 @@ std::optional<ScanClosure> MatchScanToSubmap(Submap& submap, const mapping::Prep
                                              const frontend::Pose2& initial_in_anchor, double travel_m,
                                              const mapping::ScanMatcher& matcher,
                                              const ScanLoopClosureOptions& options) {
+  const LikelihoodField& field = FieldOf(submap);
   frontend::Pose2 start = initial_in_anchor;
   bool widened = false;
   const CorrelativeSearchOptions wide = WindowAfterTravel(options, travel_m);
   if (wide.window_m > options.search.window_m || wide.window_rad > options.search.window_rad) {
     CorrelativeMatch found;
     if (options.wide_branch_and_bound) {
-      if (!submap.pyramid) submap.pyramid = std::make_shared<FieldPyramid>(submap.field, options.wide_pyramid_depth);
+      if (!submap.pyramid) submap.pyramid = std::make_shared<FieldPyramid>(field, options.wide_pyramid_depth);
       GlobalSearchOptions global;
       global.window_m = wide.window_m;
       global.window_rad = wide.window_rad;
       global.angular_step_rad = wide.angular_step_rad;
       global.min_score = 0.5 * options.min_score;  // over every beam: those beyond the submap count 0
       found = SearchBranchAndBound(*submap.pyramid, scan.end_points, initial_in_anchor, global);
-      if (found.ok) found = ScoredOverKnownBeams(submap.field, scan.end_points, found.pose, options.search);
+      if (found.ok) found = ScoredOverKnownBeams(field, scan.end_points, found.pose, options.search);
     } else {
-      if (submap.pooled_field.empty()) submap.pooled_field = submap.field.MaxPooled(options.wide_cells);
-      found = SearchWide(submap.field, submap.pooled_field, options.wide_cells, scan.end_points, initial_in_anchor,
-                         wide, static_cast<std::size_t>(std::max(1, options.wide_candidates)));
+      if (submap.pooled_field.empty()) submap.pooled_field = field.MaxPooled(options.wide_cells);
+      found = SearchWide(field, submap.pooled_field, options.wide_cells, scan.end_points, initial_in_anchor, wide,
+                         static_cast<std::size_t>(std::max(1, options.wide_candidates)));
     }
     if (!found.ok || found.score < std::max(options.min_score, options.wide_min_score)) return std::nullopt;
     start = found.pose;
     widened = true;
   }
-  const CorrelativeMatch coarse = SearchCorrelative(submap.field, scan.end_points, start, options.search);
+  const CorrelativeMatch coarse = SearchCorrelative(field, scan.end_points, start, options.search);
   if (!coarse.ok || coarse.score < options.min_score) return std::nullopt;
   // The grid is made whole only for the fine match: kept whole, the submaps' grids would hold
   // most of a large map's memory.

@@ -18,7 +18,12 @@ std::vector<Submap> BuildSubmaps(const std::vector<frontend::SensorFrame>& frame
   const std::size_t span = static_cast<std::size_t>(std::max(1, options.keyframes));
   for (std::size_t first = 0; first + 1 < keyframes.size(); first += span) {
     const std::size_t last = std::min(first + span, keyframes.size() - 1);
-    submaps.push_back({first, last, {}, LikelihoodField{}, LikelihoodField{}, nullptr});
+    Submap submap;
+    submap.first_keyframe = first;
+    submap.last_keyframe = last;
+    submap.field_sigma_m = options.field_sigma_m;
+    submap.occupied_log_odds = options.occupied_log_odds;
+    submaps.push_back(std::move(submap));
   }
   auto build = [&](Submap& submap) {
     mapping::OccupancyGrid grid(grid_options);
@@ -31,7 +36,6 @@ std::vector<Submap> BuildSubmaps(const std::vector<frontend::SensorFrame>& frame
     } else {
       for (std::size_t f = keyframes[submap.first_keyframe]; f <= keyframes[submap.last_keyframe]; ++f) insert(f);
     }
-    submap.field = LikelihoodField(grid, options.occupied_log_odds, options.field_sigma_m);
     submap.hits = mapping::HitCells(grid);
   };
   tbb::task_arena arena(std::max(1, options.threads));
@@ -44,9 +48,17 @@ std::vector<Submap> BuildSubmaps(const std::vector<frontend::SensorFrame>& frame
   return submaps;
 }
 
+const LikelihoodField& FieldOf(Submap& submap) {
+  if (!submap.field)
+    submap.field = LikelihoodField(submap.hits.ToGrid(), submap.occupied_log_odds, submap.field_sigma_m);
+  return *submap.field;
+}
+
 std::string SubmapOptions::Validate() const {
   if (keyframes < 1) return "keyframes must be at least 1";
   if (!(field_sigma_m > 0.0)) return "field_sigma_m must be positive";
+  // Below zero, cells seen free would be walls, and submaps keep those only as seen (HitCells).
+  if (!(occupied_log_odds >= 0.0)) return "occupied_log_odds must not be negative";
   return "";
 }
 

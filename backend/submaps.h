@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,14 +39,24 @@ struct SubmapOptions {
 struct Submap {
   std::size_t first_keyframe = 0;  // positions in the keyframe list, both included
   std::size_t last_keyframe = 0;
-  // The submap's grid as its hit cells, all a match reads (HitCells::ToGrid gives the grid).
+  // The submap's grid as its hit and seen cells, all a match and a field read (HitCells::ToGrid
+  // gives the grid).
   mapping::HitCells hits;
-  LikelihoodField field;
+  // Its likelihood field, of the kernel and wall threshold below: built by FieldOf when a search
+  // first needs it, as most submaps are never searched and a long-range laser's fields are
+  // large (FR-Clinic's took 260 MB, built up front).
+  std::optional<LikelihoodField> field;
+  double field_sigma_m = SubmapOptions{}.field_sigma_m;
+  double occupied_log_odds = SubmapOptions{}.occupied_log_odds;
   // field.MaxPooled, for wide searches: built when the first one needs it.
   LikelihoodField pooled_field;
   // The field's pyramid, for wide searches by branch and bound: built when the first one needs it.
   std::shared_ptr<const FieldPyramid> pyramid;
 };
+
+// The submap's likelihood field, built from its cells the first time (not thread-safe then:
+// build the fields a parallel search reads before it starts).
+const LikelihoodField& FieldOf(Submap& submap);
 
 // Submaps over 'keyframes' (frame indices, increasing): the keyframes from a submap's first to
 // its last (or every frame between them, when not keyframe_scans_only) inserted at their poses

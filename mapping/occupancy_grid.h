@@ -187,6 +187,14 @@ class OccupancyGrid {
     });
   }
 
+  // Calls visit(cell, content) for every known cell (non-zero log-odds), tile by tile.
+  template <typename Visit>
+  void ForEachKnownCell(Visit&& visit) const {
+    ForEachStoredCell([&](const CellIndex& cell, const GridCell& content) {
+      if (content.log_odds != 0.0f) visit(cell, content);
+    });
+  }
+
   // Number of tiles allocated, and whether 'cell' of this grid and of 'other' are stored in the
   // very same tile (shared, not yet copied).
   std::size_t TileCount() const;

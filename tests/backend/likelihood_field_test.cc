@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "mapping/hit_cells.h"
 #include "tests/backend/wall_scene.h"
 
 namespace contextslam::backend {
@@ -81,6 +82,24 @@ TEST(LikelihoodFieldTest, ARowSpanIsTheRowsCellsWithinOneTile) {
   EXPECT_GT(spans, field.height() * (field.width() - 12));  // only runs across a border are left out
   EXPECT_EQ(field.RowSpan(-1, 3, 0), nullptr);
   EXPECT_EQ(field.RowSpan(0, field.width(), 0), nullptr);
+}
+
+TEST(LikelihoodFieldTest, TheFieldOfAGridKeptAsItsHitAndSeenCellsIsTheFieldOfTheGrid) {
+  const test::Scene scene = test::MakeScene();
+  const mapping::OccupancyGrid kept = mapping::HitCells(scene.grid).ToGrid();
+  for (const double threshold : {0.0, 1.0}) {
+    const LikelihoodField whole(scene.grid, threshold, 0.05), from_cells(kept, threshold, 0.05);
+    ASSERT_EQ(from_cells.width(), whole.width());
+    ASSERT_EQ(from_cells.height(), whole.height());
+    int known = 0;
+    for (int y = -2; y < whole.height() + 2; ++y) {
+      for (int x = -2; x < whole.width() + 2; ++x) {
+        ASSERT_EQ(from_cells.ValueOfCell(x, y), whole.ValueOfCell(x, y)) << "cell " << x << ", " << y;
+        known += whole.ValueOfCell(x, y) >= 0.0f;
+      }
+    }
+    EXPECT_GT(known, whole.width() * whole.height() / 2);  // the scene is mostly seen
+  }
 }
 
 TEST(LikelihoodFieldTest, MemoryOfASparseLargeMapGrowsWithTheAreaSeenNotItsBoundingBox) {

@@ -22,17 +22,20 @@ TEST(SubmapsTest, RunsOfKeyframesSharingTheirBoundaryInTheAnchorsFrame) {
   }
   SubmapOptions options;
   options.keyframes = 4;
-  const std::vector<Submap> submaps = BuildSubmaps(frames, trajectory, keyframes, options, {}, {});
+  std::vector<Submap> submaps = BuildSubmaps(frames, trajectory, keyframes, options, {}, {});
   ASSERT_EQ(submaps.size(), 2u);
   EXPECT_EQ(submaps[0].first_keyframe, 0u);
   EXPECT_EQ(submaps[0].last_keyframe, 4u);
   EXPECT_EQ(submaps[1].first_keyframe, 4u);
   EXPECT_EQ(submaps[1].last_keyframe, 8u);
+  // No field until a search asks for one.
+  EXPECT_FALSE(submaps[0].field.has_value());
+  EXPECT_FALSE(submaps[1].field.has_value());
   // The room's corner (0, 0) in the second submap's frame: the anchor is frame 4 at (2.2, 1.5, 0.1).
   const Eigen::Vector2d corner = trajectory[4].pose.Inverse().TransformPoint({0.0, 0.0});
   const mapping::OccupancyGrid grid = submaps[1].hits.ToGrid();
   EXPECT_GT(grid.LogOdds(grid.WorldToCell(corner + Eigen::Vector2d(0.01, 0.01))), 0.0f);
-  EXPECT_FLOAT_EQ(submaps[1].field.At(corner + Eigen::Vector2d(0.01, 0.01)), 1.0f);
+  EXPECT_FLOAT_EQ(FieldOf(submaps[1]).At(corner + Eigen::Vector2d(0.01, 0.01)), 1.0f);
 }
 
 TEST(SubmapsTest, HoldOnlyTheKeyframesScansWhenTold) {
@@ -50,17 +53,17 @@ TEST(SubmapsTest, HoldOnlyTheKeyframesScansWhenTold) {
   const Eigen::Vector2d shifted_wall = trajectory[0].pose.Inverse().TransformPoint({2.025, 0.525});
   SubmapOptions options;
   options.keyframe_scans_only = true;
-  const std::vector<Submap> keyframes_only = BuildSubmaps(frames, trajectory, keyframes, options, {}, {});
+  std::vector<Submap> keyframes_only = BuildSubmaps(frames, trajectory, keyframes, options, {}, {});
   ASSERT_EQ(keyframes_only.size(), 1u);
   // Open floor to the keyframes: known, and half a metre from their wall.
-  EXPECT_GE(keyframes_only[0].field.At(shifted_wall), 0.0f);
-  EXPECT_LT(keyframes_only[0].field.At(shifted_wall), 0.01f);
+  EXPECT_GE(FieldOf(keyframes_only[0]).At(shifted_wall), 0.0f);
+  EXPECT_LT(FieldOf(keyframes_only[0]).At(shifted_wall), 0.01f);
   EXPECT_EQ(keyframes_only[0].hits.ToGrid().Cell(keyframes_only[0].hits.ToGrid().WorldToCell(shifted_wall)).hits, 0);
   options.keyframe_scans_only = false;
-  const std::vector<Submap> every_frame = BuildSubmaps(frames, trajectory, keyframes, options, {}, {});
+  std::vector<Submap> every_frame = BuildSubmaps(frames, trajectory, keyframes, options, {}, {});
   const mapping::OccupancyGrid grid = every_frame[0].hits.ToGrid();
   EXPECT_GT(grid.LogOdds(grid.WorldToCell(shifted_wall)), 0.0f);
-  EXPECT_FLOAT_EQ(every_frame[0].field.At(shifted_wall), 1.0f);
+  EXPECT_FLOAT_EQ(FieldOf(every_frame[0]).At(shifted_wall), 1.0f);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// A grid kept as its hit cells: the same to the scan matcher, in a fraction of the memory.
+// A grid kept as its hit cells and the cells it saw: the same to the scan matcher, in a fraction
+// of the memory.
 #include "mapping/hit_cells.h"
 
 #include <random>
@@ -11,7 +12,7 @@
 namespace contextslam::mapping {
 namespace {
 
-TEST(HitCellsTest, TheGridMadeWholeAgainHoldsEveryHitCellAsItWasAndNothingElse) {
+TEST(HitCellsTest, TheGridMadeWholeAgainHoldsEveryHitCellAsItWasAndTheOtherSeenCellsAsFree) {
   const OccupancyGrid room = testing::RoomMap();
   const HitCells hits(room);
   const OccupancyGrid whole = hits.ToGrid();
@@ -27,8 +28,12 @@ TEST(HitCellsTest, TheGridMadeWholeAgainHoldsEveryHitCellAsItWasAndNothingElse) 
         ASSERT_EQ(a.hits, b.hits);
         ASSERT_EQ(a.hit_dx, b.hit_dx);
         ASSERT_EQ(a.hit_dy, b.hit_dy);
+      } else if (room.IsKnown({x, y})) {
+        ++free_cells;
+        ASSERT_LT(a.log_odds, 0.0f) << x << " " << y;  // no beam ended here: only ever taken off
+        ASSERT_EQ(b.log_odds, HitCells::kSeenFreeLogOdds) << x << " " << y;
+        ASSERT_EQ(b.hits, 0);
       } else {
-        free_cells += a.log_odds < 0.0f;
         ASSERT_FALSE(whole.IsKnown({x, y})) << x << " " << y;
       }
     }
