@@ -26,17 +26,14 @@ class FieldInterpolator {
   void Evaluate(double r, double c, double* f, double* dfdr, double* dfdc) const {
     const int row = static_cast<int>(std::floor(r));
     const int col = static_cast<int>(std::floor(c));
-    using Sample = Eigen::Matrix<double, 1, 1>;
-    std::array<Sample, 4> along_rows, row_slopes;  // per row: the value and d/dc at column c
+    std::array<double, 4> along_rows, row_slopes;  // per row: the value and d/dc at column c
     for (int i = 0; i < 4; ++i) {
-      std::array<Sample, 4> p;
+      std::array<double, 4> p;
       Block(row - 1 + i, col - 1, p);
-      ceres::CubicHermiteSpline<1>(p[0], p[1], p[2], p[3], c - col, along_rows[i].data(), row_slopes[i].data());
+      Spline(p, c - col, &along_rows[i], &row_slopes[i]);
     }
-    ceres::CubicHermiteSpline<1>(along_rows[0], along_rows[1], along_rows[2], along_rows[3], r - row, f, dfdr);
-    if (dfdc != nullptr) {
-      ceres::CubicHermiteSpline<1>(row_slopes[0], row_slopes[1], row_slopes[2], row_slopes[3], r - row, dfdc, nullptr);
-    }
+    Spline(along_rows, r - row, f, dfdr);
+    if (dfdc != nullptr) Spline(row_slopes, r - row, dfdc, nullptr);
   }
   void Evaluate(const double& r, const double& c, double* f) const { Evaluate(r, c, f, nullptr, nullptr); }
   template <typename JetT>
@@ -49,16 +46,26 @@ class FieldInterpolator {
 
  private:
   // Samples (row, col) … (row, col + 3), clamped to the field as ceres::Grid2D clamps.
-  void Block(int row, int col, std::array<Eigen::Matrix<double, 1, 1>, 4>& p) const {
+  void Block(int row, int col, std::array<double, 4>& p) const {
     const int y = std::clamp(row, 0, std::max(0, field_.height() - 1));
     if (const float* span = field_.RowSpan(col, col + 3, y)) {
-      for (int j = 0; j < 4; ++j) p[j](0) = LikelihoodField::UnknownValue(span[j]);
+      for (int j = 0; j < 4; ++j) p[j] = LikelihoodField::UnknownValue(span[j]);
       return;
     }
     for (int j = 0; j < 4; ++j) {
       const int x = std::clamp(col + j, 0, std::max(0, field_.width() - 1));
-      p[j](0) = LikelihoodField::UnknownValue(field_.ValueOfCell(x, y));
+      p[j] = LikelihoodField::UnknownValue(field_.ValueOfCell(x, y));
     }
+  }
+  // ceres::CubicHermiteSpline (Catmull-Rom) of one dimension, term for term as Ceres computes it
+  // (so the values agree to the bit), on plain doubles the compiler keeps in registers.
+  static void Spline(const std::array<double, 4>& p, double x, double* f, double* dfdx) {
+    const double a = 0.5 * (-p[0] + 3.0 * p[1] - 3.0 * p[2] + p[3]);
+    const double b = 0.5 * (2.0 * p[0] - 5.0 * p[1] + 4.0 * p[2] - p[3]);
+    const double c = 0.5 * (-p[0] + p[2]);
+    const double d = p[1];
+    if (f != nullptr) *f = d + x * (c + x * (b + x * a));
+    if (dfdx != nullptr) *dfdx = c + x * (2.0 * b + 3.0 * a * x);
   }
 
   const LikelihoodField& field_;
