@@ -221,30 +221,34 @@ int RunMapCommand(const MapCommandOptions& options) {
   session_options.seed = options.seed;
   session_options.config = config.value();
   session_options.online_graph = options.online_graph;
-  pipeline::SlamSession session(session_options);
-  {
+  auto product = [&] {
+    // The session goes when it is finished: its filter shares the grid tiles of the products,
+    // which the pictures below free as soon as each is drawn.
+    pipeline::SlamSession session(session_options);
     ProgressBar bar("mapping");
     const std::size_t total = frames.value().size();
     for (std::size_t i = 0; i < total; ++i) {
       session.AddFrame(std::move(frames.value()[i]));
       bar.Update(i + 1, total);
     }
-  }
-  auto product = session.Finish();
+    return session.Finish();
+  }();
   if (!product) return Fail(product.error().ToString());
   const double mapping_s = SecondsSince(mapping_start);
 
   const auto output_start = Clock::now();
   pipeline::SessionProduct& p = product.value();
   const std::string title = std::filesystem::path(options.log_path).filename().string();
-  const mapping::GridImage image = mapping::RenderGridImage(p.map.grid, config.value().map_image);
-  const mapping::GridImage filter_image =
-      p.filter ? mapping::RenderGridImage(p.filter->grid, config.value().map_image) : mapping::GridImage{};
-  // The grids are drawn: hand their memory back before the files are made (a building's two
-  // grids are hundreds of MB, its pictures tens).
-  p.map.grid = mapping::OccupancyGrid();
-  if (p.filter) p.filter->grid = mapping::OccupancyGrid();
-  malloc_trim(0);
+  // Each grid is freed, and its memory handed back, as soon as it is drawn, before the next is
+  // drawn and the files are made: a building's two grids are hundreds of MB, its pictures tens.
+  auto draw_and_free = [&](mapping::OccupancyGrid& grid) {
+    mapping::GridImage drawn = mapping::RenderGridImage(grid, config.value().map_image);
+    grid = mapping::OccupancyGrid();
+    malloc_trim(0);
+    return drawn;
+  };
+  const mapping::GridImage filter_image = p.filter ? draw_and_free(p.filter->grid) : mapping::GridImage{};
+  const mapping::GridImage image = draw_and_free(p.map.grid);
   const Files files = OutputFiles(p, image, filter_image, config.value(), options.method, title);
   nlohmann::json report = {
       {"input", options.log_path},
