@@ -57,7 +57,7 @@ std::optional<ScanClosure> MatchScanToSubmap(Submap& submap, const mapping::Prep
   if (!coarse.ok || coarse.score < options.min_score) return std::nullopt;
   // The grid is made whole only for the fine match: kept whole, the submaps' grids would hold
   // most of a large map's memory.
-  const mapping::ScanMatch fine = matcher.Match(submap.hits.ToGrid(), coarse.pose, scan);
+  const mapping::ScanMatch fine = matcher.Match(submap.hits.HitGrid(), coarse.pose, scan);
   if (!fine.ok) return ScanClosure{coarse.pose, coarse.score, widened};
   // The fine match must not leave the coarse cell it started in: a longer slide is the hill
   // climbing escaping to another optimum that the exhaustive search already ranked lower.

@@ -35,4 +35,10 @@ OccupancyGrid HitCells::ToGrid() const {
   return grid;
 }
 
+OccupancyGrid HitCells::HitGrid() const {
+  OccupancyGrid grid(options_);
+  for (std::size_t i = 0; i < cells_.size(); ++i) grid.SetCell(cells_[i], contents_[i]);
+  return grid;
+}
+
 }  // namespace contextslam::mapping

@@ -24,6 +24,9 @@ class HitCells {
   // A grid holding the hit cells as they were, every other seen cell at kSeenFreeLogOdds, the
   // rest unknown.
   OccupancyGrid ToGrid() const;
+  // The hit cells alone, as they were, every other cell unknown: all a scan match needs, made
+  // without the seen cells' tiles.
+  OccupancyGrid HitGrid() const;
   // Hit cells (and cells of positive log-odds).
   std::size_t size() const { return cells_.size(); }
 

@@ -12,6 +12,24 @@
 namespace contextslam::mapping {
 namespace {
 
+// The scan matcher scores and matches on 'whole' exactly as on 'room', from starts around a pose.
+void ExpectTheSameMatches(const OccupancyGrid& room, const OccupancyGrid& whole) {
+  const ScanMatcher matcher{ScanMatcherOptions()};
+  const frontend::Pose2 truth(2.8, 1.8, 0.2);
+  const PreparedScan scan = PrepareScan(testing::SyntheticScan(truth, 0.01, 7), matcher.options());
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> offset(-0.3, 0.3);
+  for (int i = 0; i < 20; ++i) {
+    const frontend::Pose2 start(truth.x_m + offset(rng), truth.y_m + offset(rng), truth.theta_rad + offset(rng) / 3);
+    ASSERT_EQ(matcher.Score(room, start, scan), matcher.Score(whole, start, scan)) << "start " << i;
+    const ScanMatch a = matcher.Match(room, start, scan), b = matcher.Match(whole, start, scan);
+    ASSERT_EQ(a.ok, b.ok);
+    ASSERT_EQ(a.pose.x_m, b.pose.x_m);
+    ASSERT_EQ(a.pose.y_m, b.pose.y_m);
+    ASSERT_EQ(a.pose.theta_rad, b.pose.theta_rad);
+  }
+}
+
 TEST(HitCellsTest, TheGridMadeWholeAgainHoldsEveryHitCellAsItWasAndTheOtherSeenCellsAsFree) {
   const OccupancyGrid room = testing::RoomMap();
   const HitCells hits(room);
@@ -44,20 +62,24 @@ TEST(HitCellsTest, TheGridMadeWholeAgainHoldsEveryHitCellAsItWasAndTheOtherSeenC
 
 TEST(HitCellsTest, TheScanMatcherScoresAndMatchesOnItAsOnTheGrid) {
   const OccupancyGrid room = testing::RoomMap();
-  const OccupancyGrid whole = HitCells(room).ToGrid();
-  const ScanMatcher matcher{ScanMatcherOptions()};
-  const frontend::Pose2 truth(2.8, 1.8, 0.2);
-  const PreparedScan scan = PrepareScan(testing::SyntheticScan(truth, 0.01, 7), matcher.options());
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> offset(-0.3, 0.3);
-  for (int i = 0; i < 20; ++i) {
-    const frontend::Pose2 start(truth.x_m + offset(rng), truth.y_m + offset(rng), truth.theta_rad + offset(rng) / 3);
-    ASSERT_EQ(matcher.Score(room, start, scan), matcher.Score(whole, start, scan)) << "start " << i;
-    const ScanMatch a = matcher.Match(room, start, scan), b = matcher.Match(whole, start, scan);
-    ASSERT_EQ(a.ok, b.ok);
-    ASSERT_EQ(a.pose.x_m, b.pose.x_m);
-    ASSERT_EQ(a.pose.y_m, b.pose.y_m);
-    ASSERT_EQ(a.pose.theta_rad, b.pose.theta_rad);
+  const HitCells cells(room);
+  ExpectTheSameMatches(room, cells.ToGrid());
+  ExpectTheSameMatches(room, cells.HitGrid());
+}
+
+TEST(HitCellsTest, TheHitGridHoldsTheHitCellsAlone) {
+  const OccupancyGrid room = testing::RoomMap();
+  const OccupancyGrid hits = HitCells(room).HitGrid();
+  const CellBox box = room.KnownBounds();
+  for (int y = box.min.y; y <= box.max.y; ++y) {
+    for (int x = box.min.x; x <= box.max.x; ++x) {
+      const GridCell& a = room.Cell({x, y});
+      if (a.hits > 0) {
+        ASSERT_EQ(hits.Cell({x, y}).log_odds, a.log_odds) << x << " " << y;
+      } else {
+        ASSERT_FALSE(hits.IsKnown({x, y})) << x << " " << y;
+      }
+    }
   }
 }
 
