@@ -55,8 +55,8 @@ std::optional<ScanClosure> MatchScanToSubmap(Submap& submap, const mapping::Prep
   }
   const CorrelativeMatch coarse = SearchCorrelative(field, scan.end_points, start, options.search);
   if (!coarse.ok || coarse.score < options.min_score) return std::nullopt;
-  // The grid is made whole only for the fine match: kept whole, the submaps' grids would hold
-  // most of a large map's memory.
+  // A grid of the hit cells, all the fine match reads, is made only for it: kept as grids, the
+  // submaps would hold most of a large map's memory.
   const mapping::ScanMatch fine = matcher.Match(submap.hits.HitGrid(), coarse.pose, scan);
   if (!fine.ok) return ScanClosure{coarse.pose, coarse.score, widened};
   // The fine match must not leave the coarse cell it started in: a longer slide is the hill

@@ -44,7 +44,7 @@ struct Submap {
   mapping::HitCells hits;
   // Its likelihood field, of the kernel and wall threshold below: built by FieldOf when a search
   // first needs it, as most submaps are never searched and a long-range laser's fields are
-  // large (FR-Clinic's took 260 MB, built up front).
+  // large.
   std::optional<LikelihoodField> field;
   double field_sigma_m = SubmapOptions{}.field_sigma_m;
   double occupied_log_odds = SubmapOptions{}.occupied_log_odds;

@@ -13,9 +13,9 @@ namespace contextslam::mapping {
 // the others were seen: all that a ScanMatcher reads of a grid (its candidates are hit cells; a
 // cell no beam ended in is never occupied to it), and all that a likelihood field of the grid
 // reads (which cells are walls, which are known) for any wall threshold of zero log-odds or more.
-// The hit cells are kept as a list and the other seen ones (negative log-odds) as a bit per cell, a small part of the
-// grid's memory where most tiles are free space only, as with a long-range laser; for grids kept only to match against,
-// made whole again when a match needs one.
+// The hit cells are kept as a list and the other seen ones (negative log-odds) as a bit per
+// cell: a small part of the grid's memory where most tiles are free space only, as with a
+// long-range laser. For grids kept only to match against, made a grid again when one is needed.
 class HitCells {
  public:
   HitCells() = default;
