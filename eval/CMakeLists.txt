@@ -44,6 +44,7 @@ contextslam_target_options(contextslam_eval)
 
 # Throughput of the simulator (Google Benchmark).
 contextslam_add_benchmark(bench_simulator bench_simulator.cc contextslam::eval)
+contextslam_add_benchmark(bench_soak bench_soak.cc contextslam::eval)
 
 # Generated camera images with ground truth (aisle signs, AprilTags) and the vision benchmark
 # that reads them with frontend/perception.

@@ -111,16 +111,16 @@ void ClosedLoopWorld::EmitDueMessages() {
     m.stamp = stamp;
     m.odometry = {t, odom, command_.v_mps, command_.w_radps};
     frame_builder_.AddOdometry(m);
-    log_.messages.emplace_back(std::move(m));
+    Record(std::move(m));
     ++odometry_messages_;
   }
   if (Due(t, scans_, world_.sensors.lidar.rate_hz)) {
-    log_.messages.emplace_back(frontend::CarmenTruePose{stamp, true_pose_, odom});
+    Record(frontend::CarmenTruePose{stamp, true_pose_, odom});
     frontend::CarmenLaser m =
         RobotLaserMessage(stamp, lidar_.Scan(world_.walls, people_.legs(), true_pose_, t, lidar_rng_), odom,
                           world_.sensors.lidar, command_.v_mps, command_.w_radps);
     unreturned_frames_.push_back(frame_builder_.MakeFrame(m, m.scan));
-    log_.messages.emplace_back(std::move(m));
+    Record(std::move(m));
     ++scans_;
   }
   if (Due(t, context_frames_, world_.sensors.context.rate_hz)) {
@@ -129,10 +129,14 @@ void ClosedLoopWorld::EmitDueMessages() {
       m.stamp = stamp;
       m.observations = context_camera_.Observe(world_.walls, true_pose_, t, context_rng_);
       frame_builder_.AddContext(m);
-      log_.messages.emplace_back(std::move(m));
+      Record(std::move(m));
     }
     ++context_frames_;  // without context the schedule is kept and nothing written, as in Simulate
   }
+}
+
+void ClosedLoopWorld::Record(frontend::CarmenMessage message) {
+  if (options_.record_log) log_.messages.push_back(std::move(message));
 }
 
 double ClosedLoopWorld::time_s() const { return static_cast<double>(k_) * options_.step_s; }

@@ -29,6 +29,9 @@ struct ClosedLoopOptions {
   // People: the first 'people' of the world's (its listed ones, then its random ones); unset
   // keeps them all.
   std::optional<int> people;
+  // Record everything as a CARMEN log (log()). Off for runs of hours, whose log would hold
+  // gigabytes: log() then stays empty.
+  bool record_log = true;
   std::string host = "contextslam-search";
 };
 
@@ -66,9 +69,9 @@ class ClosedLoopWorld {
 
   double time_s() const;
   frontend::Pose2 true_pose() const;
-  int collisions() const;     // contacts begun so far (a contact that lasts counts once)
-  double distance_m() const;  // driven so far
-  const frontend::CarmenLog& log() const;
+  int collisions() const;                  // contacts begun so far (a contact that lasts counts once)
+  double distance_m() const;               // driven so far
+  const frontend::CarmenLog& log() const;  // empty without ClosedLoopOptions::record_log
   const World& world() const;
   std::size_t people() const;  // the people walking in it (after ClosedLoopOptions::people)
 
@@ -80,6 +83,7 @@ class ClosedLoopWorld {
   bool MoveOneStep();
   // Writes the messages due at the current time and makes a frame of the scan among them.
   void EmitDueMessages();
+  void Record(frontend::CarmenMessage message);  // into log_, with record_log
 
   World world_;
   ClosedLoopOptions options_;

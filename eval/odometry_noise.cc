@@ -12,6 +12,10 @@ OdometryMotion DecomposeMotion(const Pose2& from, const Pose2& to) {
   OdometryMotion m;
   m.trans_m = std::hypot(dx, dy);
   m.rot1_rad = m.trans_m < kMinTranslationForRot1M ? 0.0 : NormalizeAngle(std::atan2(dy, dx) - from.theta_rad);
+  if (std::abs(m.rot1_rad) > M_PI / 2.0) {  // backwards
+    m.rot1_rad = NormalizeAngle(m.rot1_rad - M_PI);
+    m.trans_m = -m.trans_m;
+  }
   m.rot2_rad = NormalizeAngle(to.theta_rad - from.theta_rad - m.rot1_rad);
   return m;
 }

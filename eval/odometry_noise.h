@@ -8,7 +8,9 @@
 namespace contextslam::eval {
 
 // A relative motion of a differential-drive robot as odometry sees it (Probabilistic Robotics,
-// Section 5.4): turn by rot1_rad, drive straight trans_m, turn by rot2_rad.
+// Section 5.4): turn by rot1_rad, drive straight trans_m, turn by rot2_rad. A robot backing up
+// drives a negative trans_m (as ROS amcl does): read as a half turn, a drive forward and a half
+// turn back, the noise on two half turns would throw its odometry about by radians a step.
 struct OdometryMotion {
   double rot1_rad = 0.0;
   double trans_m = 0.0;
@@ -19,7 +21,8 @@ struct OdometryMotion {
 // (the heading of a tiny translation is meaningless).
 constexpr double kMinTranslationForRot1M = 1e-6;
 
-// The motion that takes 'from' to 'to' (both in one frame).
+// The motion that takes 'from' to 'to' (both in one frame); |rot1_rad| ≤ π/2, trans_m < 0 for
+// a motion backwards.
 OdometryMotion DecomposeMotion(const frontend::Pose2& from, const frontend::Pose2& to);
 
 // 'pose' moved by 'motion': rotate rot1, translate trans along the new heading, rotate rot2.

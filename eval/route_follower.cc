@@ -49,6 +49,11 @@ void RouteFollower::AdvanceWaypoints() {
   }
 }
 
+void RouteFollower::SetPose(const Pose2& pose) {
+  pose_ = pose;
+  AdvanceWaypoints();
+}
+
 VelocityCommand RouteFollower::Step(double dt_s) {
   VelocityCommand c;
   if (finished_) return c;

@@ -37,6 +37,10 @@ class RouteFollower {
   // and returns the command.
   VelocityCommand Step(double dt_s);
 
+  // Where the robot really is, when something else moves it (a closed-loop world, whose walls
+  // and people may stop it): the next Step steers from there.
+  void SetPose(const frontend::Pose2& pose);
+
   bool Finished() const { return finished_; }
   const frontend::Pose2& pose() const { return pose_; }
   double DistanceTravelledM() const { return distance_m_; }

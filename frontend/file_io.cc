@@ -134,6 +134,9 @@ void RemoveTemporariesOnSignal() {
   sigemptyset(&action.sa_mask);
   sigaction(SIGINT, &action, nullptr);
   sigaction(SIGTERM, &action, nullptr);
+  // Past a file-size limit (ulimit -f) a write then fails with EFBIG, reported as a full disk's
+  // ENOSPC is, instead of the signal killing the process with its temporaries left behind.
+  signal(SIGXFSZ, SIG_IGN);
 }
 
 Result<std::string> ReadWholeFile(const std::string& path) {
@@ -183,8 +186,9 @@ AtomicFileWriter::~AtomicFileWriter() {
 }
 
 void AtomicFileWriter::Close() {
-  if (gz_ != nullptr) ok_ = (gzclose(static_cast<gzFile>(gz_)) == Z_OK) && ok_;
-  if (file_ != nullptr) ok_ = (std::fclose(file_) == 0) && ok_;
+  // A full disk often shows only here, when the buffered rest is written.
+  if (gz_ != nullptr && gzclose(static_cast<gzFile>(gz_)) != Z_OK) Fail();
+  if (file_ != nullptr && std::fclose(file_) != 0) Fail();
   gz_ = nullptr;
   file_ = nullptr;
 }
@@ -199,6 +203,11 @@ bool AtomicFileWriter::Write(std::string_view piece) {
   }
   if (!ok_) error_ = errno;
   return ok_;
+}
+
+void AtomicFileWriter::Fail() {
+  if (ok_) error_ = errno;  // the first failure's reason
+  ok_ = false;
 }
 
 Result<bool> AtomicFileWriter::Commit() {

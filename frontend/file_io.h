@@ -28,7 +28,8 @@ Result<bool> WriteFileAtomically(const std::string& path, const std::string& con
 std::optional<InputError> PrepareOutputFolder(const std::string& dir);
 
 // Removes the temporary files of every writer still open when SIGINT or SIGTERM arrives, then
-// ends the process with 130 or 143, as a shell reports those signals. Installed once by main().
+// ends the process with 130 or 143, as a shell reports those signals; and lets a write past a
+// file-size limit fail (EFBIG) rather than kill the process. Installed once by main().
 void RemoveTemporariesOnSignal();
 
 class AtomicFileWriter {
@@ -45,6 +46,7 @@ class AtomicFileWriter {
 
  private:
   void Close();
+  void Fail();  // a write or close failed: keeps the first errno
 
   std::string path_, temporary_;
   void* gz_ = nullptr;  // gzFile, for ".gz" paths

@@ -55,9 +55,13 @@ void ContextMap::Update(const std::vector<frontend::ContextObservation>& observa
     const RangeBearing measured = ToRangeBearing(o.position_m);
     if (const auto match = Associate(o.text, measured, pose, options)) {
       landmarks_[*match].Update(measured, pose, options.noise);
-    } else {
-      landmarks_.push_back(ContextLandmark::Initialize(o.text, measured, pose, options.noise));
+      continue;
     }
+    ContextLandmark started = ContextLandmark::Initialize(o.text, measured, pose, options.noise);
+    const bool near_same_text = std::any_of(landmarks_.begin(), landmarks_.end(), [&](const ContextLandmark& l) {
+      return l.text == o.text && (l.mean_m - started.mean_m).norm() < options.min_same_text_separation_m;
+    });
+    if (!near_same_text) landmarks_.push_back(std::move(started));
   }
 }
 
@@ -67,6 +71,9 @@ std::string ContextMapOptions::Validate() const {
   if (!(gate_mahalanobis_squared > 0.0)) return "gate_mahalanobis_squared must be positive";
   if (!(same_landmark_probability >= 0.0 && same_landmark_probability < 1.0)) {
     return "same_landmark_probability must be in [0, 1)";
+  }
+  if (!(min_same_text_separation_m >= 0.0 && min_same_text_separation_m <= 100.0)) {
+    return "min_same_text_separation_m must be in [0, 100]";
   }
   return "";
 }

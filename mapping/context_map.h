@@ -21,6 +21,12 @@ struct ContextMapOptions {
   // new instance of the text or a misread (the new-landmark density). 0: always the latter, so a
   // particle that disagrees with its own landmarks loses nothing by it.
   double same_landmark_probability = 0.0;
+  // A detection outside every gate of its text but within this distance (metres, between where
+  // it puts the text and the landmark's mean) of a landmark of that text starts no landmark: the
+  // particle's pose is off, not a second sign of the text so close. The detection is left out of
+  // the map (its weight is still the new-landmark density). 0: every such detection starts one,
+  // and a long run maps each sign again at every pose error past the gate.
+  double min_same_text_separation_m = 1.0;
 
   // Empty when valid, else "<field> <reason>" (the field's path within this struct).
   std::string Validate() const;
@@ -43,7 +49,8 @@ class ContextMap {
   double LogLikelihood(const std::vector<frontend::ContextObservation>& observations, const frontend::Pose2& pose,
                        const ContextMapOptions& options) const;
 
-  // Updates the associated EKF of each observation or starts a new one.
+  // Updates the associated EKF of each observation or starts a new one (unless a landmark of its
+  // text lies within min_same_text_separation_m).
   void Update(const std::vector<frontend::ContextObservation>& observations, const frontend::Pose2& pose,
               const ContextMapOptions& options);
 

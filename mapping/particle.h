@@ -10,11 +10,12 @@
 namespace contextslam::mapping {
 
 // One pose of a particle's trajectory. Particles that descend from one another share their
-// common past: a tree of nodes, not a copied vector.
+// common past: a tree of nodes, not a copied vector. The past that every particle shares is cut
+// from the tree once it is known (Rbpf keeps it as plain poses): the parent is mutable for that.
 struct TrajectoryNode {
   frontend::Pose2 pose;
   std::size_t frame_index = 0;
-  std::shared_ptr<const TrajectoryNode> parent;
+  mutable std::shared_ptr<const TrajectoryNode> parent;
 };
 
 // A hypothesis of the RBPF (Eq. 2): the robot's pose, its trajectory, its occupancy grid and its

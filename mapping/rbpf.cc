@@ -96,7 +96,6 @@ void Rbpf::Initialize(const frontend::SensorFrame& frame) {
 }
 
 void Rbpf::ProcessFrame(const frontend::SensorFrame& frame) {
-  frame_odometry_.push_back(frame.odometry.pose);
   frame_times_.push_back(frame.timestamp_s);
   if (particles_.empty()) {
     frame_motion_.emplace_back();
@@ -156,7 +155,7 @@ void Rbpf::UpdateParticle(Particle& particle, std::size_t particle_index, const 
   }
   InsertScan(particle.pose, scan, options_.insertion, &particle.grid);
   particle.node =
-      std::make_shared<TrajectoryNode>(TrajectoryNode{particle.pose, frame_odometry_.size() - 1, particle.node});
+      std::make_shared<TrajectoryNode>(TrajectoryNode{particle.pose, frame_times_.size() - 1, particle.node});
 }
 
 void Rbpf::Update(const frontend::SensorFrame& frame) {
@@ -198,7 +197,7 @@ void Rbpf::Update(const frontend::SensorFrame& frame) {
   last_update_odometry_ = frame.odometry.pose;
 
   RbpfUpdateRecord record;
-  record.frame_index = frame_odometry_.size() - 1;
+  record.frame_index = frame_times_.size() - 1;
   for (const int f : failed) record.failed_matches += f;
   ResampleIfNeeded(record);
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -227,10 +226,59 @@ void Rbpf::ResampleIfNeeded(RbpfUpdateRecord& record) {
   }
   particles_ = std::move(next);
   record.resampled = true;
+  SettleSharedHistory();  // only resampling ends lineages, so only it moves the common ancestor
+}
+
+void Rbpf::SettleSharedHistory() {
+  // Every particle gains one node per update and resampling copies particles whole, so all
+  // particles' nodes lie at one depth, and stepping up from all of them at once meets at their
+  // latest common ancestor (at worst the first frame's node, which all descend from).
+  std::vector<const TrajectoryNode*> level;
+  for (const Particle& p : particles_) level.push_back(p.node.get());
+  auto keep_distinct = [](std::vector<const TrajectoryNode*>& nodes) {
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  };
+  keep_distinct(level);
+  while (level.size() > 1) {
+    for (const TrajectoryNode*& n : level) n = n->parent.get();
+    keep_distinct(level);
+  }
+  const TrajectoryNode& ancestor = *level.front();
+  if (ancestor.parent == nullptr) return;
+  std::vector<TrajectoryNode> past;
+  for (const TrajectoryNode* n = ancestor.parent.get(); n != nullptr; n = n->parent.get()) {
+    past.push_back({n->pose, n->frame_index, nullptr});
+  }
+  settled_.insert(settled_.end(), past.rbegin(), past.rend());
+  ancestor.parent.reset();
+}
+
+std::vector<const TrajectoryNode*> Rbpf::BestHistory() const {
+  std::vector<const TrajectoryNode*> nodes;
+  if (particles_.empty()) return nodes;
+  for (const TrajectoryNode* n = BestParticle().node.get(); n != nullptr; n = n->parent.get()) nodes.push_back(n);
+  nodes.reserve(nodes.size() + settled_.size());
+  for (auto it = settled_.rbegin(); it != settled_.rend(); ++it) nodes.push_back(&*it);
+  std::reverse(nodes.begin(), nodes.end());
+  return nodes;
+}
+
+std::vector<frontend::StampedPose> Rbpf::UpdateTrajectory() const {
+  std::vector<frontend::StampedPose> poses;
+  for (const TrajectoryNode* n : BestHistory()) poses.push_back({frame_times_[n->frame_index], n->pose});
+  return poses;
+}
+
+std::size_t Rbpf::HistoryTreeDepth() const {
+  std::size_t depth = 0;
+  if (particles_.empty()) return depth;
+  for (const TrajectoryNode* n = BestParticle().node.get(); n != nullptr; n = n->parent.get()) ++depth;
+  return depth;
 }
 
 std::vector<bool> Rbpf::UpdateFrames() const {
-  std::vector<bool> is_update(frame_odometry_.size(), false);
+  std::vector<bool> is_update(frame_times_.size(), false);
   if (!is_update.empty()) is_update[0] = true;
   for (const auto& u : updates_) is_update[u.frame_index] = true;
   return is_update;
@@ -251,13 +299,10 @@ void Rbpf::KeepOnlyBestParticle() {
 MappingResult Rbpf::Result() const {
   MappingResult result{OccupancyGrid(options_.grid), {}};
   if (particles_.empty()) return result;
-  const Particle& best = BestParticle();
-  result.grid = best.grid;
-  std::vector<const TrajectoryNode*> nodes;
-  for (const TrajectoryNode* n = best.node.get(); n != nullptr; n = n->parent.get()) nodes.push_back(n);
-  std::reverse(nodes.begin(), nodes.end());
+  result.grid = BestParticle().grid;
+  const std::vector<const TrajectoryNode*> nodes = BestHistory();
 
-  const std::size_t frames = frame_odometry_.size();
+  const std::size_t frames = frame_times_.size();
   result.trajectory.resize(frames);
   for (std::size_t k = 0; k < nodes.size(); ++k) {
     const TrajectoryNode& a = *nodes[k];

@@ -18,6 +18,7 @@
 // With use_context = false, step 3 and 4 ignore text: a GMapping-equivalent filter.
 
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,14 @@ class Rbpf {
   // found at the next update spread over them linearly in time.
   MappingResult Result() const;
 
+  // The best particle's pose at every filter update so far (the first frame counts as one),
+  // oldest first: the poses Result() interpolates between.
+  std::vector<frontend::StampedPose> UpdateTrajectory() const;
+  // How many updates of the best particle's past are still held as a tree: those since the
+  // last update every particle descends from (the past before it is plain poses). Bounded while
+  // resampling keeps the particles' lineages meeting; the rest of the history costs 32 bytes a frame.
+  std::size_t HistoryTreeDepth() const;
+
   const std::vector<RbpfUpdateRecord>& updates() const { return updates_; }
   // Per frame fed: whether a filter update ran on it (the first frame counts as one).
   std::vector<bool> UpdateFrames() const;
@@ -109,7 +118,7 @@ class Rbpf {
   // The pose of the last frame fed in the best particle's map: at an update the best particle's
   // pose, between updates the scan-matched odometry since the last one.
   const frontend::Pose2& CurrentPose() const { return tracked_pose_; }
-  std::size_t frames() const { return frame_odometry_.size(); }
+  std::size_t frames() const { return frame_times_.size(); }
   // How many between-update scans the scan-matched odometry accepted.
   std::size_t tracked_matches() const { return tracked_matches_; }
   // Wall time spent matching between-update scans (the rest of the filter's time is in updates()).
@@ -130,6 +139,12 @@ class Rbpf {
                       const frontend::LaserScan& scan, const PreparedScan& prepared,
                       const std::vector<frontend::ContextObservation>& context, int* failed) const;
   void ResampleIfNeeded(RbpfUpdateRecord& record);
+  // Moves the past all particles share out of their tree into settled_ (its nodes freed): the
+  // tree then holds only the updates since their latest common ancestor, so its size and the
+  // depth its destruction recurses to stay bounded however long the run.
+  void SettleSharedHistory();
+  // The trajectory nodes of the best particle, oldest first: settled_ then its tree.
+  std::vector<const TrajectoryNode*> BestHistory() const;
   // Moves tracked_pose_ by the odometry since the previous frame and refines it by matching
   // 'frame' against tracking_map_.
   void TrackFrame(const frontend::SensorFrame& frame);
@@ -143,11 +158,13 @@ class Rbpf {
   ScanMatcher matcher_;
   ScanMatcher tracking_matcher_;  // matcher_ with the tracking odometry reliability
   std::vector<Particle> particles_;
-  std::vector<frontend::Pose2> frame_odometry_;
+  // The updates before the particles' latest common ancestor, oldest first (no parents).
+  std::vector<TrajectoryNode> settled_;
   // Per frame: its scan-matched motion since the last update before it (at an update frame,
-  // the motion since the previous update).
-  std::vector<frontend::Pose2> frame_motion_;
-  std::vector<double> frame_times_;
+  // the motion since the previous update), and its time. Deques: a run of hours grows them
+  // by a block at a time, not by copying the whole run into a vector twice its size.
+  std::deque<frontend::Pose2> frame_motion_;
+  std::deque<double> frame_times_;
   frontend::Pose2 last_update_odometry_;
   // Scan-matched odometry: the robot's pose in the best particle's map, tracked scan by scan
   // since the last update, the best particle's pose and map at that update, and the odometry

@@ -48,6 +48,19 @@ bool FallBackWhenLessConsistent(const std::vector<frontend::SensorFrame>& frames
   return fall_back;
 }
 
+// The filter's stage from its map and trajectory, as placed or not.
+FilterStageResult FilterStage(mapping::MappingResult result, const mapping::Rbpf& filter,
+                              const SessionOptions& options) {
+  FilterStageResult stage;
+  stage.report = FilterReportJson(filter.updates(), options.config.rbpf.particles);
+  stage.report["tracking_time_s"] = filter.tracking_seconds();
+  stage.map.grid = std::move(result.grid);
+  stage.map.trajectory = std::move(result.trajectory);
+  stage.map.has_context = UsesContext(options.method);
+  if (stage.map.has_context) stage.map.landmarks = filter.BestParticle().context->landmarks();
+  return stage;
+}
+
 }  // namespace
 
 backend::FusionOptions BackendOptions(const SessionOptions& options) {
@@ -74,15 +87,15 @@ FilterStageResult PlaceFilterScans(const std::vector<frontend::SensorFrame>& fra
     refinement.threads = options.threads;
     refined = mapping::RefineScansOnFinalMap(frames, filter.matcher(), refinement, &result);
   }
-  FilterStageResult stage;
-  stage.report = FilterReportJson(filter.updates(), config.rbpf.particles);
-  stage.report["tracking_time_s"] = filter.tracking_seconds();
+  FilterStageResult stage = FilterStage(std::move(result), filter, options);
   stage.report["refinement_time_s"] = SecondsSince(start);
   stage.report["refined_scans"] = refined;
-  stage.map.grid = std::move(result.grid);
-  stage.map.trajectory = std::move(result.trajectory);
-  stage.map.has_context = UsesContext(options.method);
-  if (stage.map.has_context) stage.map.landmarks = filter.BestParticle().context->landmarks();
+  return stage;
+}
+
+FilterStageResult UnplacedFilterResult(const mapping::Rbpf& filter, const SessionOptions& options) {
+  FilterStageResult stage = FilterStage(filter.Result(), filter, options);
+  stage.report["refined_scans"] = 0;
   return stage;
 }
 

@@ -32,6 +32,9 @@ struct FilterStageResult {
 // with smooth_refinement off the `rbpf` method is GMapping's scan placement throughout.
 FilterStageResult PlaceFilterScans(const std::vector<frontend::SensorFrame>& frames, const mapping::Rbpf& filter,
                                    const SessionOptions& options);
+// The filter's map and trajectory as it holds them, its scans not placed again (for a session
+// that kept no frames).
+FilterStageResult UnplacedFilterResult(const mapping::Rbpf& filter, const SessionOptions& options);
 
 struct FusedStageResult {
   MapProduct map;

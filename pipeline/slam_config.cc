@@ -90,6 +90,7 @@ void VisitFilterFields(Config& c, Visitor& visit) {
   visit("rbpf.context.gate_mahalanobis_squared", c.rbpf.context.gate_mahalanobis_squared);
   visit("rbpf.context.new_landmark_log_likelihood", c.rbpf.context.new_landmark_log_likelihood);
   visit("rbpf.context.same_landmark_probability", c.rbpf.context.same_landmark_probability);
+  visit("rbpf.context.min_same_text_separation_m", c.rbpf.context.min_same_text_separation_m);
   visit("refinement.enabled", c.refinement.enabled);
   visit("refinement.max_shift_m", c.refinement.max_shift_m);
   visit("refinement.max_turn_rad", c.refinement.max_turn_rad);

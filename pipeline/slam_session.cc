@@ -21,17 +21,6 @@
 namespace contextslam::pipeline {
 namespace {
 
-// The best particle's pose at every filter update so far, oldest first.
-std::vector<frontend::StampedPose> UpdatePoses(const mapping::Particle& best,
-                                               const std::vector<frontend::SensorFrame>& frames) {
-  std::vector<frontend::StampedPose> poses;
-  for (const mapping::TrajectoryNode* n = best.node.get(); n != nullptr; n = n->parent.get()) {
-    poses.push_back({frames[n->frame_index].timestamp_s, n->pose});
-  }
-  std::reverse(poses.begin(), poses.end());
-  return poses;
-}
-
 mapping::RbpfOptions FilterOptions(const SessionOptions& options) {
   mapping::RbpfOptions rbpf = options.config.rbpf;
   rbpf.use_context = UsesContext(options.method);
@@ -68,7 +57,9 @@ bool SharesFilterRun(const SessionOptions& a, const SessionOptions& b) {
 }
 
 struct SlamSession::State {
-  std::vector<frontend::SensorFrame> frames;
+  std::vector<frontend::SensorFrame> frames;  // every frame, or without keep_frames the last one
+  std::size_t frames_fed = 0;
+  double first_timestamp_s = 0.0;
   frontend::UnsignedReversingMirror mirror;
   std::optional<mapping::DeadReckoningMapper> dead_reckoning;  // kOdometry
   std::unique_ptr<mapping::Rbpf> filter;                       // every other method
@@ -86,6 +77,7 @@ struct SlamSession::State {
 };
 
 SlamSession::SlamSession(const SessionOptions& options) : options_(options), state_(std::make_unique<State>()) {
+  assert((options_.keep_frames || options_.method != Method::kFused) && "the backend reads every frame");
   if (options_.config.legs.enabled) {
     auto model = frontend::legs::LoadLegModel(options_.config.legs.model);
     if (model) {
@@ -111,13 +103,22 @@ SlamSession::SlamSession(const SessionOptions& options) : options_(options), sta
 
 SlamSession::~SlamSession() = default;
 
-std::size_t SlamSession::frames() const { return state_->frames.size(); }
+std::size_t SlamSession::frames() const { return state_->frames_fed; }
+
+std::size_t SlamSession::filter_updates() const { return state_->filter_updates; }
+
+std::size_t SlamSession::filter_history_tree_depth() const {
+  return state_->filter ? state_->filter->HistoryTreeDepth() : 0;
+}
 
 void SlamSession::AddFrame(const frontend::SensorFrame& frame) { AddFrame(frontend::SensorFrame(frame)); }
 
 void SlamSession::AddFrame(frontend::SensorFrame&& frame) {
   State& s = *state_;
   assert(!s.finished && "no frames after Finish()");
+  if (s.frames_fed == 0) s.first_timestamp_s = frame.timestamp_s;
+  ++s.frames_fed;
+  if (!options_.keep_frames) s.frames.clear();
   s.frames.push_back(std::move(frame));
   if (s.legs) {
     frontend::LaserScan& scan = s.frames.back().scan;
@@ -131,13 +132,12 @@ void SlamSession::AddFrame(frontend::SensorFrame&& frame) {
     return;
   }
   s.filter->ProcessFrame(repaired);
-  const bool updated = s.frames.size() == 1 || s.filter->updates().size() > s.filter_updates;
+  const bool updated = s.frames_fed == 1 || s.filter->updates().size() > s.filter_updates;
   s.filter_updates = s.filter->updates().size();
   if (!s.online || s.online_error) return;
   std::vector<frontend::Pose2> update_poses;
   if (updated) {
-    for (const frontend::StampedPose& p : UpdatePoses(s.filter->BestParticle(), s.frames))
-      update_poses.push_back(p.pose);
+    for (const frontend::StampedPose& p : s.filter->UpdateTrajectory()) update_poses.push_back(p.pose);
   }
   auto added = s.online->AddFrame(s.filter->CurrentPose(), updated ? &update_poses : nullptr);
   if (!added) s.online_error = added.error();
@@ -153,7 +153,7 @@ frontend::Pose2 SlamSession::CurrentPose() const {
 SessionSnapshot SlamSession::Snapshot() {
   State& s = *state_;
   SessionSnapshot snapshot;
-  snapshot.frames = s.frames.size();
+  snapshot.frames = s.frames_fed;
   snapshot.grid = mapping::OccupancyGrid(options_.config.grid);
   if (s.frames.empty()) return snapshot;
   snapshot.timestamp_s = s.frames.back().timestamp_s;
@@ -169,7 +169,7 @@ SessionSnapshot SlamSession::Snapshot() {
     snapshot.grid = best.grid;
     snapshot.pose = CurrentPose();
     if (UsesContext(options_.method)) snapshot.landmarks = best.context->landmarks();
-    snapshot.trajectory = UpdatePoses(best, s.frames);
+    snapshot.trajectory = s.filter->UpdateTrajectory();
   } else {
     const backend::OnlineFusion& online = *s.online;
     snapshot.fused = true;
@@ -207,9 +207,12 @@ frontend::Result<SessionProduct> SlamSession::Finish(const SessionOptions& optio
   if (s.legs_error) return *s.legs_error;
   if (s.frames.empty()) return frontend::InputError{"session", 0, "no laser scan to map"};
   if (s.online_error) return *s.online_error;
+  if (!options_.keep_frames && options.method == Method::kFused) {
+    return frontend::InputError{"session", 0, "the backend needs every frame, and the session kept none"};
+  }
   SessionProduct product;
-  product.frames = s.frames.size();
-  product.log_duration_s = s.frames.back().timestamp_s - s.frames.front().timestamp_s;
+  product.frames = s.frames_fed;
+  product.log_duration_s = s.frames.back().timestamp_s - s.first_timestamp_s;
   product.odometry_steps_mirrored = s.mirror.mirrored();
   if (s.dead_reckoning) {
     const mapping::MappingResult& result = s.dead_reckoning->result();
@@ -221,7 +224,8 @@ frontend::Result<SessionProduct> SlamSession::Finish(const SessionOptions& optio
   // the pictures take their own.
   s.filter->KeepOnlyBestParticle();
   malloc_trim(0);
-  const FilterStageResult filtered = PlaceFilterScans(s.frames, *s.filter, options);
+  const FilterStageResult filtered =
+      options_.keep_frames ? PlaceFilterScans(s.frames, *s.filter, options) : UnplacedFilterResult(*s.filter, options);
   product.map = filtered.map;
   product.filter_report = filtered.report;
   if (options.method != Method::kFused) return product;

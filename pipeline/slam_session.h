@@ -41,6 +41,12 @@ struct SessionOptions {
   // snapshots are the filter's, and the graph runs only in Finish() (what offline `map` needs:
   // on Intel the online graph adds two thirds to the run's time and 60 % to its memory).
   bool online_graph = true;
+  // Keep every frame for Finish(): its final placement of the scans and the backend read them
+  // all (what `map` needs). Off, for a robot that maps for hours, the session keeps no frame
+  // once the filter has read it, so its memory grows with the area mapped and not with the time
+  // (a frame is a few kB); Finish() then gives the filter's map and trajectory as they stand.
+  // Not with kFused, whose graph reads the frames.
+  bool keep_frames = true;
 };
 
 // The estimate of the run so far. The grid shares its tiles with the session's (copying is
@@ -121,6 +127,10 @@ class SlamSession {
 
   const SessionOptions& options() const { return options_; }
   std::size_t frames() const;
+  // Filter updates so far (0 for kOdometry).
+  std::size_t filter_updates() const;
+  // HistoryTreeDepth() of the filter (mapping/rbpf.h); 0 for kOdometry.
+  std::size_t filter_history_tree_depth() const;
 
  private:
   struct State;

@@ -312,6 +312,27 @@ TEST(MapCommandTest, ARunIntoAReusedFolderLeavesNothingOfTheEarlierRun) {
   EXPECT_TRUE(std::filesystem::exists(out + "/notes.txt"));
 }
 
+// A disk that fills while the results are written (a file-size limit stands in for it: past it
+// a write fails with EFBIG as it would with ENOSPC) fails the run with the system's reason, and
+// the reused folder is left with no report.json, of this run or the earlier one (so it does not
+// pass for a complete run) and no temporary file.
+TEST(MapCommandTest, ADiskThatFillsFailsTheRunAndLeavesNoReport) {
+  if (testing::RunCommand("prlimit --version").exit_code != 0) GTEST_SKIP() << "prlimit (util-linux) is missing";
+  testing::TempDir dir;
+  const std::string out = dir.File("out");
+  ASSERT_EQ(RunContextslam("map " + kSample + " -o " + out + " --method odometry").exit_code, 0);
+  ASSERT_TRUE(std::filesystem::exists(out + "/report.json"));
+  ASSERT_GT(std::filesystem::file_size(out + "/map.pgm"), 20000u);  // so the limit below cuts it
+  const RunResult full = testing::RunCommand("prlimit --fsize=20000 " + std::string(CONTEXTSLAM_BINARY) + " map " +
+                                             kSample + " -o " + out + " --method odometry");
+  EXPECT_NE(full.exit_code, 0);
+  EXPECT_THAT(full.output, HasSubstr("File too large"));
+  EXPECT_FALSE(std::filesystem::exists(out + "/report.json"));
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(out)) {
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+  }
+}
+
 // One absurd number in a log or on the command line is a clear error, not a run that exhausts
 // memory or writes a map nobody can open.
 TEST(MapCommandTest, AbsurdNumbersAreErrorsBeforeTheRun) {

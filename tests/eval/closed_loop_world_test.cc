@@ -258,6 +258,38 @@ TEST(ClosedLoopWorldTest, TheLogReplaysIntoTheSameFrames) {
   EXPECT_GT(context, 0u);  // the script passes the EXIT sign and the aisle sign
 }
 
+// A run of hours records no log, and its frames are those of a recorded run.
+TEST(ClosedLoopWorldTest, WithoutRecordingTheLogStaysEmptyAndTheFramesAreTheSame) {
+  const World world = LoadTinyWorld("closed_loop_unrecorded");
+  ClosedLoopOptions options;
+  options.seed = 3;
+  ClosedLoopWorld recorded(world, options);
+  options.record_log = false;
+  ClosedLoopWorld unrecorded(world, options);
+  const std::vector<frontend::SensorFrame> a = DriveScript(recorded);
+  const std::vector<frontend::SensorFrame> b = DriveScript(unrecorded);
+  EXPECT_FALSE(recorded.log().messages.empty());
+  EXPECT_TRUE(unrecorded.log().messages.empty());
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].scan.ranges_m, b[i].scan.ranges_m);
+    EXPECT_EQ(a[i].odometry.pose.x_m, b[i].odometry.pose.x_m);
+    EXPECT_EQ(a[i].context.size(), b[i].context.size());
+  }
+}
+
+// Backing up keeps the odometry's heading (its noise model reads it as a negative translation).
+TEST(ClosedLoopWorldTest, BackingUpKeepsTheOdometrysHeading) {
+  ClosedLoopWorld sim(OpenWorld(), ClosedLoopOptions());
+  sim.Step(0.4, 0.0, 2.0);
+  const StepSensors back = sim.Step(-0.3, 0.0, 3.0);
+  ASSERT_FALSE(back.frames.empty());
+  EXPECT_NEAR(sim.true_pose().x_m, 2.0 + 0.8 - 0.9, 1e-6);
+  const frontend::Pose2 odom = back.frames.back().odometry.pose;
+  EXPECT_NEAR(odom.theta_rad, 0.0, 0.05);
+  EXPECT_NEAR(odom.x_m, sim.true_pose().x_m, 0.1);
+}
+
 TEST(ClosedLoopWorldTest, TheSameCommandsGiveTheSameLog) {
   const World world = LoadTinyWorld("closed_loop_same");
   ClosedLoopOptions options;

@@ -1,6 +1,7 @@
 #include "eval/odometry_noise.h"
 
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -27,6 +28,41 @@ TEST(OdometryNoiseTest, DecomposesAndReappliesAMotion) {
   EXPECT_DOUBLE_EQ(turn.rot1_rad, 0.0);
   EXPECT_DOUBLE_EQ(turn.trans_m, 0.0);
   EXPECT_NEAR(turn.rot2_rad, 0.4, 1e-12);
+}
+
+// Backing up is a negative translation, not a half turn, a drive and a half turn back: its
+// noise is that of the same motion forwards, and a robot that reverses keeps its heading.
+TEST(OdometryNoiseTest, BackingUpIsANegativeTranslation) {
+  const Pose2 from(1.0, 2.0, 0.5);
+  const Pose2 to(1.0 - 0.2 * std::cos(0.6), 2.0 - 0.2 * std::sin(0.6), 0.55);  // 0.2 m back, 0.1 rad off the heading
+  const OdometryMotion m = DecomposeMotion(from, to);
+  EXPECT_NEAR(m.rot1_rad, 0.1, 1e-12);
+  EXPECT_NEAR(m.trans_m, -0.2, 1e-12);
+  EXPECT_NEAR(m.rot2_rad, -0.05, 1e-12);
+  const Pose2 back = ApplyMotion(from, m);
+  EXPECT_NEAR(back.x_m, to.x_m, 1e-12);
+  EXPECT_NEAR(back.y_m, to.y_m, 1e-12);
+  EXPECT_NEAR(back.theta_rad, to.theta_rad, 1e-12);
+  OdometrySettings settings;
+  settings.alpha[0] = 0.1;
+  settings.alpha[1] = 0.05;
+  settings.alpha[2] = 0.2;
+  settings.alpha[3] = 0.02;
+  const Pose2 ahead(1.0 + 0.2 * std::cos(0.6), 2.0 + 0.2 * std::sin(0.6), 0.55);
+  const Eigen::Vector3d backwards = MotionNoiseVariances(m, settings);
+  const Eigen::Vector3d forwards = MotionNoiseVariances(DecomposeMotion(from, ahead), settings);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(backwards[i], forwards[i], 1e-12) << i;
+  // 2 m backwards in 1 cm steps with that noise: the heading stays within a few hundredths of a
+  // radian (read as half turns, each step's rot1 noise alone would be sqrt(0.1)·π ≈ 1 rad).
+  std::mt19937_64 rng(5);
+  OdometryNoise odometry(from, settings);
+  Pose2 truth = from;
+  for (int i = 0; i < 200; ++i) {
+    truth = Pose2(truth.x_m - 0.01 * std::cos(truth.theta_rad), truth.y_m - 0.01 * std::sin(truth.theta_rad),
+                  truth.theta_rad);
+    odometry.Update(truth, rng);
+  }
+  EXPECT_NEAR(frontend::NormalizeAngle(odometry.pose().theta_rad - truth.theta_rad), 0.0, 0.1);
 }
 
 // n noisy draws of one motion. With alpha = (0.1, 0.05, 0.2, 0.02) and (rot1, trans, rot2) =

@@ -411,7 +411,9 @@ TEST(RosBagReaderTest, AnOdometryJumpIsAnErrorOrASkip) {
   ASSERT_TRUE(skipped.ok()) << skipped.error().ToString();
   EXPECT_EQ(skipped.value().report.bad_lines.size(), 1u);
   for (const CarmenMessage& m : skipped.value().messages) {
-    if (const auto* o = std::get_if<CarmenOdometry>(&m)) EXPECT_LT(o->odometry.pose.x_m, 10.0);
+    if (const auto* o = std::get_if<CarmenOdometry>(&m)) {
+      EXPECT_LT(o->odometry.pose.x_m, 10.0);
+    }
   }
 }
 

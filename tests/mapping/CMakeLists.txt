@@ -10,6 +10,7 @@ contextslam_add_test(mapping_tests
     motion_model_test.cc
     non_positive_exp_test.cc
     occupancy_grid_test.cc
+    rbpf_history_test.cc
     resampling_test.cc
     scan_degeneracy_test.cc
     scan_matcher_test.cc

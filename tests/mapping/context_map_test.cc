@@ -87,6 +87,20 @@ TEST_F(ContextMapTest, StartsAThirdLandmarkWhenADetectionIsFarFromBoth) {
   EXPECT_EQ(map_.landmarks()[1].observations, 1);
 }
 
+// Out of the gate but 0.3 m from a sign of its text (about 4 standard deviations in range): the pose
+// is off, and the sign is not mapped twice. With the separation off it is.
+TEST_F(ContextMapTest, ADetectionOutOfTheGateButNearASignOfItsTextStartsNoLandmark) {
+  EXPECT_EQ(Associate("PASTA", 2.3, 1.0, origin_), std::nullopt);
+  map_.Update({Seen("PASTA", 2.3, 1.0)}, origin_, options_);
+  ASSERT_EQ(map_.landmarks().size(), 2u);
+  EXPECT_EQ(map_.landmarks()[0].observations, 1);  // nor is the sign moved
+  EXPECT_NEAR((map_.landmarks()[0].mean_m - Eigen::Vector2d(2.0, 1.0)).norm(), 0.0, 1e-12);
+  ContextMapOptions twice = options_;
+  twice.min_same_text_separation_m = 0.0;
+  map_.Update({Seen("PASTA", 2.3, 1.0)}, origin_, twice);
+  EXPECT_EQ(map_.landmarks().size(), 3u);
+}
+
 TEST_F(ContextMapTest, UpdateRefinesTheAssociatedLandmarkOnly) {
   map_.Update({Seen("PASTA", 2.02, -0.98)}, origin_, options_);
   ASSERT_EQ(map_.landmarks().size(), 2u);

@@ -171,6 +171,47 @@ TEST(SlamSessionTest, WithoutTheOnlineGraphAFusedSnapshotIsTheFiltersAndFinishTh
   EXPECT_TRUE(product.value().online_report.is_null());
 }
 
+// A robot's long-running session keeps no frames: the run is the same, and Finish() gives the
+// filter's map and trajectory as they stand, without placing the scans again.
+TEST(SlamSessionTest, WithoutKeptFramesTheRunIsTheSameAndFinishGivesTheFiltersEstimate) {
+  std::vector<frontend::SensorFrame> frames = SampleFrames();
+  SessionOptions options;
+  options.method = Method::kContextSlam;
+  SlamSession keeping(options);
+  options.keep_frames = false;
+  SlamSession forgetting(options);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    keeping.AddFrame(frames[i]);
+    forgetting.AddFrame(frames[i]);
+    if (i % 200 != 199) continue;
+    const SessionSnapshot kept = keeping.Snapshot();
+    const SessionSnapshot forgot = forgetting.Snapshot();
+    ASSERT_EQ(forgot.frames, i + 1);
+    ExpectSameTrajectory(forgot.trajectory, kept.trajectory);
+    EXPECT_EQ(Pgm(forgot.grid), Pgm(kept.grid));
+  }
+  EXPECT_EQ(forgetting.filter_updates(), keeping.filter_updates());
+  EXPECT_GT(forgetting.filter_updates(), 50u);
+  auto kept = keeping.Finish();
+  auto forgot = forgetting.Finish();
+  ASSERT_TRUE(kept) << kept.error().ToString();
+  ASSERT_TRUE(forgot) << forgot.error().ToString();
+  EXPECT_EQ(forgot.value().frames, frames.size());
+  EXPECT_EQ(forgot.value().log_duration_s, kept.value().log_duration_s);
+  EXPECT_EQ(forgot.value().map.landmarks.size(), kept.value().map.landmarks.size());
+  EXPECT_EQ(forgot.value().filter_report["refined_scans"], 0);
+
+  frontend::MirrorUnsignedReversing(&frames);
+  mapping::RbpfOptions rbpf = options.config.rbpf;
+  rbpf.grid = options.config.grid;
+  rbpf.insertion = options.config.insertion;
+  mapping::Rbpf filter(rbpf);
+  for (const auto& frame : frames) filter.ProcessFrame(frame);
+  const mapping::MappingResult unplaced = filter.Result();
+  ExpectSameTrajectory(forgot.value().map.trajectory, unplaced.trajectory);
+  EXPECT_EQ(Pgm(forgot.value().map.grid), Pgm(unplaced.grid));
+}
+
 TEST(SlamSessionTest, SessionsShareAFilterRunWhenOnlyTheirFinishDiffers) {
   SessionOptions fused;
   fused.online_graph = false;
@@ -238,6 +279,9 @@ TEST(SlamSessionTest, AFusedMapThatAgreesLessThanTheFiltersGivesWayToIt) {
   frames.resize(frames.size() / 2);
   SessionOptions fused;
   fused.online_graph = false;
+  // A run whose fused map contradicts itself a little more than the filter's does: with every
+  // sign mapped again at each pose error past the gate.
+  fused.config.rbpf.context.min_same_text_separation_m = 0.0;
   // Any misfit above the filter's counts as worse: the fallback is forced.
   SessionOptions strict = fused;
   strict.config.fused_map.fallback_misfit_ratio = 1e-9;

@@ -13,11 +13,10 @@ struct RunResult {
   std::string output;  // stdout and stderr
 };
 
-// Runs the contextslam program built with the tests (CONTEXTSLAM_BINARY) with 'arguments', as a
-// user would from a shell.
-inline RunResult RunContextslam(const std::string& arguments) {
+// Runs a shell command line, its stderr with its stdout.
+inline RunResult RunCommand(const std::string& command_line) {
   RunResult result;
-  const std::string command = std::string(CONTEXTSLAM_BINARY) + " " + arguments + " 2>&1";
+  const std::string command = command_line + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return result;
   char buffer[4096];
@@ -26,6 +25,12 @@ inline RunResult RunContextslam(const std::string& arguments) {
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return result;
+}
+
+// Runs the contextslam program built with the tests (CONTEXTSLAM_BINARY) with 'arguments', as a
+// user would from a shell.
+inline RunResult RunContextslam(const std::string& arguments) {
+  return RunCommand(std::string(CONTEXTSLAM_BINARY) + " " + arguments);
 }
 
 }  // namespace contextslam::testing
