@@ -9,10 +9,11 @@
 // keeps no frames (SessionOptions::keep_frames), as a robot mapping for hours would run it; a
 // snapshot is taken every 10 s of robot time, as a robot's planner reads the map. Per hour:
 // frames and filter updates, resident and peak memory, the time of an update (mean, median,
-// 90th percentile), the deepest trajectory tree (Rbpf::HistoryTreeDepth), a snapshot's time, the
+// 90th percentile; processor time), the deepest trajectory tree (Rbpf::HistoryTreeDepth), a snapshot's time, the
 // map's tiles (its area: 64 × 64 cells each), its text landmarks, and the largest distance between a snapshot's
 // pose and the true pose (the map's frame is the world's: the odometry starts at the true start).
 #include <sys/resource.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -47,6 +48,15 @@ double PeakResidentMb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   return static_cast<double>(usage.ru_maxrss) * 1024.0 / 1e6;  // KiB on Linux
+}
+
+// This thread's processor time: unlike wall time, not lengthened by other work on the machine
+// (or by the host of a virtual one), so hour 8 compares with hour 1. The session runs in this
+// thread (one thread: SessionOptions::threads).
+double ThreadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
 }
 
 double Percentile(std::vector<double> values, double q) {
@@ -131,9 +141,9 @@ int main(int argc, char** argv) {
       if (sensors.collided) backing_off_s = kBackOffS;
       for (contextslam::frontend::SensorFrame& frame : sensors.frames) {
         const std::size_t updates_before = session.filter_updates();
-        const auto frame_start = Clock::now();
+        const double frame_start_ms = ThreadCpuMs();
         session.AddFrame(std::move(frame));
-        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - frame_start).count();
+        const double ms = ThreadCpuMs() - frame_start_ms;
         if (session.filter_updates() > updates_before) update_ms.push_back(ms);
       }
       max_tree = std::max(max_tree, session.filter_history_tree_depth());
