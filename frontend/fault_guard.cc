@@ -4,7 +4,15 @@
 #include <csignal>
 #include <mutex>
 
+// gcc says AddressSanitizer is on by __SANITIZE_ADDRESS__, clang 14 by __has_feature.
 #if defined(__SANITIZE_ADDRESS__)
+#define CONTEXTSLAM_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define CONTEXTSLAM_ADDRESS_SANITIZER 1
+#endif
+#endif
+#if defined(CONTEXTSLAM_ADDRESS_SANITIZER)
 #include <sanitizer/lsan_interface.h>
 #endif
 
@@ -45,12 +53,12 @@ void InstallHandlers() {
 // What the guarded work allocates is not leak-checked under LeakSanitizer: after a fault it is
 // abandoned by design. A per-thread count, as LeakSanitizer keeps it.
 void StopLeakChecks() {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(CONTEXTSLAM_ADDRESS_SANITIZER)
   __lsan_disable();
 #endif
 }
 void ResumeLeakChecks() {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(CONTEXTSLAM_ADDRESS_SANITIZER)
   __lsan_enable();
 #endif
 }
