@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "frontend/carmen_log_reader.h"
-#include "frontend/carmen_log_writer.h"
+#include "frontend/file_io.h"
 #include "frontend/perception/camera_model.h"
 #include "frontend/perception/context_identifier.h"
 #include "frontend/perception/context_log_merge.h"
@@ -112,10 +112,14 @@ int RunOnFrames(const OcrCommandOptions& options) {
                                           : options.intrinsics;
   const auto camera = perception::ReadCameraModel(intrinsics_path);
   if (!camera) return Fail(camera.error().ToString());
+  // The log is checked as `map` reads it, then copied line for line with the CONTEXT lines added.
+  const auto log_text = frontend::ReadWholeFile(options.log);
+  if (!log_text) return Fail(log_text.error().ToString());
   frontend::CarmenReadOptions read_options;
-  read_options.file_order = true;  // the copy keeps the log's own order
-  auto log = frontend::ReadCarmenLog(options.log, read_options);
-  if (!log) return Fail(log.error().ToString());
+  read_options.file_order = true;
+  if (const auto log = frontend::ParseCarmenLog(log_text.value(), options.log, read_options); !log) {
+    return Fail(log.error().ToString());
+  }
   auto identification = MakeIdentification(options);
   if (!identification) return Fail(identification.error().ToString());
 
@@ -143,9 +147,17 @@ int RunOnFrames(const OcrCommandOptions& options) {
     placed += context.observations.size();
     contexts.push_back(std::move(context));
   }
-  frontend::CarmenLog merged = std::move(log).value();
-  perception::MergeContextFrames(merged, std::move(contexts));
-  const auto written = frontend::WriteCarmenLog(options.output, merged);
+  frontend::AtomicFileWriter writer(options.output);
+  std::string pending;  // written a megabyte at a time
+  perception::MergeContextLines(log_text.value(), std::move(contexts), [&](std::string_view piece) {
+    pending += piece;
+    if (pending.size() >= (1u << 20)) {
+      writer.Write(pending);
+      pending.clear();
+    }
+  });
+  writer.Write(pending);
+  const auto written = writer.Commit();
   if (!written) return Fail(written.error().ToString());
   std::cout << "contextslam ocr: " << frames.value().size() << " frames (" << with_depth << " with depth), " << detected
             << " detections, " << placed << " placed in the robot frame -> " << options.output << "\n";

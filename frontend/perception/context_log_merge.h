@@ -1,14 +1,20 @@
 #pragma once
 
+#include <functional>
+#include <string_view>
 #include <vector>
 
 #include "frontend/carmen_log.h"
 
 namespace contextslam::frontend::perception {
 
-// Inserts the CONTEXT messages 'frames' into 'log' by timestamp: each goes just before the first
-// message stamped later than it, walking the log in its own order (kept also where it is not
-// monotonic). Stamps with an empty host take the host of the log's first message.
-void MergeContextFrames(CarmenLog& log, std::vector<CarmenContext> frames);
+// Copies the CARMEN log text 'log_text' line for line to 'write' (each line with its '\n'),
+// inserting a CONTEXT line for each of 'frames' just before the first line stamped later than
+// it, walking the log in its own order. Every line is kept as it was: comments, PARAM lines,
+// and message types contextslam does not read (their stamp is their third field from the end,
+// as CARMEN writes every message). Stamps with an empty host take the host of the log's first
+// message.
+void MergeContextLines(std::string_view log_text, std::vector<CarmenContext> frames,
+                       const std::function<void(std::string_view)>& write);
 
 }  // namespace contextslam::frontend::perception

@@ -97,6 +97,11 @@ TEST(OcrCommandTest, FramesMergeIntoALogThatMapReads) {
   const std::string world = std::string(CONTEXTSLAM_SOURCE_DIR) + "/eval/worlds/store-like.yaml";
   const std::string log = dir.File("plain.clf");
   ASSERT_EQ(RunContextslam("simulate " + world + " -o " + log + " --duration 12 --seed 1 --no-context").exit_code, 0);
+  // Lines contextslam does not read must come through too: a comment and a sonar message.
+  std::string original_text = frontend::ReadWholeFile(log).value();
+  const std::size_t middle = original_text.find("\nODOM ", original_text.size() / 2) + 1;
+  original_text.insert(middle, "# a note\nSONAR 2 1.5 2.5 6.0005 sim 6.0005\n");
+  std::ofstream(log, std::ios::binary) << original_text;
   const std::string frames = dir.File("frames");
   std::filesystem::create_directories(frames);
   std::ofstream(frames + "/intrinsics.yaml") << kIntrinsics;
@@ -123,6 +128,13 @@ TEST(OcrCommandTest, FramesMergeIntoALogThatMapReads) {
     if (const auto* c = std::get_if<frontend::CarmenContext>(&message)) contexts.push_back(c);
   }
   EXPECT_EQ(read.value().messages.size(), original.value().messages.size() + 3);
+  // Without its CONTEXT lines, the merged log is the original, byte for byte.
+  std::string merged_text = frontend::ReadWholeFile(merged).value(), without_context;
+  std::istringstream merged_lines(merged_text);
+  for (std::string line; std::getline(merged_lines, line);) {
+    if (line.rfind("CONTEXT ", 0) != 0) without_context += line + "\n";
+  }
+  EXPECT_EQ(without_context, original_text);
   ASSERT_EQ(contexts.size(), 3u);
   EXPECT_EQ(contexts[0]->stamp.timestamp_s, 4.5);
   EXPECT_EQ(contexts[1]->stamp.timestamp_s, 8.25);
