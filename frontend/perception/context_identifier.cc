@@ -15,10 +15,10 @@ std::string StripPunctuation(const std::string& text) {
   return text.substr(first, last - first);
 }
 
+// The fraction of the smaller of 'a' and 'b' that lies in the other.
 double Overlap(const cv::Rect& a, const cv::Rect& b) {
-  const double intersection = (a & b).area();
-  const double united = a.area() + b.area() - intersection;
-  return united > 0 ? intersection / united : 0.0;
+  const double smaller = std::min(a.area(), b.area());
+  return smaller > 0 ? (a & b).area() / smaller : 0.0;
 }
 
 }  // namespace
@@ -40,14 +40,31 @@ std::optional<double> MedianDepthInBox(const cv::Mat& depth_mm, const cv::Rect& 
   return *middle;
 }
 
-ContextIdentifier::ContextIdentifier(TextReader* reader, const WordDictionary* dictionary,
-                                     ContextIdentifierOptions options)
-    : reader_(reader), dictionary_(dictionary), options_(options) {}
+namespace {
 
-std::vector<ContextDetection> ContextIdentifier::Identify(const cv::Mat& colour, const cv::Mat* depth_mm,
-                                                          const CameraModel* camera) const {
+// Whether a shorter run of the words [first, first + length) of 'line' reads 'entry' within
+// 'distance' edits.
+bool SubRunReads(const TextLineReading& line, std::size_t first, std::size_t length, const std::string& entry,
+                 int distance, const WordDictionary& dictionary) {
+  for (std::size_t sub_length = 1; sub_length < length; ++sub_length) {
+    for (std::size_t sub_first = first; sub_first + sub_length <= first + length; ++sub_first) {
+      TextLineReading run;
+      run.words.assign(line.words.begin() + sub_first, line.words.begin() + sub_first + sub_length);
+      const std::string cleaned = StripPunctuation(run.Text());
+      if (cleaned.empty()) continue;
+      const auto match = dictionary.Find(cleaned);
+      if (match && match->entry == entry && match->distance <= distance) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<ContextDetection> DetectionsInLines(std::vector<TextLineReading> lines, const WordDictionary* dictionary,
+                                                const ContextIdentifierOptions& options) {
   std::vector<ContextDetection> candidates;
-  for (TextLineReading line : reader_->Read(colour)) {
+  for (TextLineReading& line : lines) {
     // Marks read from shelf edges ("_", "|") are not part of any entry.
     line.words.erase(std::remove_if(line.words.begin(), line.words.end(),
                                     [](const WordReading& w) { return StripPunctuation(w.text).empty(); }),
@@ -55,36 +72,58 @@ std::vector<ContextDetection> ContextIdentifier::Identify(const cv::Mat& colour,
     const std::size_t n = line.words.size();
     std::vector<bool> used(n, false);
     // Longest runs first, so "ICE CREAM" wins over a lone "ICE"; one word when no dictionary.
-    for (std::size_t length = dictionary_ == nullptr ? 1 : n; length >= 1; --length) {
+    for (std::size_t length = dictionary == nullptr ? 1 : n; length >= 1; --length) {
       for (std::size_t first = 0; first + length <= n; ++first) {
         if (std::any_of(used.begin() + first, used.begin() + first + length, [](bool u) { return u; })) continue;
         TextLineReading run;
         run.words.assign(line.words.begin() + first, line.words.begin() + first + length);
         const cv::Rect box = run.Box();
         const double confidence = run.Confidence();
-        if (confidence < options_.min_confidence_exact || box.height < options_.min_box_height_px) continue;
+        if (confidence < options.min_confidence_exact || box.height < options.min_box_height_px) continue;
         const std::string raw = run.Text();
         const std::string cleaned = StripPunctuation(raw);
         if (cleaned.empty()) continue;
         const std::optional<DictionaryMatch> match =
-            dictionary_ == nullptr ? DictionaryMatch{cleaned, 0} : dictionary_->Find(cleaned);
+            dictionary == nullptr ? DictionaryMatch{cleaned, 0} : dictionary->Find(cleaned);
         if (!match) continue;
-        if (match->distance > 0 && confidence < options_.min_confidence_corrected) continue;
+        if (match->distance > 0 && confidence < options.min_confidence_corrected) continue;
+        // A run whose correction only drops a stray neighbour ("4 BREAD", "EXIT a") is the
+        // shorter run that reads the entry as well: that one is taken at its own length.
+        if (match->distance > 0 && length > 1 &&
+            SubRunReads(line, first, length, match->entry, match->distance, *dictionary)) {
+          continue;
+        }
         candidates.push_back({match->entry, raw, confidence, box, std::nullopt});
         std::fill(used.begin() + first, used.begin() + first + length, true);
       }
     }
   }
-  // The most confident of overlapping detections of one text stands for them all.
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const ContextDetection& a, const ContextDetection& b) { return a.confidence > b.confidence; });
+  // The tightest of overlapping detections of one text stands for them all, with the highest
+  // confidence among them.
+  std::stable_sort(candidates.begin(), candidates.end(), [](const ContextDetection& a, const ContextDetection& b) {
+    return std::pair(a.box.area(), -a.confidence) < std::pair(b.box.area(), -b.confidence);
+  });
   std::vector<ContextDetection> kept;
   for (ContextDetection& candidate : candidates) {
-    const bool duplicate = std::any_of(kept.begin(), kept.end(), [&](const ContextDetection& other) {
-      return other.text == candidate.text && Overlap(other.box, candidate.box) > options_.duplicate_overlap;
+    const auto same = std::find_if(kept.begin(), kept.end(), [&](const ContextDetection& other) {
+      return other.text == candidate.text && Overlap(other.box, candidate.box) > options.duplicate_overlap;
     });
-    if (!duplicate) kept.push_back(std::move(candidate));
+    if (same == kept.end()) {
+      kept.push_back(std::move(candidate));
+    } else {
+      same->confidence = std::max(same->confidence, candidate.confidence);
+    }
   }
+  return kept;
+}
+
+ContextIdentifier::ContextIdentifier(TextReader* reader, const WordDictionary* dictionary,
+                                     ContextIdentifierOptions options)
+    : reader_(reader), dictionary_(dictionary), options_(options) {}
+
+std::vector<ContextDetection> ContextIdentifier::Identify(const cv::Mat& colour, const cv::Mat* depth_mm,
+                                                          const CameraModel* camera) const {
+  std::vector<ContextDetection> kept = DetectionsInLines(reader_->Read(colour), dictionary_, options_);
   if (depth_mm != nullptr && camera != nullptr && !depth_mm->empty()) {
     for (ContextDetection& detection : kept) {
       const auto depth_m = MedianDepthInBox(*depth_mm, detection.box, options_);

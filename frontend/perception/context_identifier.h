@@ -38,15 +38,22 @@ struct ContextIdentifierOptions {
   // Depth readings outside this range (metres) are not used.
   double min_depth_m = 0.1;
   double max_depth_m = 20.0;
-  // Two detections of the same text whose boxes overlap by more than this (intersection over
-  // union) are one: the polarities and a line and its words can read the same sign.
-  double duplicate_overlap = 0.3;
+  // Two detections of the same text are one when more than this fraction of the smaller box
+  // lies in the larger: the polarities, a second look and a line and its words can read the
+  // same sign. The tightest box stands for them all: a larger one has taken in a neighbour.
+  double duplicate_overlap = 0.5;
 };
 
 // The median of the valid readings of the 16-bit millimetre 'depth_mm' inside 'box', in metres;
 // empty when there is none in [min_depth_m, max_depth_m].
 std::optional<double> MedianDepthInBox(const cv::Mat& depth_mm, const cv::Rect& box,
                                        const ContextIdentifierOptions& options);
+
+// The detections in lines read by a TextReader: in each line, the longest runs of adjacent
+// words that 'dictionary' matches (every word when it is null), then one detection for each
+// group of overlapping detections of one text.
+std::vector<ContextDetection> DetectionsInLines(std::vector<TextLineReading> lines, const WordDictionary* dictionary,
+                                                const ContextIdentifierOptions& options);
 
 // Finds context in camera images: reads lines with 'reader', keeps the longest runs of
 // adjacent words in a line that the dictionary matches (a phrase such as "ICE CREAM", or one

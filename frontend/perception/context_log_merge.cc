@@ -36,8 +36,8 @@ struct LineStamp {
 std::optional<LineStamp> StampOf(std::string_view line) {
   const auto parsed = ParseCarmenLine(line, LaserReadingOptions{});
   const auto* ok = std::get_if<ParsedLine>(&parsed);
-  const bool message = ok != nullptr && (ok->kind == ParsedLine::Kind::kMessage ||
-                                         ok->kind == ParsedLine::Kind::kUnusedType);
+  const bool message =
+      ok != nullptr && (ok->kind == ParsedLine::Kind::kMessage || ok->kind == ParsedLine::Kind::kUnusedType);
   if (!message) return std::nullopt;
   const auto fields = Fields(line);
   if (fields.size() < 4) return std::nullopt;

@@ -1,5 +1,8 @@
 #include "frontend/perception/text_preprocessing.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 namespace contextslam::frontend::perception {
@@ -11,14 +14,14 @@ cv::Mat KeepCharacterComponents(const cv::Mat& binary, const TextPreprocessingOp
   const cv::Mat ink = binary == 0;
   const int count = cv::connectedComponentsWithStats(ink, labels, stats, centroids, 8, CV_32S);
   const double max_height = options.max_component_height * binary.rows;
+  const double min_area = options.min_component_px * options.upscale * options.upscale;
   std::vector<std::uint8_t> drop(static_cast<std::size_t>(count), 0);
   for (int i = 1; i < count; ++i) {
     const double area = stats.at<int>(i, cv::CC_STAT_AREA);
     const double height = stats.at<int>(i, cv::CC_STAT_HEIGHT);
     const double width = stats.at<int>(i, cv::CC_STAT_WIDTH);
     const double fill = area / (height * width);
-    drop[static_cast<std::size_t>(i)] = area < options.min_component_px || height > max_height ||
-                                        fill < options.min_component_fill ||
+    drop[static_cast<std::size_t>(i)] = area < min_area || height > max_height || fill < options.min_component_fill ||
                                         width > options.max_component_elongation * height;
   }
   cv::Mat out = binary.clone();
@@ -48,11 +51,13 @@ std::vector<PreprocessedImage> PreprocessForText(const cv::Mat& image, const Tex
     cv::resize(grey, grey, cv::Size(), options.upscale, options.upscale, cv::INTER_CUBIC);
   }
   if (options.clahe_tile_px > 0) {
-    const int tiles_x = std::max(1, grey.cols / options.clahe_tile_px);
-    const int tiles_y = std::max(1, grey.rows / options.clahe_tile_px);
+    const double tile = options.clahe_tile_px * options.upscale;
+    const int tiles_x = std::max(1, static_cast<int>(grey.cols / tile));
+    const int tiles_y = std::max(1, static_cast<int>(grey.rows / tile));
     cv::createCLAHE(options.clahe_clip_limit, cv::Size(tiles_x, tiles_y))->apply(grey, grey);
   }
-  const int window = options.threshold_window_px | 1;  // odd, as the threshold needs
+  // Odd, as the threshold needs, and at least 3.
+  const int window = std::max(3, static_cast<int>(std::lround(options.threshold_window_px * options.upscale)) | 1);
   std::vector<PreprocessedImage> out;
   // Ink darker than its surroundings becomes black on white.
   cv::Mat dark_text;

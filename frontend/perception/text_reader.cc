@@ -82,15 +82,61 @@ std::vector<TextLineReading> TextReader::Read(const cv::Mat& image) {
   return lines;
 }
 
+namespace {
+
+// The rectangles (binary image pixels) to read again: the boxes of the lines read with low
+// confidence, each widened by 'margin' of its height, merged where they overlap.
+std::vector<cv::Rect> RereadRegions(const std::vector<TextLineReading>& lines, const TextReaderOptions& options,
+                                    double scale, cv::Size image_size) {
+  std::vector<cv::Rect> regions;
+  for (const TextLineReading& line : lines) {
+    const cv::Rect box = line.Box();
+    if (line.Confidence() >= options.reread_below_confidence || box.height < options.reread_min_height_px) continue;
+    const int margin = static_cast<int>(std::ceil(0.25 * box.height * scale));
+    cv::Rect region(static_cast<int>(box.x * scale) - margin, static_cast<int>(box.y * scale) - margin,
+                    static_cast<int>(box.width * scale) + 2 * margin,
+                    static_cast<int>(box.height * scale) + 2 * margin);
+    regions.push_back(region & cv::Rect(cv::Point(0, 0), image_size));
+  }
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t i = 0; i < regions.size() && !merged; ++i) {
+      for (std::size_t j = i + 1; j < regions.size(); ++j) {
+        if ((regions[i] & regions[j]).empty()) continue;
+        regions[i] |= regions[j];
+        regions.erase(regions.begin() + static_cast<std::ptrdiff_t>(j));
+        merged = true;
+        break;
+      }
+    }
+  }
+  return regions;
+}
+
+}  // namespace
+
 std::vector<TextLineReading> TextReader::ReadBinary(const PreprocessedImage& image) {
   const cv::Mat& binary = image.binary;
   api_->SetImage(binary.data, binary.cols, binary.rows, 1, static_cast<int>(binary.step));
   api_->SetSourceResolution(300);  // the signs are scaled for it; stops Tesseract guessing
-  std::vector<TextLineReading> lines;
-  if (api_->Recognize(nullptr) != 0) return lines;
-  std::unique_ptr<tesseract::ResultIterator> it(api_->GetIterator());
-  if (!it) return lines;
   const double to_original = 1.0 / image.scale;
+  std::vector<TextLineReading> lines;
+  Recognise(options_.page_segmentation_mode, to_original, &lines);
+  if (options_.reread_below_confidence > 0.0) {
+    for (const cv::Rect& region : RereadRegions(lines, options_, image.scale, binary.size())) {
+      api_->SetRectangle(region.x, region.y, region.width, region.height);
+      Recognise(tesseract::PSM_SINGLE_BLOCK, to_original, &lines);
+    }
+  }
+  api_->Clear();
+  return lines;
+}
+
+void TextReader::Recognise(int mode, double to_original, std::vector<TextLineReading>* lines) {
+  api_->SetPageSegMode(static_cast<tesseract::PageSegMode>(mode));
+  if (api_->Recognize(nullptr) != 0) return;
+  std::unique_ptr<tesseract::ResultIterator> it(api_->GetIterator());
+  if (!it) return;
   bool new_line = true;
   do {
     new_line = new_line || it->IsAtBeginningOf(tesseract::RIL_TEXTLINE);
@@ -107,12 +153,10 @@ std::vector<TextLineReading> TextReader::ReadBinary(const PreprocessedImage& ima
     const int y1 = static_cast<int>(std::ceil(bottom * to_original));
     word.box = cv::Rect(x0, y0, std::max(1, x1 - x0), std::max(1, y1 - y0));
     if (word.text.empty() || word.confidence < options_.min_confidence) continue;
-    if (new_line) lines.emplace_back();
+    if (new_line) lines->emplace_back();
     new_line = false;
-    lines.back().words.push_back(std::move(word));
+    lines->back().words.push_back(std::move(word));
   } while (it->Next(tesseract::RIL_WORD));
-  api_->Clear();
-  return lines;
 }
 
 }  // namespace contextslam::frontend::perception

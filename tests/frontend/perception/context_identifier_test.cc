@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "eval/sign_images.h"
 
 namespace contextslam::frontend::perception {
@@ -20,6 +22,43 @@ TEST(MedianDepthInBoxTest, TakesTheMedianOfValidReadingsInsideTheBox) {
   EXPECT_FALSE(MedianDepthInBox(depth, cv::Rect(6, 0, 2, 2), {}));              // only holes
   EXPECT_FALSE(MedianDepthInBox(depth, cv::Rect(20, 20, 5, 5), {}));            // outside the image
   EXPECT_DOUBLE_EQ(*MedianDepthInBox(depth, cv::Rect(7, 7, 10, 10), {}), 4.0);  // clipped
+}
+
+TextLineReading Line(std::vector<WordReading> words) { return TextLineReading{std::move(words)}; }
+
+TEST(DetectionsInLinesTest, APhraseWinsOverItsWordsButNotOverAStrayNeighbour) {
+  const WordDictionary dictionary(std::vector<std::string>{"ICE CREAM", "ICE", "BREAD", "EXIT"});
+  const auto detections =
+      DetectionsInLines({Line({{"ICE", 0.9, {10, 10, 30, 20}}, {"CREAM", 0.9, {45, 10, 60, 20}}}),
+                         // "4 BREAD" is one edit from BREAD, but the word alone reads it exactly: its box it is.
+                         Line({{"4", 0.9, {10, 100, 10, 20}}, {"BREAD", 0.9, {200, 100, 60, 20}}}),
+                         // "EXIT a" is one edit from EXIT, and so is "EXlT" alone: the word, without the stray "a".
+                         Line({{"EXlT", 0.9, {10, 200, 40, 20}}, {"a", 0.9, {300, 200, 10, 20}}})},
+                        &dictionary, {});
+  ASSERT_EQ(detections.size(), 3u);
+  std::map<std::string, cv::Rect> boxes;
+  for (const auto& d : detections) boxes[d.text] = d.box;
+  EXPECT_EQ(boxes.at("ICE CREAM"), cv::Rect(10, 10, 95, 20));
+  EXPECT_EQ(boxes.at("BREAD"), cv::Rect(200, 100, 60, 20));
+  EXPECT_EQ(boxes.at("EXIT"), cv::Rect(10, 200, 40, 20));
+}
+
+TEST(DetectionsInLinesTest, OverlappingReadingsOfOneTextKeepTheTightestBoxAndTheBestConfidence) {
+  const WordDictionary dictionary(std::vector<std::string>{"BREAD", "SOUP"});
+  const auto detections = DetectionsInLines({Line({{"BREAD", 0.97, {100, 100, 200, 80}}}),   // joined to an edge
+                                             Line({{"BREAD", 0.90, {110, 105, 120, 30}}}),   // inside the first
+                                             Line({{"SOUP", 0.9, {120, 110, 50, 20}}}),      // another text there
+                                             Line({{"BREAD", 0.95, {400, 100, 120, 30}}})},  // another sign
+                                            &dictionary, {});
+  ASSERT_EQ(detections.size(), 3u);
+  std::vector<std::pair<std::string, cv::Rect>> found;
+  for (const auto& d : detections) found.emplace_back(d.text, d.box);
+  EXPECT_THAT(found, ::testing::UnorderedElementsAre(std::pair<std::string, cv::Rect>{"BREAD", {110, 105, 120, 30}},
+                                                     std::pair<std::string, cv::Rect>{"SOUP", {120, 110, 50, 20}},
+                                                     std::pair<std::string, cv::Rect>{"BREAD", {400, 100, 120, 30}}));
+  for (const auto& d : detections) {
+    if (d.box == cv::Rect(110, 105, 120, 30)) EXPECT_DOUBLE_EQ(d.confidence, 0.97);
+  }
 }
 
 // A sign 1.8 m in front of a camera mounted 1.1 m up, 0.25 m ahead of the robot's origin: each

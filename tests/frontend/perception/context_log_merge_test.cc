@@ -51,7 +51,7 @@ TEST(ContextLogMergeTest, PutsEachFrameBeforeTheFirstLaterLineAndKeepsEveryOther
   EXPECT_EQ(kinds[3], "ODOM");
   EXPECT_EQ(kinds[4].substr(0, 12), "CONTEXT@1.5/");
   EXPECT_EQ(kinds[5], "SONAR");  // a type contextslam does not read keeps its place and its stamp
-  EXPECT_EQ(kinds[6], "");  // stamped like the line before: after it, before the next later one
+  EXPECT_EQ(kinds[6], "");       // stamped like the line before: after it, before the next later one
   EXPECT_EQ(kinds[7].substr(0, 10), "CONTEXT@2/");
   EXPECT_EQ(kinds[8], "ODOM");
   EXPECT_EQ(kinds[9].substr(0, 12), "CONTEXT@3.5/");

@@ -58,6 +58,29 @@ TEST(TextReaderTest, ReadsASignTurnedAway) {
   ExpectReadsSign(sign);
 }
 
+// A sign of the benchmark's (seed 141, the shipped store words): read as a whole scene,
+// Tesseract joins HOUSEHOLD to the specks of the sign's top edge and reads "OUSEHOLD" with no
+// confidence; the second look at that region alone reads it. Every drawn entry is found.
+TEST(TextReaderTest, ASecondLookReadsAWordTheSceneLayoutJoinedToASignsEdge) {
+  const auto dictionary = ReadWordDictionary(std::string(CONTEXTSLAM_SOURCE_DIR) + "/data/dictionary/store-words.txt");
+  ASSERT_TRUE(dictionary.ok()) << dictionary.error().ToString();
+  eval::SignImageOptions options;
+  options.entries = dictionary.value().entries();
+  const eval::SignImage sign = eval::RenderSignImage(141, options);
+  auto reader = TextReader::Create({});
+  ASSERT_TRUE(reader.ok()) << reader.error().ToString();
+  const ContextIdentifier identifier(reader.value().get(), &dictionary.value());
+  const auto detections = identifier.Identify(sign.image);
+  for (const auto& t : sign.texts) {
+    const bool found = std::any_of(detections.begin(), detections.end(), [&](const ContextDetection& d) {
+      return d.text == t.text && t.box.contains(cv::Point(d.box.x + d.box.width / 2, d.box.y + d.box.height / 2));
+    });
+    EXPECT_TRUE(found) << t.text << " drawn at " << t.box;
+  }
+  ASSERT_FALSE(sign.texts.empty());
+  EXPECT_EQ(sign.texts.front().text, "HOUSEHOLD");  // the generator still draws the case above
+}
+
 TEST(TextReaderTest, RawReadingsWithoutADictionaryKeepEveryWord) {
   auto reader = TextReader::Create({});
   ASSERT_TRUE(reader.ok()) << reader.error().ToString();
