@@ -180,7 +180,7 @@ TEST(StudySpecTest, SkipsAnOptionalLogThatIsAbsent) {
 }
 
 TEST(StudySpecTest, ShippedStudiesLoad) {
-  for (const char* name : {"quick", "paper-5.1", "real-logs", "context-faults"}) {
+  for (const char* name : {"quick", "paper-5.1", "real-logs", "context-faults", "legs"}) {
     auto spec = LoadStudy(std::string(CONTEXTSLAM_SOURCE_DIR) + "/eval/studies/" + name + ".yaml");
     ASSERT_TRUE(spec) << spec.error().ToString();
     EXPECT_GE(spec.value().variants.size(), 4u) << name;
