@@ -15,6 +15,7 @@ namespace contextslam::mapping {
 struct TrajectoryNode {
   frontend::Pose2 pose;
   std::size_t frame_index = 0;
+  double timestamp_s = 0.0;  // the frame's
   mutable std::shared_ptr<const TrajectoryNode> parent;
 };
 

@@ -87,7 +87,7 @@ void Rbpf::Initialize(const frontend::SensorFrame& frame) {
   auto context = std::make_shared<ContextMap>();
   if (options_.use_context) context->Update(frame.context, first.pose, options_.context);
   first.context = std::move(context);
-  first.node = std::make_shared<TrajectoryNode>(TrajectoryNode{first.pose, 0, nullptr});
+  first.node = std::make_shared<TrajectoryNode>(TrajectoryNode{first.pose, 0, frame.timestamp_s, nullptr});
   particles_.assign(static_cast<std::size_t>(std::max(1, options_.particles)), first);
   last_update_odometry_ = frame.odometry.pose;
   previous_frame_odometry_ = frame.odometry.pose;
@@ -96,9 +96,11 @@ void Rbpf::Initialize(const frontend::SensorFrame& frame) {
 }
 
 void Rbpf::ProcessFrame(const frontend::SensorFrame& frame) {
-  frame_times_.push_back(frame.timestamp_s);
+  ++frame_count_;
+  frame_time_ = frame.timestamp_s;
+  if (options_.frame_poses) frame_times_.push_back(frame.timestamp_s);
   if (particles_.empty()) {
-    frame_motion_.emplace_back();
+    if (options_.frame_poses) frame_motion_.emplace_back();
     Initialize(frame);
     return;
   }
@@ -112,7 +114,7 @@ void Rbpf::ProcessFrame(const frontend::SensorFrame& frame) {
   const auto tracking_start = std::chrono::steady_clock::now();
   TrackFrame(frame);
   tracking_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - tracking_start).count();
-  frame_motion_.push_back(tracked_since_pose_.Between(tracked_pose_));
+  if (options_.frame_poses) frame_motion_.push_back(tracked_since_pose_.Between(tracked_pose_));
   previous_frame_odometry_ = frame.odometry.pose;
   previous_frame_time_ = frame.timestamp_s;
   const frontend::Pose2 moved = last_update_odometry_.Between(frame.odometry.pose);
@@ -155,7 +157,7 @@ void Rbpf::UpdateParticle(Particle& particle, std::size_t particle_index, const 
   }
   InsertScan(particle.pose, scan, options_.insertion, &particle.grid);
   particle.node =
-      std::make_shared<TrajectoryNode>(TrajectoryNode{particle.pose, frame_times_.size() - 1, particle.node});
+      std::make_shared<TrajectoryNode>(TrajectoryNode{particle.pose, frame_count_ - 1, frame_time_, particle.node});
 }
 
 void Rbpf::Update(const frontend::SensorFrame& frame) {
@@ -197,7 +199,7 @@ void Rbpf::Update(const frontend::SensorFrame& frame) {
   last_update_odometry_ = frame.odometry.pose;
 
   RbpfUpdateRecord record;
-  record.frame_index = frame_times_.size() - 1;
+  record.frame_index = frame_count_ - 1;
   for (const int f : failed) record.failed_matches += f;
   ResampleIfNeeded(record);
   record.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -248,7 +250,7 @@ void Rbpf::SettleSharedHistory() {
   if (ancestor.parent == nullptr) return;
   std::vector<TrajectoryNode> past;
   for (const TrajectoryNode* n = ancestor.parent.get(); n != nullptr; n = n->parent.get()) {
-    past.push_back({n->pose, n->frame_index, nullptr});
+    past.push_back({n->pose, n->frame_index, n->timestamp_s, nullptr});
   }
   settled_.insert(settled_.end(), past.rbegin(), past.rend());
   ancestor.parent.reset();
@@ -266,7 +268,7 @@ std::vector<const TrajectoryNode*> Rbpf::BestHistory() const {
 
 std::vector<frontend::StampedPose> Rbpf::UpdateTrajectory() const {
   std::vector<frontend::StampedPose> poses;
-  for (const TrajectoryNode* n : BestHistory()) poses.push_back({frame_times_[n->frame_index], n->pose});
+  for (const TrajectoryNode* n : BestHistory()) poses.push_back({n->timestamp_s, n->pose});
   return poses;
 }
 
@@ -278,7 +280,7 @@ std::size_t Rbpf::HistoryTreeDepth() const {
 }
 
 std::vector<bool> Rbpf::UpdateFrames() const {
-  std::vector<bool> is_update(frame_times_.size(), false);
+  std::vector<bool> is_update(frame_count_, false);
   if (!is_update.empty()) is_update[0] = true;
   for (const auto& u : updates_) is_update[u.frame_index] = true;
   return is_update;
@@ -301,6 +303,10 @@ MappingResult Rbpf::Result() const {
   if (particles_.empty()) return result;
   result.grid = BestParticle().grid;
   const std::vector<const TrajectoryNode*> nodes = BestHistory();
+  if (!options_.frame_poses) {
+    for (const TrajectoryNode* n : nodes) result.trajectory.push_back({n->timestamp_s, n->pose});
+    return result;
+  }
 
   const std::size_t frames = frame_times_.size();
   result.trajectory.resize(frames);

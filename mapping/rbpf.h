@@ -48,6 +48,10 @@ struct RbpfOptions {
   double observation_gain = 3.0;
   // Scan-matched odometry between updates (see above).
   bool match_between_updates = true;
+  // Keep each frame's scan-matched motion and time (32 bytes a frame), so that Result() has a
+  // pose for every frame. Off, Result() has the update poses only, and a run of hours holds
+  // nothing per frame.
+  bool frame_poses = true;
   // A between-update match that moves the odometry prediction of its scan further than this is
   // rejected as the matcher sliding off; tighter gates lose loops on logs of slow scans and fast turns.
   double max_match_shift_m = 0.3;
@@ -100,7 +104,8 @@ class Rbpf {
 
   // The best particle's grid and one pose per frame fed: poses of filter updates from its
   // trajectory; poses of frames in between from scan-matched odometry, with the correction
-  // found at the next update spread over them linearly in time.
+  // found at the next update spread over them linearly in time. Without frame_poses, the poses
+  // of the updates only (UpdateTrajectory()).
   MappingResult Result() const;
 
   // The best particle's pose at every filter update so far (the first frame counts as one),
@@ -108,7 +113,8 @@ class Rbpf {
   std::vector<frontend::StampedPose> UpdateTrajectory() const;
   // How many updates of the best particle's past are still held as a tree: those since the
   // last update every particle descends from (the past before it is plain poses). Bounded while
-  // resampling keeps the particles' lineages meeting; the rest of the history costs 32 bytes a frame.
+  // resampling keeps the particles' lineages meeting; the rest of the history costs 56 bytes an
+  // update (and, with frame_poses, 32 bytes a frame).
   std::size_t HistoryTreeDepth() const;
 
   const std::vector<RbpfUpdateRecord>& updates() const { return updates_; }
@@ -118,7 +124,7 @@ class Rbpf {
   // The pose of the last frame fed in the best particle's map: at an update the best particle's
   // pose, between updates the scan-matched odometry since the last one.
   const frontend::Pose2& CurrentPose() const { return tracked_pose_; }
-  std::size_t frames() const { return frame_times_.size(); }
+  std::size_t frames() const { return frame_count_; }
   // How many between-update scans the scan-matched odometry accepted.
   std::size_t tracked_matches() const { return tracked_matches_; }
   // Wall time spent matching between-update scans (the rest of the filter's time is in updates()).
@@ -163,8 +169,10 @@ class Rbpf {
   // Per frame: its scan-matched motion since the last update before it (at an update frame,
   // the motion since the previous update), and its time. Deques: a run of hours grows them
   // by a block at a time, not by copying the whole run into a vector twice its size.
-  std::deque<frontend::Pose2> frame_motion_;
-  std::deque<double> frame_times_;
+  std::deque<frontend::Pose2> frame_motion_;  // with frame_poses only
+  std::deque<double> frame_times_;            // with frame_poses only
+  std::size_t frame_count_ = 0;
+  double frame_time_ = 0.0;  // of the last frame fed
   frontend::Pose2 last_update_odometry_;
   // Scan-matched odometry: the robot's pose in the best particle's map, tracked scan by scan
   // since the last update, the best particle's pose and map at that update, and the odometry

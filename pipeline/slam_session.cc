@@ -28,6 +28,7 @@ mapping::RbpfOptions FilterOptions(const SessionOptions& options) {
   rbpf.insertion = options.config.insertion;
   rbpf.seed = options.seed;
   rbpf.threads = options.threads;
+  rbpf.frame_poses = options.keep_frames;  // a session of hours keeps nothing per frame
   return rbpf;
 }
 

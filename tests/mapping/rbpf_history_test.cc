@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "frontend/sensor_frame.h"
+#include "mapping/grid_image.h"
 #include "mapping/rbpf.h"
 #include "tests/testing/synthetic_room.h"
 
@@ -127,6 +128,34 @@ TEST_F(RbpfHistoryTest, ResultPassesThroughTheUpdatePoses) {
   const Pose2 last = result.trajectory.back().pose;
   EXPECT_NEAR(last.x_m, 4.7, 0.1);
   EXPECT_NEAR(last.y_m, 2.0, 0.1);
+}
+
+// A filter that keeps nothing per frame runs the same updates to the same map, and its Result()
+// is its update poses: a run of hours then holds 56 bytes an update and nothing a frame.
+TEST_F(RbpfHistoryTest, WithoutFramePosesTheRunIsTheSameAndTheResultIsTheUpdatePoses) {
+  mapping::RbpfOptions options;
+  options.particles = 10;
+  options.linear_update_m = 0.2;
+  options.angular_update_rad = 0.2;
+  options.use_context = false;
+  options.seed = 3;
+  options.frame_poses = false;
+  mapping::Rbpf filter(options);
+  for (const frontend::SensorFrame& frame : *frames_) filter.ProcessFrame(frame);
+  EXPECT_EQ(filter.frames(), frames_->size());
+  EXPECT_EQ(filter.UpdateFrames(), filter_->UpdateFrames());
+  const std::vector<frontend::StampedPose> expected = filter_->UpdateTrajectory();
+  const mapping::MappingResult result = filter.Result();
+  ASSERT_EQ(result.trajectory.size(), expected.size());
+  ASSERT_LT(result.trajectory.size(), frames_->size() / 2);
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    EXPECT_EQ(result.trajectory[k].timestamp_s, expected[k].timestamp_s) << k;
+    EXPECT_EQ(result.trajectory[k].pose.x_m, expected[k].pose.x_m) << k;
+    EXPECT_EQ(result.trajectory[k].pose.y_m, expected[k].pose.y_m) << k;
+    EXPECT_EQ(result.trajectory[k].pose.theta_rad, expected[k].pose.theta_rad) << k;
+  }
+  EXPECT_EQ(mapping::FormatPgm(mapping::RenderGridImage(result.grid, mapping::GridImageOptions{})),
+            mapping::FormatPgm(mapping::RenderGridImage(filter_->Result().grid, mapping::GridImageOptions{})));
 }
 
 }  // namespace

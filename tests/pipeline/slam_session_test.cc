@@ -172,7 +172,7 @@ TEST(SlamSessionTest, WithoutTheOnlineGraphAFusedSnapshotIsTheFiltersAndFinishTh
 }
 
 // A robot's long-running session keeps no frames: the run is the same, and Finish() gives the
-// filter's map and trajectory as they stand, without placing the scans again.
+// filter's map and trajectory (its update poses) as they stand, without placing the scans again.
 TEST(SlamSessionTest, WithoutKeptFramesTheRunIsTheSameAndFinishGivesTheFiltersEstimate) {
   std::vector<frontend::SensorFrame> frames = SampleFrames();
   SessionOptions options;
@@ -208,7 +208,9 @@ TEST(SlamSessionTest, WithoutKeptFramesTheRunIsTheSameAndFinishGivesTheFiltersEs
   mapping::Rbpf filter(rbpf);
   for (const auto& frame : frames) filter.ProcessFrame(frame);
   const mapping::MappingResult unplaced = filter.Result();
-  ExpectSameTrajectory(forgot.value().map.trajectory, unplaced.trajectory);
+  // A pose per filter update: the session kept nothing per frame.
+  ExpectSameTrajectory(forgot.value().map.trajectory, filter.UpdateTrajectory());
+  EXPECT_EQ(forgot.value().map.trajectory.size(), forgetting.filter_updates() + 1);
   EXPECT_EQ(Pgm(forgot.value().map.grid), Pgm(unplaced.grid));
 }
 
