@@ -112,7 +112,8 @@ int RunOnFrames(const OcrCommandOptions& options) {
                                           : options.intrinsics;
   const auto camera = perception::ReadCameraModel(intrinsics_path);
   if (!camera) return Fail(camera.error().ToString());
-  // The log is checked as `map` reads it, then copied line for line with the CONTEXT lines added.
+  // The log is checked for bad lines (in its own order, which the copy keeps), then copied line
+  // for line with the CONTEXT lines added.
   const auto log_text = frontend::ReadWholeFile(options.log);
   if (!log_text) return Fail(log_text.error().ToString());
   frontend::CarmenReadOptions read_options;

@@ -305,6 +305,10 @@ MappingResult Rbpf::Result() const {
   const std::vector<const TrajectoryNode*> nodes = BestHistory();
   if (!options_.frame_poses) {
     for (const TrajectoryNode* n : nodes) result.trajectory.push_back({n->timestamp_s, n->pose});
+    // And where the robot is now, when the last frame was not an update.
+    if (nodes.empty() || nodes.back()->frame_index + 1 < frame_count_) {
+      result.trajectory.push_back({frame_time_, tracked_pose_});
+    }
     return result;
   }
 

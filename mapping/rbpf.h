@@ -49,8 +49,8 @@ struct RbpfOptions {
   // Scan-matched odometry between updates (see above).
   bool match_between_updates = true;
   // Keep each frame's scan-matched motion and time (32 bytes a frame), so that Result() has a
-  // pose for every frame. Off, Result() has the update poses only, and a run of hours holds
-  // nothing per frame.
+  // pose for every frame. Off, Result() has the update poses and the last frame's, and a run of
+  // hours holds nothing per frame.
   bool frame_poses = true;
   // A between-update match that moves the odometry prediction of its scan further than this is
   // rejected as the matcher sliding off; tighter gates lose loops on logs of slow scans and fast turns.
@@ -105,7 +105,8 @@ class Rbpf {
   // The best particle's grid and one pose per frame fed: poses of filter updates from its
   // trajectory; poses of frames in between from scan-matched odometry, with the correction
   // found at the next update spread over them linearly in time. Without frame_poses, the poses
-  // of the updates only (UpdateTrajectory()).
+  // of the updates (UpdateTrajectory()), then the last frame's (CurrentPose()) when it was not
+  // an update.
   MappingResult Result() const;
 
   // The best particle's pose at every filter update so far (the first frame counts as one),

@@ -45,7 +45,7 @@ struct SessionOptions {
   // all (what `map` needs). Off, for a robot that maps for hours, the session keeps no frame
   // once the filter has read it, so its memory grows with the area mapped and not with the time
   // (a frame is a few kB); Finish() then gives the filter's map and trajectory as they stand,
-  // the trajectory a pose per filter update.
+  // the trajectory a pose per filter update and the last frame's.
   // Not with kFused, whose graph reads the frames.
   bool keep_frames = true;
 };

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <optional>
+#include <string>
 
 namespace contextslam::frontend::perception {
 namespace {
@@ -42,17 +44,35 @@ std::optional<double> MedianDepthInBox(const cv::Mat& depth_mm, const cv::Rect& 
 
 namespace {
 
+// The words [first, first + length) of 'line'.
+TextLineReading Run(const TextLineReading& line, std::size_t first, std::size_t length) {
+  TextLineReading run;
+  run.words.assign(line.words.begin() + static_cast<std::ptrdiff_t>(first),
+                   line.words.begin() + static_cast<std::ptrdiff_t>(first + length));
+  return run;
+}
+
+// The entry 'run' reads, when it passes the confidence and size checks; no dictionary: the
+// run's own text.
+std::optional<DictionaryMatch> Reads(const TextLineReading& run, const WordDictionary* dictionary,
+                                     const ContextIdentifierOptions& options) {
+  const double confidence = run.Confidence();
+  if (confidence < options.min_confidence_exact || run.Box().height < options.min_box_height_px) return std::nullopt;
+  const std::string cleaned = StripPunctuation(run.Text());
+  if (cleaned.empty()) return std::nullopt;
+  std::optional<DictionaryMatch> match =
+      dictionary == nullptr ? DictionaryMatch{cleaned, 0} : dictionary->Find(cleaned);
+  if (match && match->distance > 0 && confidence < options.min_confidence_corrected) return std::nullopt;
+  return match;
+}
+
 // Whether a shorter run of the words [first, first + length) of 'line' reads 'entry' within
-// 'distance' edits.
+// 'distance' edits (and passes the same checks).
 bool SubRunReads(const TextLineReading& line, std::size_t first, std::size_t length, const std::string& entry,
-                 int distance, const WordDictionary& dictionary) {
+                 int distance, const WordDictionary& dictionary, const ContextIdentifierOptions& options) {
   for (std::size_t sub_length = 1; sub_length < length; ++sub_length) {
     for (std::size_t sub_first = first; sub_first + sub_length <= first + length; ++sub_first) {
-      TextLineReading run;
-      run.words.assign(line.words.begin() + sub_first, line.words.begin() + sub_first + sub_length);
-      const std::string cleaned = StripPunctuation(run.Text());
-      if (cleaned.empty()) continue;
-      const auto match = dictionary.Find(cleaned);
+      const auto match = Reads(Run(line, sub_first, sub_length), &dictionary, options);
       if (match && match->entry == entry && match->distance <= distance) return true;
     }
   }
@@ -75,25 +95,16 @@ std::vector<ContextDetection> DetectionsInLines(std::vector<TextLineReading> lin
     for (std::size_t length = dictionary == nullptr ? 1 : n; length >= 1; --length) {
       for (std::size_t first = 0; first + length <= n; ++first) {
         if (std::any_of(used.begin() + first, used.begin() + first + length, [](bool u) { return u; })) continue;
-        TextLineReading run;
-        run.words.assign(line.words.begin() + first, line.words.begin() + first + length);
-        const cv::Rect box = run.Box();
-        const double confidence = run.Confidence();
-        if (confidence < options.min_confidence_exact || box.height < options.min_box_height_px) continue;
-        const std::string raw = run.Text();
-        const std::string cleaned = StripPunctuation(raw);
-        if (cleaned.empty()) continue;
-        const std::optional<DictionaryMatch> match =
-            dictionary == nullptr ? DictionaryMatch{cleaned, 0} : dictionary->Find(cleaned);
+        const TextLineReading run = Run(line, first, length);
+        const std::optional<DictionaryMatch> match = Reads(run, dictionary, options);
         if (!match) continue;
-        if (match->distance > 0 && confidence < options.min_confidence_corrected) continue;
         // A run whose correction only drops a stray neighbour ("4 BREAD", "EXIT a") is the
         // shorter run that reads the entry as well: that one is taken at its own length.
         if (match->distance > 0 && length > 1 &&
-            SubRunReads(line, first, length, match->entry, match->distance, *dictionary)) {
+            SubRunReads(line, first, length, match->entry, match->distance, *dictionary, options)) {
           continue;
         }
-        candidates.push_back({match->entry, raw, confidence, box, std::nullopt});
+        candidates.push_back({match->entry, run.Text(), run.Confidence(), run.Box(), std::nullopt});
         std::fill(used.begin() + first, used.begin() + first + length, true);
       }
     }

@@ -36,9 +36,10 @@ struct LineStamp {
 std::optional<LineStamp> StampOf(std::string_view line) {
   const auto parsed = ParseCarmenLine(line, LaserReadingOptions{});
   const auto* ok = std::get_if<ParsedLine>(&parsed);
-  const bool message =
-      ok != nullptr && (ok->kind == ParsedLine::Kind::kMessage || ok->kind == ParsedLine::Kind::kUnusedType);
-  if (!message) return std::nullopt;
+  if (ok != nullptr && ok->kind == ParsedLine::Kind::kMessage) {
+    return LineStamp{MessageTime(ok->message), std::visit([](const auto& m) { return m.stamp.host; }, ok->message)};
+  }
+  if (ok == nullptr || ok->kind != ParsedLine::Kind::kUnusedType) return std::nullopt;
   const auto fields = Fields(line);
   if (fields.size() < 4) return std::nullopt;
   const std::string_view time = fields[fields.size() - 3];

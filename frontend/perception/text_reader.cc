@@ -85,7 +85,7 @@ std::vector<TextLineReading> TextReader::Read(const cv::Mat& image) {
 namespace {
 
 // The rectangles (binary image pixels) to read again: the boxes of the lines read with low
-// confidence, each widened by 'margin' of its height, merged where they overlap.
+// confidence, each widened by a quarter of its height on every side, merged where they overlap.
 std::vector<cv::Rect> RereadRegions(const std::vector<TextLineReading>& lines, const TextReaderOptions& options,
                                     double scale, cv::Size image_size) {
   std::vector<cv::Rect> regions;

@@ -43,11 +43,11 @@ struct TextReaderOptions {
   // Words read with less confidence are dropped.
   double min_confidence = 0.0;
   // A second look: a line read with less confidence than this (its lowest word's), and at
-  // least 'reread_min_height_px' high, is read again on its own, cut out of the binary image
-  // with the low-confidence lines it touches and a margin, as one block of text (mode 6). In
-  // a whole scene, Tesseract's layout analysis joins a word to the specks of a sign's edge or
-  // splits it in pieces; alone, the same ink reads cleanly. The second reading is returned
-  // beside the first. 0 turns it off.
+  // least 'reread_min_height_px' high (camera image pixels), is read again on its own, cut out
+  // of the binary image with the low-confidence lines it touches and a margin of a quarter of
+  // its height, as one block of text (mode 6). In a whole scene, Tesseract's layout analysis
+  // joins a word to the specks of a sign's edge or splits it in pieces; alone, the same ink
+  // reads cleanly. The second reading is returned beside the first. 0 turns it off.
   double reread_below_confidence = 0.6;
   int reread_min_height_px = 10;
   TextPreprocessingOptions preprocessing;

@@ -131,7 +131,8 @@ TEST_F(RbpfHistoryTest, ResultPassesThroughTheUpdatePoses) {
 }
 
 // A filter that keeps nothing per frame runs the same updates to the same map, and its Result()
-// is its update poses: a run of hours then holds 56 bytes an update and nothing a frame.
+// is its update poses and where it is now: a run of hours then holds 56 bytes an update and
+// nothing a frame.
 TEST_F(RbpfHistoryTest, WithoutFramePosesTheRunIsTheSameAndTheResultIsTheUpdatePoses) {
   mapping::RbpfOptions options;
   options.particles = 10;
@@ -144,7 +145,8 @@ TEST_F(RbpfHistoryTest, WithoutFramePosesTheRunIsTheSameAndTheResultIsTheUpdateP
   for (const frontend::SensorFrame& frame : *frames_) filter.ProcessFrame(frame);
   EXPECT_EQ(filter.frames(), frames_->size());
   EXPECT_EQ(filter.UpdateFrames(), filter_->UpdateFrames());
-  const std::vector<frontend::StampedPose> expected = filter_->UpdateTrajectory();
+  std::vector<frontend::StampedPose> expected = filter_->UpdateTrajectory();
+  if (!filter_->UpdateFrames().back()) expected.push_back({frames_->back().timestamp_s, filter_->CurrentPose()});
   const mapping::MappingResult result = filter.Result();
   ASSERT_EQ(result.trajectory.size(), expected.size());
   ASSERT_LT(result.trajectory.size(), frames_->size() / 2);

@@ -208,9 +208,12 @@ TEST(SlamSessionTest, WithoutKeptFramesTheRunIsTheSameAndFinishGivesTheFiltersEs
   mapping::Rbpf filter(rbpf);
   for (const auto& frame : frames) filter.ProcessFrame(frame);
   const mapping::MappingResult unplaced = filter.Result();
-  // A pose per filter update: the session kept nothing per frame.
-  ExpectSameTrajectory(forgot.value().map.trajectory, filter.UpdateTrajectory());
-  EXPECT_EQ(forgot.value().map.trajectory.size(), forgetting.filter_updates() + 1);
+  // A pose per filter update, then the last frame's: the session kept nothing per frame.
+  std::vector<frontend::StampedPose> expected = filter.UpdateTrajectory();
+  ASSERT_FALSE(filter.UpdateFrames().back()) << "the sample's last frame is not an update";
+  expected.push_back({frames.back().timestamp_s, filter.CurrentPose()});
+  ExpectSameTrajectory(forgot.value().map.trajectory, expected);
+  EXPECT_EQ(forgot.value().map.trajectory.size(), forgetting.filter_updates() + 2);
   EXPECT_EQ(Pgm(forgot.value().map.grid), Pgm(unplaced.grid));
 }
 

@@ -43,6 +43,17 @@ TEST(DetectionsInLinesTest, APhraseWinsOverItsWordsButNotOverAStrayNeighbour) {
   EXPECT_EQ(boxes.at("EXIT"), cv::Rect(10, 200, 40, 20));
 }
 
+TEST(DetectionsInLinesTest, AShorterRunTooSmallToTakeDoesNotHideTheLongerOne) {
+  const WordDictionary dictionary(std::vector<std::string>{"EXIT"});
+  // "EXIT" alone is lower than the 12 px a box needs; with its neighbour ("EXIT a", one edit from
+  // the entry) the run is not.
+  const auto detections =
+      DetectionsInLines({Line({{"EXIT", 0.9, {10, 200, 40, 10}}, {"a", 0.9, {55, 195, 10, 20}}})}, &dictionary, {});
+  ASSERT_EQ(detections.size(), 1u);
+  EXPECT_EQ(detections[0].text, "EXIT");
+  EXPECT_EQ(detections[0].box, cv::Rect(10, 195, 55, 20));
+}
+
 TEST(DetectionsInLinesTest, OverlappingReadingsOfOneTextKeepTheTightestBoxAndTheBestConfidence) {
   const WordDictionary dictionary(std::vector<std::string>{"BREAD", "SOUP"});
   const auto detections = DetectionsInLines({Line({{"BREAD", 0.97, {100, 100, 200, 80}}}),   // joined to an edge
@@ -57,7 +68,9 @@ TEST(DetectionsInLinesTest, OverlappingReadingsOfOneTextKeepTheTightestBoxAndThe
                                                      std::pair<std::string, cv::Rect>{"SOUP", {120, 110, 50, 20}},
                                                      std::pair<std::string, cv::Rect>{"BREAD", {400, 100, 120, 30}}));
   for (const auto& d : detections) {
-    if (d.box == cv::Rect(110, 105, 120, 30)) EXPECT_DOUBLE_EQ(d.confidence, 0.97);
+    if (d.box == cv::Rect(110, 105, 120, 30)) {
+      EXPECT_DOUBLE_EQ(d.confidence, 0.97);
+    }
   }
 }
 
