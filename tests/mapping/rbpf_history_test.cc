@@ -51,16 +51,21 @@ std::vector<frontend::SensorFrame> LapsOfTheRoom(int laps) {
   return frames;
 }
 
+// Ten particles, an update every 0.2 m or 0.2 rad, no context.
+mapping::RbpfOptions FilterOptions() {
+  mapping::RbpfOptions options;
+  options.particles = 10;
+  options.linear_update_m = 0.2;
+  options.angular_update_rad = 0.2;
+  options.use_context = false;
+  options.seed = 3;
+  return options;
+}
+
 class RbpfHistoryTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    mapping::RbpfOptions options;
-    options.particles = 10;
-    options.linear_update_m = 0.2;
-    options.angular_update_rad = 0.2;
-    options.use_context = false;
-    options.seed = 3;
-    filter_ = new mapping::Rbpf(options);
+    filter_ = new mapping::Rbpf(FilterOptions());
     frames_ = new std::vector<frontend::SensorFrame>(LapsOfTheRoom(6));
     std::size_t depth = 0;
     for (const frontend::SensorFrame& frame : *frames_) {
@@ -134,12 +139,7 @@ TEST_F(RbpfHistoryTest, ResultPassesThroughTheUpdatePoses) {
 // is its update poses and where it is now: a run of hours then holds 56 bytes an update and
 // nothing a frame.
 TEST_F(RbpfHistoryTest, WithoutFramePosesTheRunIsTheSameAndTheResultIsTheUpdatePoses) {
-  mapping::RbpfOptions options;
-  options.particles = 10;
-  options.linear_update_m = 0.2;
-  options.angular_update_rad = 0.2;
-  options.use_context = false;
-  options.seed = 3;
+  mapping::RbpfOptions options = FilterOptions();
   options.frame_poses = false;
   mapping::Rbpf filter(options);
   for (const frontend::SensorFrame& frame : *frames_) filter.ProcessFrame(frame);
