@@ -13,6 +13,19 @@
 #include "frontend/quoted_token.h"
 
 namespace contextslam::frontend {
+
+std::vector<std::string_view> SplitFields(std::string_view line) {
+  std::vector<std::string_view> fields;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+    if (i > start) fields.push_back(line.substr(start, i - start));
+  }
+  return fields;
+}
+
 namespace {
 
 // No laser has anywhere near this many beams; a larger count is a corrupt line, and allocating
@@ -37,18 +50,6 @@ std::string Magnitude(double bound) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%g", bound);
   return buffer;
-}
-
-std::vector<std::string_view> SplitFields(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
-    const std::size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
-    if (i > start) fields.push_back(line.substr(start, i - start));
-  }
-  return fields;
 }
 
 bool IsMessageName(std::string_view word) {

@@ -30,6 +30,9 @@ struct LaserReadingOptions {
 // Infinity when there is none: every reading is then a return.
 double DetectNoReturnRange(const std::vector<const std::vector<float>*>& scans);
 
+// The fields of 'line', split at spaces and tabs.
+std::vector<std::string_view> SplitFields(std::string_view line);
+
 // One line of a CARMEN log, classified.
 struct ParsedLine {
   enum class Kind { kBlank, kComment, kMessage, kParam, kUnusedType };

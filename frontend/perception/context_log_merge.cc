@@ -14,19 +14,6 @@
 namespace contextslam::frontend::perception {
 namespace {
 
-std::vector<std::string_view> Fields(std::string_view line) {
-  std::vector<std::string_view> fields;
-  std::size_t start = 0;
-  while (true) {
-    start = line.find_first_not_of(" \t\r", start);
-    if (start == std::string_view::npos) break;
-    const std::size_t end = std::min(line.find_first_of(" \t\r", start), line.size());
-    fields.push_back(line.substr(start, end - start));
-    start = end;
-  }
-  return fields;
-}
-
 // A message line's stamp and host: "... ipc_timestamp ipc_hostname logger_timestamp".
 struct LineStamp {
   double timestamp_s = 0.0;
@@ -40,7 +27,7 @@ std::optional<LineStamp> StampOf(std::string_view line) {
     return LineStamp{MessageTime(ok->message), std::visit([](const auto& m) { return m.stamp.host; }, ok->message)};
   }
   if (ok == nullptr || ok->kind != ParsedLine::Kind::kUnusedType) return std::nullopt;
-  const auto fields = Fields(line);
+  const auto fields = SplitFields(line);
   if (fields.size() < 4) return std::nullopt;
   const std::string_view time = fields[fields.size() - 3];
   LineStamp stamp;
