@@ -64,6 +64,19 @@ struct FusionOptions {
   // Odometry edges in the online graph too. Off: there the filter's chain is the better motion,
   // and averaging the odometry in drifts the latest pose (docs/pipeline.md has the figures).
   bool online_odometry_edges = false;
+  // A lifelong online graph (a session that keeps no frames, for a robot that maps for hours)
+  // keeps no scan of a keyframe within this distance and heading of an older keyframe
+  // that kept its own, scan_closures.min_travel_m of path or more before: the map holds that
+  // view already. 0.5 m is well inside the submaps' reach, so a thinned stretch still closes
+  // loops against the kept ones.
+  double online_revisit_radius_m = 0.5;
+  double online_revisit_heading_rad = 0.5;
+  // And its scheduled re-solves move only this many of the latest keyframes (the older ones held
+  // where they are): 30 re-solves' worth, far more than the filter's particles still disagree on.
+  int online_lifelong_window_keyframes = 300;
+  // And each of its landmarks keeps at most this many detection edges: the first half, where it
+  // was mapped, and the latest (a sign passed every lap would otherwise add edges for ever).
+  int online_lifelong_detections_per_landmark = 40;
   // The loss on loop-closure edges (context and scan); the relative-pose edges have none.
   GraphOptimizerOptions solver = [] {
     GraphOptimizerOptions o;

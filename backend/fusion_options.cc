@@ -21,6 +21,12 @@ std::string FusionOptions::Validate() const {
   if (resolve_every_keyframes < 0) return "resolve_every_keyframes must not be negative";
   if (resolve_iterations < 0) return "resolve_iterations must not be negative";
   if (online_resolve_every_keyframes < 0) return "online_resolve_every_keyframes must not be negative";
+  if (!(online_revisit_radius_m >= 0.0 && online_revisit_radius_m <= 100.0))
+    return "online_revisit_radius_m must lie in [0, 100]";
+  if (!(online_revisit_heading_rad >= 0.0 && online_revisit_heading_rad <= 3.15))
+    return "online_revisit_heading_rad must lie in [0, 3.15]";
+  if (online_lifelong_window_keyframes < 1) return "online_lifelong_window_keyframes must be at least 1";
+  if (online_lifelong_detections_per_landmark < 2) return "online_lifelong_detections_per_landmark must be at least 2";
   if (std::string invalid = solver.Validate(); !invalid.empty()) return "solver." + invalid;
   if (!(outlier_chi2_pose > 0.0)) return "outlier_chi2_pose must be positive";
   if (!(outlier_chi2_landmark > 0.0)) return "outlier_chi2_landmark must be positive";

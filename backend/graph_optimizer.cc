@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <map>
+#include <set>
 
 #include <ceres/covariance.h>
 #include <ceres/loss_function.h>
@@ -104,29 +105,50 @@ frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions&
     landmarks[graph->landmarks[i].id] = &values[3 * graph->poses.size() + 2 * i];
   }
 
+  // Held poses (hold_poses_below_id), and the landmarks that only held poses see.
+  const int hold_below = options.hold_poses_below_id;
+  auto held = [&](int pose_id) { return pose_id < hold_below; };
+  std::set<int> seen_landmarks;  // by a pose that is not held
+  if (hold_below > 0) {
+    for (const Se2XyEdge& e : graph->landmark_edges) {
+      if (!held(e.pose_id)) seen_landmarks.insert(e.landmark_id);
+    }
+  }
+  auto held_landmark = [&](int landmark_id) { return hold_below > 0 && seen_landmarks.count(landmark_id) == 0; };
+
   ceres::Problem problem;  // owns the cost functions, losses and the manifold
   for (const Se2Edge& e : graph->pose_edges) {
+    if (held(e.from_id) && held(e.to_id)) continue;
     problem.AddResidualBlock(RelativePoseResidual::Create({e.dx_m, e.dy_m, e.dyaw_rad}, e.information),
                              e.robust ? MakeLoss(options) : nullptr, poses.at(e.from_id), poses.at(e.to_id));
   }
   for (const Se2XyEdge& e : graph->landmark_edges) {
+    if (held_landmark(e.landmark_id)) continue;
     problem.AddResidualBlock(PointInPoseResidual::Create({e.x_m, e.y_m}, e.information),
                              e.robust ? MakeLoss(options) : nullptr, poses.at(e.pose_id), landmarks.at(e.landmark_id));
   }
   // Vertices without edges still become blocks, so that FIX and the gauge apply to them.
   // The problem owns the manifold only once a block uses it: none is made for a graph of
   // landmarks alone.
+  // Held vertices are blocks only where a kept edge reads them, and constant there.
   if (!poses.empty()) {
     ceres::Manifold* pose_manifold = PoseManifold::Create();
-    for (auto& [id, pose] : poses) problem.AddParameterBlock(pose, 3, pose_manifold);
+    for (auto& [id, pose] : poses) {
+      if (!held(id) || problem.HasParameterBlock(pose)) problem.AddParameterBlock(pose, 3, pose_manifold);
+      if (held(id) && problem.HasParameterBlock(pose)) problem.SetParameterBlockConstant(pose);
+    }
   }
-  for (auto& [id, landmark] : landmarks) problem.AddParameterBlock(landmark, 2);
+  for (auto& [id, landmark] : landmarks) {
+    if (!held_landmark(id)) problem.AddParameterBlock(landmark, 2);
+  }
 
   for (int id : graph->fixed_ids) {
-    if (poses.count(id)) problem.SetParameterBlockConstant(poses.at(id));
-    if (landmarks.count(id)) problem.SetParameterBlockConstant(landmarks.at(id));
+    if (poses.count(id) && problem.HasParameterBlock(poses.at(id))) problem.SetParameterBlockConstant(poses.at(id));
+    if (landmarks.count(id) && problem.HasParameterBlock(landmarks.at(id))) {
+      problem.SetParameterBlockConstant(landmarks.at(id));
+    }
   }
-  if (graph->fixed_ids.empty() && !graph->poses.empty()) {
+  if (graph->fixed_ids.empty() && !graph->poses.empty() && hold_below <= graph->poses.front().id) {
     problem.SetParameterBlockConstant(poses.at(graph->poses.front().id));  // the gauge
   }
 
@@ -154,9 +176,12 @@ frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions&
     covariance_options.num_threads = 1;
     ceres::Covariance covariance(covariance_options);
     std::vector<std::pair<const double*, const double*>> blocks;
-    for (const auto& [id, landmark] : landmarks) blocks.emplace_back(landmark, landmark);
+    for (const auto& [id, landmark] : landmarks) {
+      if (problem.HasParameterBlock(landmark)) blocks.emplace_back(landmark, landmark);
+    }
     if (covariance.Compute(blocks, &problem)) {
       for (const auto& [id, landmark] : landmarks) {
+        if (!problem.HasParameterBlock(landmark)) continue;
         Eigen::Matrix<double, 2, 2, Eigen::RowMajor> c;
         if (covariance.GetCovarianceBlock(landmark, landmark, c.data())) {
           result.landmark_covariances[id] = c;

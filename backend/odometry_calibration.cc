@@ -11,11 +11,21 @@ double OdometryTranslationNoiseScale(const std::vector<frontend::SensorFrame>& f
                                      const std::vector<frontend::StampedPose>& filter_trajectory,
                                      const std::vector<std::size_t>& keyframe_frames, const RelativeEdgeNoise& noise,
                                      std::size_t min_pairs) {
+  std::vector<frontend::Pose2> odometry, filter;
+  for (std::size_t frame : keyframe_frames) {
+    odometry.push_back(frames[frame].odometry.pose);
+    filter.push_back(filter_trajectory[frame].pose);
+  }
+  return OdometryTranslationNoiseScale(odometry, filter, noise, min_pairs);
+}
+
+double OdometryTranslationNoiseScale(const std::vector<frontend::Pose2>& odometry_at_keyframes,
+                                     const std::vector<frontend::Pose2>& filter_at_keyframes,
+                                     const RelativeEdgeNoise& noise, std::size_t min_pairs) {
   std::vector<double> whitened;  // |e|² / σ² per keyframe pair
-  for (std::size_t k = 1; k < keyframe_frames.size(); ++k) {
-    const std::size_t a = keyframe_frames[k - 1], b = keyframe_frames[k];
-    const frontend::Pose2 filter = filter_trajectory[a].pose.Between(filter_trajectory[b].pose);
-    const frontend::Pose2 odometry = frames[a].odometry.pose.Between(frames[b].odometry.pose);
+  for (std::size_t k = 1; k < odometry_at_keyframes.size(); ++k) {
+    const frontend::Pose2 filter = filter_at_keyframes[k - 1].Between(filter_at_keyframes[k]);
+    const frontend::Pose2 odometry = odometry_at_keyframes[k - 1].Between(odometry_at_keyframes[k]);
     const double sigma = noise.sigma_xy_m + noise.sigma_xy_per_m * std::hypot(odometry.x_m, odometry.y_m);
     const double dx = odometry.x_m - filter.x_m, dy = odometry.y_m - filter.y_m;
     whitened.push_back((dx * dx + dy * dy) / (sigma * sigma));

@@ -20,5 +20,9 @@ double OdometryTranslationNoiseScale(const std::vector<frontend::SensorFrame>& f
                                      const std::vector<frontend::StampedPose>& filter_trajectory,
                                      const std::vector<std::size_t>& keyframe_frames, const RelativeEdgeNoise& noise,
                                      std::size_t min_pairs = 20);
+// The same from the wheel odometry's and the filter's poses at the keyframes (equal sizes).
+double OdometryTranslationNoiseScale(const std::vector<frontend::Pose2>& odometry_at_keyframes,
+                                     const std::vector<frontend::Pose2>& filter_at_keyframes,
+                                     const RelativeEdgeNoise& noise, std::size_t min_pairs = 20);
 
 }  // namespace contextslam::backend

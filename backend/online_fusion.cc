@@ -35,13 +35,13 @@ struct OnlineFusion::LoopEdge {
 
 OnlineFusion::OnlineFusion(const FusionOptions& options, const mapping::ScanMatcher& matcher,
                            const mapping::OccupancyGridOptions& grid_options,
-                           const mapping::ScanInsertionOptions& insertion_options,
-                           const std::vector<frontend::SensorFrame>* frames, std::unique_ptr<GraphSolver> solver)
+                           const mapping::ScanInsertionOptions& insertion_options, bool lifelong,
+                           std::unique_ptr<GraphSolver> solver)
     : options_(options),
       matcher_(matcher),
       grid_options_(grid_options),
       insertion_options_(insertion_options),
-      frames_(*frames),
+      lifelong_(lifelong),
       solver_(solver ? std::move(solver) : std::make_unique<CeresGraphSolver>("online graph")),
       associator_(options.context) {
   options_.odometry_edges = options.online_odometry_edges;
@@ -49,12 +49,13 @@ OnlineFusion::OnlineFusion(const FusionOptions& options, const mapping::ScanMatc
 
 OnlineFusion::~OnlineFusion() = default;
 
-frontend::Result<bool> OnlineFusion::AddFrame(const frontend::Pose2& filter_pose,
+frontend::Result<bool> OnlineFusion::AddFrame(const frontend::SensorFrame& frame, const frontend::Pose2& filter_pose,
                                               const std::vector<frontend::Pose2>* update_poses) {
-  const std::size_t f = frame_filter_poses_.size();
-  assert(f < frames_.size() && "the frame is in the caller's list before it is added here");
+  const std::size_t f = frames_fed_++;
   assert((f > 0 || update_poses != nullptr) && "the first frame is the filter's first update");
-  frame_filter_poses_.push_back({frames_[f].timestamp_s, filter_pose});
+  recent_frames_.push_back(frame);
+  last_filter_pose_ = {frame.timestamp_s, filter_pose};
+  recent_filter_poses_.push_back(last_filter_pose_);
   if (update_poses != nullptr) {
     assert(update_poses->size() == keyframe_frames_.size() + 1 && "one pose per update");
     FollowBestParticle(*update_poses);
@@ -66,6 +67,7 @@ frontend::Result<bool> OnlineFusion::AddFrame(const frontend::Pose2& filter_pose
     }
   }
   if (options_.context_closures) AddDetections(f);
+  DropOldFrames();
   const std::size_t every = static_cast<std::size_t>(std::max(0, options_.online_resolve_every_keyframes));
   if (closure_since_solve_ || (every > 0 && keyframes_since_solve_ >= every)) return Solve();
   return true;
@@ -108,13 +110,19 @@ void OnlineFusion::AddKeyframe(std::size_t frame, const std::vector<frontend::Po
   const frontend::Pose2& filter_pose = update_poses.back();
   const std::size_t k = keyframe_frames_.size();
   const int id = static_cast<int>(k);
+  const frontend::SensorFrame& sensors = RecentFrame(frame);
   keyframe_frames_.push_back(frame);
+  keyframe_stamps_.push_back(sensors.timestamp_s);
+  keyframe_odometry_.push_back(sensors.odometry.pose);
+  keyframe_fed_poses_.push_back(last_filter_pose_.pose);
   keyframe_filter_poses_.push_back(filter_pose);
   if (k == 0) {
     travel_.push_back(0.0);
     filter_edges_.push_back(0);  // none: keyframe 0 has no predecessor
     // The gauge: the graph starts where the filter does.
     solver_->AddPose({0, filter_pose.x_m, filter_pose.y_m, filter_pose.theta_rad}, true);
+    keyframe_scans_.push_back(std::make_shared<const frontend::LaserScan>(sensors.scan));
+    kept_view_keyframes_.push_back(k);
     return;
   }
   const frontend::Pose2 motion = keyframe_filter_poses_[k - 1].Between(filter_pose);
@@ -124,11 +132,31 @@ void OnlineFusion::AddKeyframe(std::size_t frame, const std::vector<frontend::Po
   solver_->AddPose({id, guess.x_m, guess.y_m, guess.theta_rad}, false);
   filter_edges_.push_back(solver_->AddConstraint(MotionEdge(id - 1, id, motion, options_.relative)));
   if (options_.odometry_edges) {
-    const frontend::Pose2 odometry =
-        frames_[keyframe_frames_[k - 1]].odometry.pose.Between(frames_[frame].odometry.pose);
+    const frontend::Pose2 odometry = keyframe_odometry_[k - 1].Between(keyframe_odometry_[k]);
     odometry_edges_.push_back(solver_->AddConstraint(MotionEdge(id - 1, id, odometry, OdometryNoise())));
   }
   ++keyframes_since_solve_;
+  if (lifelong_ && RevisitsKeptView(k)) {
+    keyframe_scans_.push_back(nullptr);
+    ++thinned_keyframes_;
+  } else {
+    keyframe_scans_.push_back(std::make_shared<const frontend::LaserScan>(sensors.scan));
+    kept_view_keyframes_.push_back(k);
+  }
+}
+
+bool OnlineFusion::RevisitsKeptView(std::size_t k) const {
+  const PoseGraph& graph = solver_->graph();
+  const frontend::Pose2 here = ToPose(graph.poses[k]);
+  for (std::size_t j : kept_view_keyframes_) {
+    if (travel_[k] - travel_[j] < options_.scan_closures.min_travel_m) break;  // kept in path order
+    const frontend::Pose2 there = ToPose(graph.poses[j]);
+    if (std::hypot(there.x_m - here.x_m, there.y_m - here.y_m) <= options_.online_revisit_radius_m &&
+        std::abs(frontend::NormalizeAngle(there.theta_rad - here.theta_rad)) <= options_.online_revisit_heading_rad) {
+      return true;
+    }
+  }
+  return false;
 }
 
 RelativeEdgeNoise OnlineFusion::OdometryNoise() const {
@@ -141,29 +169,29 @@ RelativeEdgeNoise OnlineFusion::OdometryNoise() const {
 void OnlineFusion::CalibrateOdometry() {
   if (!options_.odometry_edges || !options_.calibrate_odometry) return;
   if (keyframe_frames_.size() < kCalibrationPairs + 1 || keyframe_frames_.size() > kCalibrationKeyframes) return;
-  const double scale = std::clamp(OdometryTranslationNoiseScale(frames_, frame_filter_poses_, keyframe_frames_,
-                                                                options_.odometry, kCalibrationPairs),
-                                  options_.odometry_scale_min, options_.odometry_scale_max);
+  const double scale = std::clamp(
+      OdometryTranslationNoiseScale(keyframe_odometry_, keyframe_fed_poses_, options_.odometry, kCalibrationPairs),
+      options_.odometry_scale_min, options_.odometry_scale_max);
   if (std::abs(scale - odometry_noise_scale_) <= 0.05 * odometry_noise_scale_) return;
   odometry_noise_scale_ = scale;
   const RelativeEdgeNoise noise = OdometryNoise();
   for (std::size_t i = 0; i < odometry_edges_.size(); ++i) {
     const std::size_t k = i + 1;  // the edge into keyframe k
-    const frontend::Pose2 odometry =
-        frames_[keyframe_frames_[k - 1]].odometry.pose.Between(frames_[keyframe_frames_[k]].odometry.pose);
+    const frontend::Pose2 odometry = keyframe_odometry_[k - 1].Between(keyframe_odometry_[k]);
     solver_->ReplaceConstraint(odometry_edges_[i],
                                MotionEdge(static_cast<int>(k - 1), static_cast<int>(k), odometry, noise));
   }
 }
 
 void OnlineFusion::AddDetections(std::size_t frame) {
-  if (frames_[frame].context.empty()) return;
+  if (RecentFrame(frame).context.empty()) return;
   const std::size_t k = keyframe_frames_.size() - 1;  // detections hang on the latest keyframe
-  const frontend::Pose2 keyframe_pose = frame_filter_poses_[keyframe_frames_[k]].pose;
+  const frontend::Pose2 keyframe_pose = keyframe_fed_poses_[k];
   const frontend::Pose2 estimate = ToPose(solver_->graph().poses[k]);
   const Eigen::Matrix2d r_world = Eigen::Rotation2Dd(estimate.theta_rad).toRotationMatrix();
-  for (const frontend::ContextObservation& o : frames_[frame].context) {
-    const frontend::Pose2 offset = keyframe_pose.Between(PoseAtTime(frame_filter_poses_, frame, o.timestamp_s));
+  for (const frontend::ContextObservation& o : RecentFrame(frame).context) {
+    const frontend::Pose2 offset =
+        keyframe_pose.Between(PoseAtTime(recent_filter_poses_, frame - recent_first_, o.timestamp_s));
     const KeyframeDetection d =
         DetectionInKeyframe(o.position_m, offset, options_.context_noise, options_.detection_floor_m);
     const Eigen::Matrix2d covariance_world = r_world * d.covariance * r_world.transpose();
@@ -172,12 +200,15 @@ void OnlineFusion::AddDetections(std::size_t frame) {
     if (a.new_landmark) {
       ++next_landmark_id_;
       landmark_information_.push_back(Eigen::Matrix2d::Zero());
+      landmark_edges_.emplace_back();
     }
-    landmark_information_[a.track] += covariance_world.inverse();
+    const Eigen::Matrix2d information_world = covariance_world.inverse();
+    landmark_information_[a.track] += information_world;
     const int landmark_id = solver_->graph().landmarks[associator_.tracks()[a.track].vertex].id;
     Se2XyEdge edge{static_cast<int>(k), landmark_id, d.point.x(), d.point.y(), d.covariance.inverse()};
     edge.robust = true;
     const ConstraintId id = solver_->AddConstraint(edge);
+    if (lifelong_) KeepDetectionsBounded(a.track, id, information_world);
     if (a.loop_closure) {
       loop_edges_.push_back({id, true, solves_});
       ++closures_;
@@ -186,20 +217,51 @@ void OnlineFusion::AddDetections(std::size_t frame) {
   }
 }
 
+void OnlineFusion::KeepDetectionsBounded(std::size_t track, ConstraintId id, const Eigen::Matrix2d& information) {
+  auto& edges = landmark_edges_[track];
+  edges.emplace_back(id, information);
+  const std::size_t cap = static_cast<std::size_t>(std::max(2, options_.online_lifelong_detections_per_landmark));
+  if (edges.size() <= cap) return;
+  // The first half is where the landmark was mapped; of the latest, the oldest goes.
+  const auto oldest_latest = edges.begin() + static_cast<std::ptrdiff_t>(cap / 2);
+  solver_->RemoveConstraint(oldest_latest->first);
+  landmark_information_[track] -= oldest_latest->second;
+  edges.erase(oldest_latest);
+}
+
 void OnlineFusion::BuildCompletedSubmap() {
   const std::size_t span = static_cast<std::size_t>(std::max(1, options_.submaps.keyframes));
-  const std::size_t first = submaps_.empty() ? 0 : submaps_.back().last_keyframe;
+  const std::size_t first = next_submap_first_;
   if (keyframe_frames_.size() < first + span + 1) return;
-  const std::vector<std::size_t> keyframes(keyframe_frames_.begin() + static_cast<std::ptrdiff_t>(first),
-                                           keyframe_frames_.begin() + static_cast<std::ptrdiff_t>(first + span + 1));
+  next_submap_first_ = first + span;
+  // A stretch that only came back to views the map holds would be a copy of older submaps.
+  bool new_view = false;
+  for (std::size_t k = first + 1; k <= first + span; ++k) new_view = new_view || keyframe_scans_[k] != nullptr;
+  if (!new_view) return;
+  std::vector<std::size_t> keyframes;  // in recent_frames_
+  for (std::size_t k = first; k <= first + span; ++k) keyframes.push_back(keyframe_frames_[k] - recent_first_);
   SubmapOptions submap_options = options_.submaps;
   submap_options.threads = 1;
   std::vector<Submap> built =
-      BuildSubmaps(frames_, frame_filter_poses_, keyframes, submap_options, grid_options_, insertion_options_);
+      BuildSubmaps(recent_frames_, recent_filter_poses_, keyframes, submap_options, grid_options_, insertion_options_);
   assert(built.size() == 1);
-  built.front().first_keyframe += first;
-  built.front().last_keyframe += first;
+  built.front().first_keyframe = first;
+  built.front().last_keyframe = first + span;
   submaps_.push_back(std::move(built.front()));
+}
+
+void OnlineFusion::DropOldFrames() {
+  if (keyframe_frames_.empty()) return;
+  // The submap being built reads its frames from its first keyframe's on; detections at a
+  // frame read the filter's pose of the frame before.
+  const std::size_t from =
+      options_.scan_closures.enabled ? keyframe_frames_[next_submap_first_] : keyframe_frames_.back();
+  const std::size_t keep_from = from > 0 ? from - 1 : 0;
+  if (keep_from <= recent_first_) return;
+  const auto drop = static_cast<std::ptrdiff_t>(keep_from - recent_first_);
+  recent_frames_.erase(recent_frames_.begin(), recent_frames_.begin() + drop);
+  recent_filter_poses_.erase(recent_filter_poses_.begin(), recent_filter_poses_.begin() + drop);
+  recent_first_ = keep_from;
 }
 
 void OnlineFusion::AddScanClosures(std::size_t k) {
@@ -210,7 +272,7 @@ void OnlineFusion::AddScanClosures(std::size_t k) {
   const std::vector<ClosureCandidate> candidates =
       FindClosureCandidates(submaps_, k, query, travel_, {}, o, [&](std::size_t j) { return ToPose(graph.poses[j]); });
   if (candidates.empty()) return;
-  const mapping::PreparedScan scan = mapping::PrepareScan(frames_[keyframe_frames_[k]].scan, matcher_.options());
+  const mapping::PreparedScan scan = mapping::PrepareScan(RecentFrame(keyframe_frames_[k]).scan, matcher_.options());
   const Eigen::Matrix3d information =
       Eigen::Vector3d(1.0 / (o.sigma_xy_m * o.sigma_xy_m), 1.0 / (o.sigma_xy_m * o.sigma_xy_m),
                       1.0 / (o.sigma_yaw_rad * o.sigma_yaw_rad))
@@ -238,6 +300,9 @@ frontend::Result<bool> OnlineFusion::Solve() {
   // iterations (it stops as soon as it converges); a scheduled solve only follows the new chain.
   GraphOptimizerOptions resolve = options_.solver;
   if (!closure_since_solve_) resolve.max_iterations = options_.resolve_iterations;
+  const std::size_t window = static_cast<std::size_t>(std::max(1, options_.online_lifelong_window_keyframes));
+  const std::size_t keyframes = keyframe_frames_.size();
+  if (lifelong_ && keyframes > window) resolve.hold_poses_below_id = static_cast<int>(keyframes - window);
   resolve.landmark_covariances = false;
   auto solved = solver_->Solve(resolve);
   if (!solved) return solved.error();
@@ -261,8 +326,8 @@ frontend::Result<bool> OnlineFusion::Solve() {
     if (chi2[j++] > limit) {
       solver_->RemoveConstraint(edge.id);
       ++removed_outliers_;
-    } else {
-      kept.push_back(edge);
+    } else if (!lifelong_) {
+      kept.push_back(edge);  // judged again at every solve
     }
   }
   loop_edges_ = std::move(kept);
@@ -272,10 +337,19 @@ frontend::Result<bool> OnlineFusion::Solve() {
   return true;
 }
 
+frontend::Result<bool> OnlineFusion::SolveWhole() {
+  GraphOptimizerOptions whole = options_.solver;
+  whole.landmark_covariances = false;
+  auto solved = solver_->Solve(whole);
+  if (!solved) return solved.error();
+  ++solves_;
+  return true;
+}
+
 frontend::Pose2 OnlineFusion::CorrectedPose() const {
   if (keyframe_frames_.empty()) return {};
   const std::size_t k = keyframe_frames_.size() - 1;
-  const frontend::Pose2 since = frame_filter_poses_[keyframe_frames_[k]].pose.Between(frame_filter_poses_.back().pose);
+  const frontend::Pose2 since = keyframe_fed_poses_[k].Between(last_filter_pose_.pose);
   return ToPose(solver_->graph().poses[k]).Compose(since);
 }
 
@@ -283,7 +357,7 @@ std::vector<frontend::StampedPose> OnlineFusion::KeyframeTrajectory() const {
   std::vector<frontend::StampedPose> trajectory;
   trajectory.reserve(keyframe_frames_.size());
   for (std::size_t k = 0; k < keyframe_frames_.size(); ++k) {
-    trajectory.push_back({frames_[keyframe_frames_[k]].timestamp_s, ToPose(solver_->graph().poses[k])});
+    trajectory.push_back({keyframe_stamps_[k], ToPose(solver_->graph().poses[k])});
   }
   return trajectory;
 }

@@ -9,9 +9,10 @@
 // keeps no frames (SessionOptions::keep_frames), as a robot mapping for hours would run it; a
 // snapshot is taken every 10 s of robot time, as a robot's planner reads the map. Per hour:
 // frames and filter updates, resident and peak memory, the time of an update (mean, median,
-// 90th percentile; processor time), the deepest trajectory tree (Rbpf::HistoryTreeDepth), a snapshot's time, the
-// map's tiles (its area: 64 × 64 cells each), its text landmarks, and the largest distance between a snapshot's
-// pose and the true pose (the map's frame is the world's: the odometry starts at the true start).
+// 90th percentile; processor time, with `fused` the online graph's work on the frame too), the deepest trajectory tree
+// (Rbpf::HistoryTreeDepth), a snapshot's time, the map's tiles (its area: 64 × 64 cells each), its text landmarks, and
+// the largest distance between a snapshot's pose and the true pose (the map's frame is the world's: the odometry starts
+// at the true start); for `fused`, the online graph's keyframes, those that kept their scan (views) and its submaps.
 #include <sys/resource.h>
 #include <time.h>
 #include <unistd.h>
@@ -90,9 +91,7 @@ int main(int argc, char** argv) {
   const auto seed = static_cast<std::uint64_t>(argc > 4 ? std::atoll(argv[4]) : 1);
   if (!(hours > 0.0 && hours <= 1000.0)) return Fail("HOURS must be in (0, 1000]");
   const auto method = contextslam::pipeline::ParseMethod(method_name);
-  if (!method || *method == contextslam::pipeline::Method::kFused) {
-    return Fail("METHOD must be odometry, rbpf or contextslam (the fused graph keeps every frame)");
-  }
+  if (!method) return Fail("METHOD must be odometry, rbpf, contextslam or fused");
   auto world = contextslam::eval::LoadWorld(world_path);
   if (!world) return Fail(world.error().ToString());
   if (world.value().routes.empty()) return Fail(world_path + " has no route");
@@ -114,9 +113,9 @@ int main(int argc, char** argv) {
 
   std::printf("soak: %s, route 0, %zu people, %s, seed %llu, %.1f h of robot time\n", world_path.c_str(),
               store.people(), method_name.c_str(), static_cast<unsigned long long>(seed), hours);
-  std::printf("%4s %8s %8s %8s %9s %9s %8s %9s %9s %9s %7s %9s %6s %6s %6s %7s\n", "hour", "km", "frames", "updates",
-              "rss MB", "peak MB", "peak +%", "update ms", "p50 ms", "p90 ms", "tree", "snap ms", "tiles", "texts",
-              "err m", "wall s");
+  std::printf("%4s %8s %8s %8s %9s %9s %8s %9s %9s %9s %7s %9s %6s %6s %6s %7s %6s %6s %7s\n", "hour", "km", "frames",
+              "updates", "rss MB", "peak MB", "peak +%", "update ms", "p50 ms", "p90 ms", "tree", "snap ms", "tiles",
+              "texts", "err m", "wall s", "keys", "views", "submaps");
   constexpr double kControlStepS = 0.1;
   constexpr double kSnapshotEveryS = 10.0;
   const auto start = Clock::now();
@@ -162,12 +161,13 @@ int main(int argc, char** argv) {
     const contextslam::pipeline::SessionSnapshot last = session.Snapshot();
     const double peak_mb = PeakResidentMb();
     const double growth = hour > 1 ? 100.0 * (peak_mb - previous_peak_mb) / previous_peak_mb : 0.0;
-    std::printf("%4d %8.2f %8zu %8zu %9.1f %9.1f %8.2f %9.2f %9.2f %9.2f %7zu %9.3f %6zu %6zu %6.2f %7.0f\n", hour,
-                store.distance_m() / 1e3, session.frames() - previous_frames,
-                session.filter_updates() - previous_updates, ResidentMb(), peak_mb, growth, Mean(update_ms),
-                Percentile(update_ms, 0.5), Percentile(update_ms, 0.9), max_tree, Mean(snapshot_ms),
-                last.grid.TileCount(), last.landmarks.size(), max_error_m,
-                std::chrono::duration<double>(Clock::now() - start).count());
+    std::printf(
+        "%4d %8.2f %8zu %8zu %9.1f %9.1f %8.2f %9.2f %9.2f %9.2f %7zu %9.3f %6zu %6zu %6.2f %7.0f %6zu %6zu %7zu\n",
+        hour, store.distance_m() / 1e3, session.frames() - previous_frames, session.filter_updates() - previous_updates,
+        ResidentMb(), peak_mb, growth, Mean(update_ms), Percentile(update_ms, 0.5), Percentile(update_ms, 0.9),
+        max_tree, Mean(snapshot_ms), last.grid.TileCount(), last.landmarks.size(), max_error_m,
+        std::chrono::duration<double>(Clock::now() - start).count(), last.fused ? last.trajectory.size() - 1 : 0,
+        last.keyframe_views, last.submaps);
     std::fflush(stdout);
     previous_peak_mb = peak_mb;
     previous_frames = session.frames();

@@ -161,6 +161,10 @@ void VisitBackendFields(Config& c, Visitor& visit) {
   visit("backend.resolve_iterations", c.backend.resolve_iterations);
   visit("backend.online_resolve_every_keyframes", c.backend.online_resolve_every_keyframes);
   visit("backend.online_odometry_edges", c.backend.online_odometry_edges);
+  visit("backend.online_revisit_radius_m", c.backend.online_revisit_radius_m);
+  visit("backend.online_revisit_heading_rad", c.backend.online_revisit_heading_rad);
+  visit("backend.online_lifelong_window_keyframes", c.backend.online_lifelong_window_keyframes);
+  visit("backend.online_lifelong_detections_per_landmark", c.backend.online_lifelong_detections_per_landmark);
   visit("backend.solver.max_iterations", c.backend.solver.max_iterations);
   visit("backend.solver.robust_loss", c.backend.solver.robust_loss);
   visit("backend.solver.robust_scale", c.backend.solver.robust_scale);

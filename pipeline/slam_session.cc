@@ -78,7 +78,6 @@ struct SlamSession::State {
 };
 
 SlamSession::SlamSession(const SessionOptions& options) : options_(options), state_(std::make_unique<State>()) {
-  assert((options_.keep_frames || options_.method != Method::kFused) && "the backend reads every frame");
   if (options_.config.legs.enabled) {
     auto model = frontend::legs::LoadLegModel(options_.config.legs.model);
     if (model) {
@@ -93,9 +92,10 @@ SlamSession::SlamSession(const SessionOptions& options) : options_(options), sta
   if (RunsFilter(options_.method)) {
     state_->filter = std::make_unique<mapping::Rbpf>(FilterOptions(options_));
     if (options_.method == Method::kFused && options_.online_graph) {
-      state_->online =
-          std::make_unique<backend::OnlineFusion>(BackendOptions(options_), state_->filter->matcher(),
-                                                  options_.config.grid, options_.config.insertion, &state_->frames);
+      // A session of hours keeps only the views it has not seen (OnlineFusion, lifelong).
+      state_->online = std::make_unique<backend::OnlineFusion>(BackendOptions(options_), state_->filter->matcher(),
+                                                               options_.config.grid, options_.config.insertion,
+                                                               !options_.keep_frames);
     }
   } else {
     state_->dead_reckoning.emplace(options_.config.grid, options_.config.insertion);
@@ -140,7 +140,7 @@ void SlamSession::AddFrame(frontend::SensorFrame&& frame) {
   if (updated) {
     for (const frontend::StampedPose& p : s.filter->UpdateTrajectory()) update_poses.push_back(p.pose);
   }
-  auto added = s.online->AddFrame(s.filter->CurrentPose(), updated ? &update_poses : nullptr);
+  auto added = s.online->AddFrame(repaired, s.filter->CurrentPose(), updated ? &update_poses : nullptr);
   if (!added) s.online_error = added.error();
 }
 
@@ -179,6 +179,8 @@ SessionSnapshot SlamSession::Snapshot() {
     snapshot.trajectory = online.KeyframeTrajectory();
     snapshot.graph_solves = online.solves();
     snapshot.loop_closures = online.loop_closures();
+    snapshot.keyframe_views = online.keyframe_frames().size() - online.thinned_keyframes();
+    snapshot.submaps = online.submaps();
     snapshot.cross_check = online.cross_check();
     if (!s.fused_grid || s.fused_grid_revision != online.revision()) {
       s.fused_grid.emplace(options_.config.grid);
@@ -186,9 +188,10 @@ SessionSnapshot SlamSession::Snapshot() {
       s.fused_grid_keyframes = 0;
     }
     for (; s.fused_grid_keyframes < snapshot.trajectory.size(); ++s.fused_grid_keyframes) {
-      const std::size_t frame = online.keyframe_frames()[s.fused_grid_keyframes];
-      mapping::InsertScan(snapshot.trajectory[s.fused_grid_keyframes].pose, s.frames[frame].scan,
-                          options_.config.insertion, &*s.fused_grid);
+      const frontend::LaserScan* scan = online.KeyframeScan(s.fused_grid_keyframes);
+      if (scan == nullptr) continue;  // a revisit of a view drawn already
+      mapping::InsertScan(snapshot.trajectory[s.fused_grid_keyframes].pose, *scan, options_.config.insertion,
+                          &*s.fused_grid);
     }
     snapshot.grid = *s.fused_grid;
   }
@@ -208,8 +211,15 @@ frontend::Result<SessionProduct> SlamSession::Finish(const SessionOptions& optio
   if (s.legs_error) return *s.legs_error;
   if (s.frames.empty()) return frontend::InputError{"session", 0, "no laser scan to map"};
   if (s.online_error) return *s.online_error;
-  if (!options_.keep_frames && options.method == Method::kFused) {
+  if (!options_.keep_frames && options.method == Method::kFused && !s.online) {
     return frontend::InputError{"session", 0, "the backend needs every frame, and the session kept none"};
+  }
+  // Without the frames, a fused session's product is its online graph as it stands.
+  std::optional<SessionSnapshot> online_state;
+  if (!options_.keep_frames && options.method == Method::kFused) {
+    // Its re-solves held all but the latest keyframes: the last one moves them all.
+    if (auto solved = s.online->SolveWhole(); !solved) return solved.error();
+    online_state = Snapshot();
   }
   SessionProduct product;
   product.frames = s.frames_fed;
@@ -231,6 +241,13 @@ frontend::Result<SessionProduct> SlamSession::Finish(const SessionOptions& optio
   product.filter_report = filtered.report;
   if (options.method != Method::kFused) return product;
   if (s.online) product.online_report = OnlineReportJson(*s.online);
+  if (online_state) {
+    product.filter = std::move(product.map);
+    product.map = {std::move(online_state->grid), std::move(online_state->trajectory),
+                   std::move(online_state->landmarks), UsesContext(options.method)};
+    product.graph = s.online->graph();
+    return product;
+  }
   auto fused = FuseAndRender(s.frames, filtered.map, s.filter->matcher(), options);
   if (!fused) return fused.error();
   product.filter = std::move(product.map);

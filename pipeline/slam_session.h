@@ -45,8 +45,10 @@ struct SessionOptions {
   // all (what `map` needs). Off, for a robot that maps for hours, the session keeps no frame
   // once the filter has read it, so its memory grows with the area mapped and not with the time
   // (a frame is a few kB); Finish() then gives the filter's map and trajectory as they stand,
-  // the trajectory a pose per filter update and the last frame's.
-  // Not with kFused, whose graph reads the frames.
+  // the trajectory a pose per filter update and the last frame's. With kFused and the online
+  // graph, the graph keeps the scans of the views it has not seen before only (where the robot
+  // returns, the map has them), and Finish() gives its map, keyframes and landmarks as they
+  // stand, the filter's beside them; kFused without the online graph needs every frame.
   bool keep_frames = true;
 };
 
@@ -66,6 +68,8 @@ struct SessionSnapshot {
   bool fused = false;
   std::size_t graph_solves = 0;
   std::size_t loop_closures = 0;
+  std::size_t keyframe_views = 0;  // keyframes that kept their scan (see keep_frames)
+  std::size_t submaps = 0;
   backend::CrossCheck cross_check;  // the filter's keyframes against the graph's, at the last solve
 };
 

@@ -52,6 +52,55 @@ TEST(GraphOptimizerTest, HoldsTheFixedVertexInsteadOfTheFirst) {
   EXPECT_GT(std::hypot(g.poses[0].x_m, g.poses[0].y_m), 0.1);
 }
 
+// A chain of six poses, each edge "1 m ahead", the estimates off by 0.1 m and 0.05 rad a pose;
+// landmark 20 is seen from poses 0 and 1 only, landmark 21 from poses 2 and 3, 0.5 m to either
+// side of the midpoint between them and 1 m to the left.
+PoseGraph OffChain() {
+  PoseGraph g;
+  for (int i = 0; i < 6; ++i) g.poses.push_back({i, 1.0 * i + 0.1 * i, 0.1 * i, 0.05 * i});
+  for (int i = 0; i + 1 < 6; ++i)
+    g.pose_edges.push_back({i, i + 1, 1.0, 0.0, 0.0, 100.0 * Eigen::Matrix3d::Identity()});
+  g.landmarks = {{20, 0.5, 1.2}, {21, 3.0, 1.3}};
+  g.landmark_edges = {{0, 20, 0.5, 1.0, 50.0 * Eigen::Matrix2d::Identity()},
+                      {1, 20, -0.5, 1.0, 50.0 * Eigen::Matrix2d::Identity()},
+                      {2, 21, 0.5, 1.0, 50.0 * Eigen::Matrix2d::Identity()},
+                      {3, 21, -0.5, 1.0, 50.0 * Eigen::Matrix2d::Identity()}};
+  return g;
+}
+
+TEST(GraphOptimizerTest, HeldPosesStayAndTheRestSolvesAgainstThem) {
+  PoseGraph g = OffChain();
+  const PoseGraph before = g;
+  GraphOptimizerOptions options;
+  options.hold_poses_below_id = 3;
+  const auto summary = OptimizeGraph(options, "chain", &g);
+  ASSERT_TRUE(summary.ok()) << summary.error().ToString();
+  ASSERT_TRUE(summary.value().usable) << summary.value().report;
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(g.poses[i].x_m, before.poses[i].x_m) << "held pose " << i;
+    EXPECT_EQ(g.poses[i].y_m, before.poses[i].y_m) << "held pose " << i;
+    EXPECT_EQ(g.poses[i].yaw_rad, before.poses[i].yaw_rad) << "held pose " << i;
+  }
+  // Landmark 20 is seen from held poses only: held. Landmark 21 is seen from pose 3 too: free.
+  EXPECT_EQ(g.landmarks[0].x_m, 0.5);
+  EXPECT_EQ(g.landmarks[0].y_m, 1.2);
+  // Poses 3–5 and landmark 21 agree with their edges from the held pose 2 on: every edge but
+  // the held ones' is met.
+  const Eigen::Vector3d p2(g.poses[2].x_m, g.poses[2].y_m, g.poses[2].yaw_rad);
+  EXPECT_NEAR(g.landmarks[1].x_m, p2.x() + 0.5 * std::cos(p2.z()) - std::sin(p2.z()), 1e-5);
+  EXPECT_NEAR(g.landmarks[1].y_m, p2.y() + 0.5 * std::sin(p2.z()) + std::cos(p2.z()), 1e-5);
+  for (int i = 3; i < 6; ++i) {
+    const double d = i - 2.0;
+    EXPECT_NEAR(g.poses[i].x_m, p2.x() + d * std::cos(p2.z()), 1e-5) << "pose " << i;
+    EXPECT_NEAR(g.poses[i].y_m, p2.y() + d * std::sin(p2.z()), 1e-5) << "pose " << i;
+    EXPECT_NEAR(g.poses[i].yaw_rad, p2.z(), 1e-5) << "pose " << i;
+  }
+  // Without holding, the solve moves the first poses too (pose 0 is the gauge).
+  PoseGraph free = OffChain();
+  ASSERT_TRUE(OptimizeGraph(GraphOptimizerOptions{}, "chain", &free).ok());
+  EXPECT_GT(std::abs(free.poses[2].yaw_rad - before.poses[2].yaw_rad), 0.05);
+}
+
 TEST(GraphOptimizerTest, CauchyLossResistsAWrongLoopClosure) {
   PoseGraph g = SquareWithLandmark();
   g.landmarks.clear();

@@ -217,6 +217,47 @@ TEST(SlamSessionTest, WithoutKeptFramesTheRunIsTheSameAndFinishGivesTheFiltersEs
   EXPECT_EQ(Pgm(forgot.value().map.grid), Pgm(unplaced.grid));
 }
 
+// A fused session of hours keeps no frames either: its online graph keeps the scans of the views
+// it has not seen (tests/backend/online_fusion_test.cc), and Finish() gives the graph's map,
+// keyframes and landmarks as they stand. The sample's robot never comes back to a view it had
+// (within backend.online_revisit_radius_m and _heading_rad), and its graph is shorter than the
+// solve window, so here the session without frames is the one with them, bit for bit.
+TEST(SlamSessionTest, ALifelongFusedSessionFinishesWithItsOnlineGraph) {
+  const std::vector<frontend::SensorFrame> frames = SampleFrames();
+  SessionOptions options;
+  options.method = Method::kFused;
+  SlamSession keeping(options);
+  options.keep_frames = false;
+  SlamSession lifelong(options);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    keeping.AddFrame(frames[i]);
+    lifelong.AddFrame(frames[i]);
+    if (i % 300 != 299) continue;
+    const SessionSnapshot kept = keeping.Snapshot();
+    const SessionSnapshot forgot = lifelong.Snapshot();
+    ASSERT_TRUE(forgot.fused);
+    ASSERT_EQ(forgot.keyframe_views, kept.keyframe_views) << "no view seen twice";
+    ExpectSameTrajectory(forgot.trajectory, kept.trajectory);
+    EXPECT_EQ(Pgm(forgot.grid), Pgm(kept.grid));
+  }
+  const SessionSnapshot last = lifelong.Snapshot();
+  ASSERT_LT(last.trajectory.size(), static_cast<std::size_t>(options.config.backend.online_lifelong_window_keyframes));
+  EXPECT_GT(last.loop_closures, 0u);
+  auto product = lifelong.Finish();
+  ASSERT_TRUE(product) << product.error().ToString();
+  ASSERT_TRUE(product.value().graph.has_value());
+  ASSERT_TRUE(product.value().filter.has_value());
+  EXPECT_FALSE(product.value().online_report.is_null());
+  EXPECT_EQ(product.value().frames, frames.size());
+  // Finish() solved the whole graph once more: the product is the snapshot after it.
+  const SessionSnapshot finished = lifelong.Snapshot();
+  EXPECT_EQ(finished.graph_solves, last.graph_solves + 1);
+  ExpectSameTrajectory(product.value().map.trajectory, finished.trajectory);
+  EXPECT_EQ(Pgm(product.value().map.grid), Pgm(finished.grid));
+  EXPECT_EQ(product.value().map.landmarks.size(), last.landmarks.size());
+  EXPECT_FALSE(last.landmarks.empty());
+}
+
 TEST(SlamSessionTest, SessionsShareAFilterRunWhenOnlyTheirFinishDiffers) {
   SessionOptions fused;
   fused.online_graph = false;
