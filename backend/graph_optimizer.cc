@@ -3,6 +3,7 @@
 #include <cassert>
 #include <map>
 #include <set>
+#include <unordered_map>
 
 #include <ceres/covariance.h>
 #include <ceres/loss_function.h>
@@ -66,19 +67,37 @@ std::string GraphOptimizerOptions::Validate() const {
 }
 
 std::vector<double> EdgeChiSquared(const PoseGraph& graph) {
-  std::map<int, Eigen::Vector3d> poses;
-  std::map<int, Eigen::Vector2d> landmarks;
-  for (const Se2Vertex& v : graph.poses) poses[v.id] = {v.x_m, v.y_m, v.yaw_rad};
-  for (const XyVertex& v : graph.landmarks) landmarks[v.id] = {v.x_m, v.y_m};
+  std::vector<std::size_t> pose_edges(graph.pose_edges.size()), landmark_edges(graph.landmark_edges.size());
+  for (std::size_t i = 0; i < pose_edges.size(); ++i) pose_edges[i] = i;
+  for (std::size_t i = 0; i < landmark_edges.size(); ++i) landmark_edges[i] = i;
+  return EdgeChiSquared(graph, pose_edges, landmark_edges);
+}
+
+std::vector<double> EdgeChiSquared(const PoseGraph& graph, const std::vector<std::size_t>& pose_edges,
+                                   const std::vector<std::size_t>& landmark_edges) {
+  std::unordered_map<int, const Se2Vertex*> poses;
+  std::unordered_map<int, const XyVertex*> landmarks;
+  poses.reserve(graph.poses.size());
+  landmarks.reserve(graph.landmarks.size());
+  for (const Se2Vertex& v : graph.poses) poses.emplace(v.id, &v);
+  for (const XyVertex& v : graph.landmarks) landmarks.emplace(v.id, &v);
+  auto pose = [&](int id) {
+    const Se2Vertex& v = *poses.at(id);
+    return Eigen::Vector3d(v.x_m, v.y_m, v.yaw_rad);
+  };
   std::vector<double> chi2;
-  chi2.reserve(graph.pose_edges.size() + graph.landmark_edges.size());
-  for (const Se2Edge& e : graph.pose_edges) {
+  chi2.reserve(pose_edges.size() + landmark_edges.size());
+  for (const std::size_t i : pose_edges) {
+    const Se2Edge& e = graph.pose_edges[i];
     const RelativePoseResidual residual({e.dx_m, e.dy_m, e.dyaw_rad}, e.information);
-    chi2.push_back(ChiSquared<3>(residual, poses.at(e.from_id).data(), poses.at(e.to_id).data()));
+    chi2.push_back(ChiSquared<3>(residual, pose(e.from_id).data(), pose(e.to_id).data()));
   }
-  for (const Se2XyEdge& e : graph.landmark_edges) {
+  for (const std::size_t i : landmark_edges) {
+    const Se2XyEdge& e = graph.landmark_edges[i];
     const PointInPoseResidual residual({e.x_m, e.y_m}, e.information);
-    chi2.push_back(ChiSquared<2>(residual, poses.at(e.pose_id).data(), landmarks.at(e.landmark_id).data()));
+    const XyVertex& l = *landmarks.at(e.landmark_id);
+    const Eigen::Vector2d landmark(l.x_m, l.y_m);
+    chi2.push_back(ChiSquared<2>(residual, pose(e.pose_id).data(), landmark.data()));
   }
   return chi2;
 }

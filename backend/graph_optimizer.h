@@ -53,6 +53,10 @@ struct OptimizationSummary {
 // Per edge of 'graph', in the order of graph.pose_edges then graph.landmark_edges: the squared
 // Mahalanobis error eᵀΩe (= rᵀr) at the current vertex estimates, without any robust loss.
 std::vector<double> EdgeChiSquared(const PoseGraph& graph);
+// The same for the pose edges and landmark edges at these positions of graph's lists, in that
+// order.
+std::vector<double> EdgeChiSquared(const PoseGraph& graph, const std::vector<std::size_t>& pose_edges,
+                                   const std::vector<std::size_t>& landmark_edges);
 
 // Optimizes 'graph' in place with Ceres: a RelativePoseResidual per EDGE_SE2, a
 // PointInPoseResidual per EDGE_SE2_XY, each pose's yaw on the angle manifold

@@ -76,13 +76,32 @@ frontend::Result<OptimizationSummary> CeresGraphSolver::Solve(const GraphOptimiz
 }
 
 std::vector<double> CeresGraphSolver::ChiSquared(const std::vector<ConstraintId>& ids) const {
-  const std::vector<double> all = EdgeChiSquared(graph_);  // pose edges, then landmark edges
-  std::vector<double> chi2;
-  chi2.reserve(ids.size());
-  for (const ConstraintId id : ids) {
+  // Only the edges asked for: a long run's graph is large, and a few are judged at a time.
+  std::vector<std::size_t> pose_edges, landmark_edges;
+  std::vector<int> where(ids.size(), -1);  // position in the result of EdgeChiSquared, or none
+  for (std::size_t i = 0; i < ids.size(); ++i) {
     bool landmark = false;
     std::size_t index = 0;
-    chi2.push_back(Locate(id, &landmark, &index) ? all[landmark ? graph_.pose_edges.size() + index : index] : 0.0);
+    if (!Locate(ids[i], &landmark, &index)) continue;
+    if (landmark) {
+      where[i] = -2 - static_cast<int>(landmark_edges.size());
+      landmark_edges.push_back(index);
+    } else {
+      where[i] = static_cast<int>(pose_edges.size());
+      pose_edges.push_back(index);
+    }
+  }
+  const std::vector<double> found = EdgeChiSquared(graph_, pose_edges, landmark_edges);
+  std::vector<double> chi2;
+  chi2.reserve(ids.size());
+  for (const int w : where) {
+    if (w == -1) {
+      chi2.push_back(0.0);
+    } else if (w >= 0) {
+      chi2.push_back(found[static_cast<std::size_t>(w)]);
+    } else {
+      chi2.push_back(found[pose_edges.size() + static_cast<std::size_t>(-2 - w)]);
+    }
   }
   return chi2;
 }
