@@ -9,11 +9,13 @@ Association ContextAssociator::Associate(const std::string& text, const Eigen::V
                                          PoseGraph* graph) {
   Association best;
   bool found = false;
+  bool near_same_text = false;
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     const LandmarkTrack& track = tracks_[i];
     if (track.text != text) continue;
     const XyVertex& landmark = graph->landmarks[track.vertex];
     const Eigen::Vector2d innovation = point_world - Eigen::Vector2d(landmark.x_m, landmark.y_m);
+    near_same_text = near_same_text || innovation.norm() < options_.new_landmark_min_separation_m;
     // The landmark's own uncertainty: about one detection's, averaged over its observations.
     const double drift = options_.drift_per_m * (travel_m - track.last_seen_travel_m);
     const Eigen::Matrix2d s =
@@ -23,6 +25,10 @@ Association ContextAssociator::Associate(const std::string& text, const Eigen::V
     found = true;
     best.track = i;
     best.mahalanobis_squared = d2;
+  }
+  if (!found && near_same_text) {
+    best.dropped = true;
+    return best;
   }
   if (!found) {
     graph->landmarks.push_back({new_vertex_id, point_world.x(), point_world.y()});
@@ -48,6 +54,9 @@ std::string ContextAssociationOptions::Validate() const {
   if (!(gate_mahalanobis_squared > 0.0)) return "gate_mahalanobis_squared must be positive";
   if (!(drift_per_m >= 0.0)) return "drift_per_m must not be negative";
   if (!(loop_min_distance_m >= 0.0)) return "loop_min_distance_m must not be negative";
+  if (!(new_landmark_min_separation_m >= 0.0 && new_landmark_min_separation_m <= 100.0)) {
+    return "new_landmark_min_separation_m must lie in [0, 100]";
+  }
   return "";
 }
 

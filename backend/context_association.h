@@ -22,6 +22,11 @@ struct ContextAssociationOptions {
   // A re-observation after travelling at least this far since the landmark was last seen is a
   // loop closure.
   double loop_min_distance_m = 10.0;
+  // A detection that no landmark's gate takes, within this distance of a landmark of its text,
+  // makes no new landmark and is dropped (Association::dropped): the estimate has drifted from
+  // where the sign was mapped, and a second copy of it would stay. 0: every such detection
+  // makes a landmark, so that two signs of one text a step apart stay two.
+  double new_landmark_min_separation_m = 0.0;
 
   // Empty when valid, else "<field> <reason>" (the field's path within this struct).
   std::string Validate() const;
@@ -39,6 +44,7 @@ struct Association {
   std::size_t track = 0;  // index into the associator's tracks
   bool new_landmark = false;
   bool loop_closure = false;
+  bool dropped = false;              // neither associated nor new (new_landmark_min_separation_m): no track
   double mahalanobis_squared = 0.0;  // of the chosen landmark (0 for a new one)
 };
 

@@ -77,6 +77,11 @@ struct FusionOptions {
   // And each of its landmarks keeps at most this many detection edges: the first half, where it
   // was mapped, and the latest (a sign passed every lap would otherwise add edges for ever).
   int online_lifelong_detections_per_landmark = 40;
+  // And a detection that no landmark's gate takes, this close to a landmark of its text, makes no
+  // new landmark (ContextAssociationOptions::new_landmark_min_separation_m): with the past held,
+  // the window's drift from where a sign was mapped would otherwise copy the sign lap after lap.
+  // The filter's rbpf.context.min_same_text_separation_m.
+  double online_lifelong_same_text_separation_m = 1.0;
   // The loss on loop-closure edges (context and scan); the relative-pose edges have none.
   GraphOptimizerOptions solver = [] {
     GraphOptimizerOptions o;

@@ -27,6 +27,9 @@ std::string FusionOptions::Validate() const {
     return "online_revisit_heading_rad must lie in [0, 3.15]";
   if (online_lifelong_window_keyframes < 1) return "online_lifelong_window_keyframes must be at least 1";
   if (online_lifelong_detections_per_landmark < 2) return "online_lifelong_detections_per_landmark must be at least 2";
+  if (!(online_lifelong_same_text_separation_m >= 0.0 && online_lifelong_same_text_separation_m <= 100.0)) {
+    return "online_lifelong_same_text_separation_m must lie in [0, 100]";
+  }
   if (std::string invalid = solver.Validate(); !invalid.empty()) return "solver." + invalid;
   if (!(outlier_chi2_pose > 0.0)) return "outlier_chi2_pose must be positive";
   if (!(outlier_chi2_landmark > 0.0)) return "outlier_chi2_landmark must be positive";

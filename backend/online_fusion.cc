@@ -43,7 +43,11 @@ OnlineFusion::OnlineFusion(const FusionOptions& options, const mapping::ScanMatc
       insertion_options_(insertion_options),
       lifelong_(lifelong),
       solver_(solver ? std::move(solver) : std::make_unique<CeresGraphSolver>("online graph")),
-      associator_(options.context) {
+      associator_([&] {
+        ContextAssociationOptions context = options.context;
+        if (lifelong) context.new_landmark_min_separation_m = options.online_lifelong_same_text_separation_m;
+        return context;
+      }()) {
   options_.odometry_edges = options.online_odometry_edges;
 }
 
@@ -197,6 +201,7 @@ void OnlineFusion::AddDetections(std::size_t frame) {
     const Eigen::Matrix2d covariance_world = r_world * d.covariance * r_world.transpose();
     const Association a = associator_.Associate(o.text, estimate.TransformPoint(d.point), covariance_world, travel_[k],
                                                 next_landmark_id_, &solver_->graph());
+    if (a.dropped) continue;
     if (a.new_landmark) {
       ++next_landmark_id_;
       landmark_information_.push_back(Eigen::Matrix2d::Zero());
@@ -234,10 +239,10 @@ void OnlineFusion::BuildCompletedSubmap() {
   const std::size_t first = next_submap_first_;
   if (keyframe_frames_.size() < first + span + 1) return;
   next_submap_first_ = first + span;
-  // A stretch that only came back to views the map holds would be a copy of older submaps.
-  bool new_view = false;
-  for (std::size_t k = first + 1; k <= first + span; ++k) new_view = new_view || keyframe_scans_[k] != nullptr;
-  if (!new_view) return;
+  // A stretch that mostly came back to views the map holds would be a copy of older submaps.
+  std::size_t new_views = 0;
+  for (std::size_t k = first + 1; k <= first + span; ++k) new_views += keyframe_scans_[k] != nullptr ? 1 : 0;
+  if (2 * new_views <= span) return;
   std::vector<std::size_t> keyframes;  // in recent_frames_
   for (std::size_t k = first; k <= first + span; ++k) keyframes.push_back(keyframe_frames_[k] - recent_first_);
   SubmapOptions submap_options = options_.submaps;

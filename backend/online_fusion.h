@@ -18,7 +18,8 @@
 // It keeps what it reads of the frames itself: the frames since the submap it is building, and
 // each keyframe's scan. Lifelong (a robot mapping for hours), it bounds what grows with time:
 // a keyframe that comes back to where an older keyframe kept its scan keeps none (it stays in
-// the graph, but is not drawn and goes into no submap), so memory grows with the area seen; and
+// the graph, but is not drawn), and a submap is built only where most of its keyframes kept
+// theirs, so memory grows with the area seen; and
 // its re-solves move only the latest keyframes (FusionOptions::online_lifelong_window_keyframes),
 // and a landmark keeps a bounded number of its detections
 // (FusionOptions::online_lifelong_detections_per_landmark), so their cost does not grow with the

@@ -156,6 +156,7 @@ void VisitBackendFields(Config& c, Visitor& visit) {
   visit("backend.context.gate_mahalanobis_squared", c.backend.context.gate_mahalanobis_squared);
   visit("backend.context.drift_per_m", c.backend.context.drift_per_m);
   visit("backend.context.loop_min_distance_m", c.backend.context.loop_min_distance_m);
+  visit("backend.context.new_landmark_min_separation_m", c.backend.context.new_landmark_min_separation_m);
   visit("backend.detection_floor_m", c.backend.detection_floor_m);
   visit("backend.resolve_every_keyframes", c.backend.resolve_every_keyframes);
   visit("backend.resolve_iterations", c.backend.resolve_iterations);
@@ -165,6 +166,7 @@ void VisitBackendFields(Config& c, Visitor& visit) {
   visit("backend.online_revisit_heading_rad", c.backend.online_revisit_heading_rad);
   visit("backend.online_lifelong_window_keyframes", c.backend.online_lifelong_window_keyframes);
   visit("backend.online_lifelong_detections_per_landmark", c.backend.online_lifelong_detections_per_landmark);
+  visit("backend.online_lifelong_same_text_separation_m", c.backend.online_lifelong_same_text_separation_m);
   visit("backend.solver.max_iterations", c.backend.solver.max_iterations);
   visit("backend.solver.robust_loss", c.backend.solver.robust_loss);
   visit("backend.solver.robust_scale", c.backend.solver.robust_scale);

@@ -47,5 +47,30 @@ TEST(ContextAssociationTest, ASignReReadAfterAnExcursionClosesTheLoopDespiteTheD
   EXPECT_TRUE(rigid.Associate("EXIT", {0.6, 0.0}, kDetection, 40.0, 101, &other).new_landmark);
 }
 
+// With a minimum separation, a reading the gates refuse near a landmark of its text is dropped
+// instead of copying the sign; one farther away is still a second sign.
+TEST(ContextAssociationTest, AMinimumSeparationDropsAReadingNearItsTextInsteadOfCopyingTheSign) {
+  ContextAssociationOptions options;
+  options.drift_per_m = 0.0;
+  options.new_landmark_min_separation_m = 1.0;
+  ContextAssociator associator(options);
+  PoseGraph graph;
+  ASSERT_TRUE(associator.Associate("EXIT", {0.0, 0.0}, kDetection, 0.0, 100, &graph).new_landmark);
+  const Association near = associator.Associate("EXIT", {0.6, 0.0}, kDetection, 1.0, 101, &graph);
+  EXPECT_TRUE(near.dropped) << "0.6 m off with σ = 0.1 m: outside the gate, inside the separation";
+  EXPECT_FALSE(near.new_landmark);
+  EXPECT_EQ(associator.tracks().size(), 1u);
+  EXPECT_EQ(graph.landmarks.size(), 1u);
+  EXPECT_EQ(associator.tracks()[0].observations, 1) << "a dropped reading is not an observation";
+  EXPECT_TRUE(associator.Associate("EXIT", {1.5, 0.0}, kDetection, 2.0, 101, &graph).new_landmark);
+  EXPECT_TRUE(associator.Associate("RICE", {0.6, 0.0}, kDetection, 3.0, 102, &graph).new_landmark)
+      << "another text is never dropped";
+  // Without it (the default), the reading 0.6 m off is a second EXIT.
+  ContextAssociator plain(ContextAssociationOptions{});
+  PoseGraph other;
+  plain.Associate("EXIT", {0.0, 0.0}, kDetection, 0.0, 100, &other);
+  EXPECT_TRUE(plain.Associate("EXIT", {0.6, 0.0}, kDetection, 1.0, 101, &other).new_landmark);
+}
+
 }  // namespace
 }  // namespace contextslam::backend

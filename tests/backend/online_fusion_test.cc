@@ -267,8 +267,8 @@ TEST_F(RevisitThinningTest, KeyframesThatComeBackToSeenViewsKeepNoScanAndMakeNoS
   for (std::size_t k = 0; k < first_lap; ++k) EXPECT_NE(thinned.KeyframeScan(k), nullptr) << "lap 1, keyframe " << k;
   for (std::size_t k = first_lap; k < keyframes; ++k) EXPECT_EQ(thinned.KeyframeScan(k), nullptr) << "keyframe " << k;
   EXPECT_EQ(thinned.thinned_keyframes(), keyframes - first_lap);
-  // Submaps of 20 keyframes: [0, 20] and [20, 40] hold first-lap views, [40, 60] and [60, 80]
-  // none.
+  // Submaps of 20 keyframes: [0, 20] holds first-lap views only, [20, 40] twelve of twenty
+  // (more than half: built), [40, 60] and [60, 80] none.
   EXPECT_EQ(thinned.submaps(), 2u);
 
   OnlineFusion keeping(options_, matcher_, {}, {});

@@ -221,11 +221,14 @@ TEST(SlamSessionTest, WithoutKeptFramesTheRunIsTheSameAndFinishGivesTheFiltersEs
 // it has not seen (tests/backend/online_fusion_test.cc), and Finish() gives the graph's map,
 // keyframes and landmarks as they stand. The sample's robot never comes back to a view it had
 // (within backend.online_revisit_radius_m and _heading_rad), and its graph is shorter than the
-// solve window, so here the session without frames is the one with them, bit for bit.
+// solve window, so here the session without frames is the one with them, bit for bit, given the
+// same association (the lifelong graph drops readings near a landmark of their text).
 TEST(SlamSessionTest, ALifelongFusedSessionFinishesWithItsOnlineGraph) {
   const std::vector<frontend::SensorFrame> frames = SampleFrames();
   SessionOptions options;
   options.method = Method::kFused;
+  options.config.backend.context.new_landmark_min_separation_m =
+      options.config.backend.online_lifelong_same_text_separation_m;
   SlamSession keeping(options);
   options.keep_frames = false;
   SlamSession lifelong(options);
