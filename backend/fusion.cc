@@ -169,6 +169,7 @@ class GraphBuilder {
       const Association a =
           associator_.Associate(o.text, estimate.TransformPoint(point), r_world * covariance * r_world.transpose(),
                                 travel_[k], next_landmark_id_, &graph_);
+      if (a.dropped) continue;  // ContextAssociationOptions::new_landmark_min_separation_m
       if (a.new_landmark) ++next_landmark_id_;
       const int landmark_id = graph_.landmarks[associator_.tracks()[a.track].vertex].id;
       Se2XyEdge edge{static_cast<int>(k), landmark_id, point.x(), point.y(), covariance.inverse()};

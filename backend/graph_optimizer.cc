@@ -126,7 +126,7 @@ frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions&
 
   // Held poses (hold_poses_below_id), and the landmarks that only held poses see.
   const int hold_below = options.hold_poses_below_id;
-  auto held = [&](int pose_id) { return pose_id < hold_below; };
+  auto held = [&](int pose_id) { return hold_below > 0 && pose_id < hold_below; };
   std::set<int> seen_landmarks;  // by a pose that is not held
   if (hold_below > 0) {
     for (const Se2XyEdge& e : graph->landmark_edges) {
@@ -150,12 +150,12 @@ frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions&
   // The problem owns the manifold only once a block uses it: none is made for a graph of
   // landmarks alone.
   // Held vertices are blocks only where a kept edge reads them, and constant there.
-  if (!poses.empty()) {
-    ceres::Manifold* pose_manifold = PoseManifold::Create();
-    for (auto& [id, pose] : poses) {
-      if (!held(id) || problem.HasParameterBlock(pose)) problem.AddParameterBlock(pose, 3, pose_manifold);
-      if (held(id) && problem.HasParameterBlock(pose)) problem.SetParameterBlockConstant(pose);
-    }
+  ceres::Manifold* pose_manifold = nullptr;
+  for (auto& [id, pose] : poses) {
+    if (held(id) && !problem.HasParameterBlock(pose)) continue;
+    if (pose_manifold == nullptr) pose_manifold = PoseManifold::Create();
+    problem.AddParameterBlock(pose, 3, pose_manifold);
+    if (held(id)) problem.SetParameterBlockConstant(pose);
   }
   for (auto& [id, landmark] : landmarks) {
     if (!held_landmark(id)) problem.AddParameterBlock(landmark, 2);
@@ -167,7 +167,7 @@ frontend::Result<OptimizationSummary> OptimizeGraph(const GraphOptimizerOptions&
       problem.SetParameterBlockConstant(landmarks.at(id));
     }
   }
-  if (graph->fixed_ids.empty() && !graph->poses.empty() && hold_below <= graph->poses.front().id) {
+  if (graph->fixed_ids.empty() && !graph->poses.empty() && !held(graph->poses.front().id)) {
     problem.SetParameterBlockConstant(poses.at(graph->poses.front().id));  // the gauge
   }
 

@@ -27,10 +27,10 @@ struct GraphOptimizerOptions {
   double robust_scale = 1.0;  // 'a' above, in whitened units (standard deviations)
   // Also estimate each landmark's marginal covariance at the solution (ceres::Covariance).
   bool landmark_covariances = false;
-  // Poses whose id is below this are held where they are and the edges between held vertices
-  // left out (a landmark whose every edge goes to a held pose is held too): a solve of the
-  // recent part of the graph only, against the rest, whose cost does not grow with the whole
-  // graph. 0: every vertex is free but the fixed ones.
+  // Above 0, poses whose id is below this are held where they are and the edges between held
+  // vertices left out (a landmark whose every edge goes to a held pose is held too): the solver
+  // works on the recent part of the graph only, against the rest (the graph is still read and
+  // checked whole). 0: every vertex is free but the fixed ones.
   int hold_poses_below_id = 0;
 
   // Empty when valid, else "<field> <reason>".

@@ -229,9 +229,14 @@ void OnlineFusion::KeepDetectionsBounded(std::size_t track, ConstraintId id, con
   if (edges.size() <= cap) return;
   // The first half is where the landmark was mapped; of the latest, the oldest goes.
   const auto oldest_latest = edges.begin() + static_cast<std::ptrdiff_t>(cap / 2);
-  solver_->RemoveConstraint(oldest_latest->first);
+  const ConstraintId removed = oldest_latest->first;
+  solver_->RemoveConstraint(removed);
   landmark_information_[track] -= oldest_latest->second;
   edges.erase(oldest_latest);
+  // A loop edge waiting to be judged is gone, not accepted.
+  loop_edges_.erase(
+      std::remove_if(loop_edges_.begin(), loop_edges_.end(), [removed](const LoopEdge& e) { return e.id == removed; }),
+      loop_edges_.end());
 }
 
 void OnlineFusion::BuildCompletedSubmap() {
@@ -331,6 +336,13 @@ frontend::Result<bool> OnlineFusion::Solve() {
     if (chi2[j++] > limit) {
       solver_->RemoveConstraint(edge.id);
       ++removed_outliers_;
+      if (lifelong_ && edge.landmark) {
+        for (auto& track_edges : landmark_edges_) {  // the cap counts live edges only
+          track_edges.erase(std::remove_if(track_edges.begin(), track_edges.end(),
+                                           [&](const auto& kept) { return kept.first == edge.id; }),
+                            track_edges.end());
+        }
+      }
     } else if (!lifelong_) {
       kept.push_back(edge);  // judged again at every solve
     }
