@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "search/aisles.h"
 
@@ -21,27 +23,55 @@ double Overlap(const Aisle& a, const Aisle& b) {
   return std::min(std::max(t0, t1), length) - std::max(std::min(t0, t1), 0.0);
 }
 
+// 'detected' as remembered: its entrances stretched along its centre line over the extent
+// 'before' was remembered with. A map that shows an aisle in pieces for a while (a patch not
+// yet seen across it) then does not shrink the aisle's memory, and the whole aisle, seen again,
+// overlaps it most.
+Aisle Remembered(const Aisle& detected, const Aisle& before) {
+  Aisle remembered = detected;
+  const Eigen::Vector2d along = detected.entrance_b_m - detected.entrance_a_m;
+  const double length = along.norm();
+  if (length <= 0.0) return remembered;
+  const Eigen::Vector2d d = along / length;
+  const double t0 = (before.entrance_a_m - detected.entrance_a_m).dot(d);
+  const double t1 = (before.entrance_b_m - detected.entrance_a_m).dot(d);
+  remembered.entrance_a_m = detected.entrance_a_m + std::min({0.0, t0, t1}) * d;
+  remembered.entrance_b_m = detected.entrance_a_m + std::max({length, t0, t1}) * d;
+  return remembered;
+}
+
 }  // namespace
 
 const std::vector<Aisle>& AisleTracker::Update(const GridRaster& raster,
                                                const std::vector<mapping::ContextLandmark>& landmarks) {
   aisles_ = DetectAisles(raster, landmarks, options_);
-  std::vector<bool> taken(seen_.size(), false);
-  for (Aisle& aisle : aisles_) {
-    int best = -1;
-    double best_overlap = 0.0;
-    for (std::size_t i = 0; i < seen_.size(); ++i) {
-      const double overlap = taken[i] ? -1.0 : Overlap(seen_[i], aisle);
-      if (overlap > best_overlap) best = static_cast<int>(i), best_overlap = overlap;
+  // Largest overlaps first: when a map shows one aisle in two pieces, the larger keeps its id
+  // whatever order the detection lists them in.
+  std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;  // overlap, aisle, seen
+  for (std::size_t a = 0; a < aisles_.size(); ++a) {
+    for (std::size_t s = 0; s < seen_.size(); ++s) {
+      const double overlap = Overlap(seen_[s], aisles_[a]);
+      if (overlap > 0.0) pairs.emplace_back(overlap, a, s);
     }
-    if (best >= 0) {
-      taken[best] = true;
-      aisle.id = seen_[best].id;
-      seen_[best] = aisle;
+  }
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const auto& x, const auto& y) { return std::get<0>(x) > std::get<0>(y); });
+  std::vector<int> match(aisles_.size(), -1);
+  std::vector<bool> taken(seen_.size(), false);
+  for (const auto& [overlap, a, s] : pairs) {
+    if (match[a] >= 0 || taken[s]) continue;
+    match[a] = static_cast<int>(s);
+    taken[s] = true;
+  }
+  for (std::size_t a = 0; a < aisles_.size(); ++a) {
+    Aisle& aisle = aisles_[a];
+    if (match[a] >= 0) {
+      Aisle& before = seen_[static_cast<std::size_t>(match[a])];
+      aisle.id = before.id;
+      before = Remembered(aisle, before);
     } else {
       aisle.id = next_id_++;
       seen_.push_back(aisle);
-      taken.push_back(true);
     }
   }
   return aisles_;

@@ -43,8 +43,9 @@ std::vector<Aisle> DetectAisles(const GridRaster& raster, const std::vector<mapp
 
 // Keeps aisle ids stable across detections on a growing map: an aisle that overlaps one found
 // before (parallel centre lines, less than half a width apart, overlapping along their length)
-// keeps its id; new ones get the next id. An aisle missing from one detection and found again
-// later gets its old id back.
+// keeps its id (the largest overlaps are matched first); new ones get the next id. An aisle
+// missing from one detection and found again later gets its old id back, and one seen in pieces
+// for a while keeps its id in the largest piece and gets it back once seen whole.
 class AisleTracker {
  public:
   explicit AisleTracker(const AisleOptions& options = {}) : options_(options) {}
@@ -54,7 +55,9 @@ class AisleTracker {
  private:
   AisleOptions options_;
   std::vector<Aisle> aisles_;
-  std::vector<Aisle> seen_;  // the latest shape of every aisle ever found, by id
+  // Every aisle ever found, by id: its latest shape, stretched along its line over the longest
+  // extent it was seen with.
+  std::vector<Aisle> seen_;
   int next_id_ = 0;
 };
 

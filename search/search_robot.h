@@ -138,8 +138,9 @@ class SearchRobot {
     int aisle_id = -1;
     Eigen::Vector2d near_m, far_m;  // the centre line's ends, the robot entering at near
     double width_m = 0.0;
-    int leg = 0;           // 0: to the first lane, 1: along it, 2: across, 3: back along the second
-    bool entered = false;  // the robot reached the first lane: the search has begun
+    int leg = 0;            // 0: to the first lane, 1: along it, 2: across, 3: back along the second
+    bool entered = false;   // the robot reached the first lane: the search has begun
+    bool reversed = false;  // the first lane's start was out of reach: entering at the other end
   };
   Eigen::Vector2d SearchLegTarget(const AisleSearchPlan& plan, int leg) const;
   bool StartSearchLeg(const frontend::Pose2& pose);

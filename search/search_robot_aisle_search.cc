@@ -26,10 +26,12 @@ bool SearchRobot::StartAisleSearch(int aisle_id, double time_s, const frontend::
   plan.aisle_id = aisle_id;
   plan.near_m = aisle->entrance_a_m;
   plan.far_m = aisle->entrance_b_m;
-  if (field.DistanceM(Snapped(*map_, plan.far_m)) < field.DistanceM(Snapped(*map_, plan.near_m))) {
-    std::swap(plan.near_m, plan.far_m);
-  }
   plan.width_m = aisle->width_m;
+  // The robot enters where the first lane's start is nearest by path (an end whose lane start
+  // lies in unmapped space would leave that lane undriven).
+  AisleSearchPlan reversed = plan;
+  std::swap(reversed.near_m, reversed.far_m);
+  if (field.DistanceM(SearchLegTarget(reversed, 0)) < field.DistanceM(SearchLegTarget(plan, 0))) plan = reversed;
   search_plan_ = plan;
   Note("search aisle " + std::to_string(aisle_id) + ": from " + Point(plan.near_m) + " to " + Point(plan.far_m) +
        " along one shelf and back along the other");
@@ -85,6 +87,14 @@ bool SearchRobot::StartSearchLeg(const frontend::Pose2& pose) {
     if (DriveTo(SearchLegTarget(*search_plan_, search_plan_->leg), pose)) return true;
     Note("search aisle " + std::to_string(search_plan_->aisle_id) + ": no path to " +
          Point(SearchLegTarget(*search_plan_, search_plan_->leg)));
+    if (search_plan_->leg == 0 && !search_plan_->reversed) {
+      // Entering at the other end still drives both lanes; skipping the first leg would not.
+      std::swap(search_plan_->near_m, search_plan_->far_m);
+      search_plan_->reversed = true;
+      Note("search aisle " + std::to_string(search_plan_->aisle_id) + ": entering at " + Point(search_plan_->near_m) +
+           " instead");
+      --search_plan_->leg;
+    }
   }
   return false;
 }

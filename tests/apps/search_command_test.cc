@@ -91,6 +91,27 @@ TEST(SearchCommandTest, SearchTableRunsEveryTrialAndPrintsTheTable) {
   EXPECT_FALSE(std::filesystem::exists(dir.File("bad/trials/context-01-1")));
 }
 
+// The grocery store, seed 1: the middle aisle, which holds all four products, is found while
+// its far end's lanes lie in unmapped space, and the map shows it in two pieces for a while.
+// Entered at its other end, and kept under one id, it is searched once for all four.
+TEST(SearchCommandTest, InTheGroceryStoreEveryProductIsFoundAtItsFirstSearch) {
+  testing::TempDir dir;
+  const std::string out = dir.File("grocery");
+  const RunResult run = RunContextslam("search " + kWorlds +
+                                       "grocery-store.yaml --products crackers,cereal,granola,honey --seed 1 "
+                                       "--people 0 -o " +
+                                       out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const nlohmann::json result = ReadJson(out + "/search.json");
+  ASSERT_FALSE(result.is_discarded());
+  ASSERT_EQ(result["products"].size(), 4u);
+  for (const auto& product : result["products"]) {
+    EXPECT_TRUE(product["found"].get<bool>()) << product.dump();
+    EXPECT_EQ(product["attempts"].get<int>(), 1) << product.dump();
+  }
+  EXPECT_EQ(result["collisions"].get<int>(), 0);
+}
+
 TEST(SearchCommandTest, RejectsAProductTheCatalogDoesNotHave) {
   testing::TempDir dir;
   const RunResult run =

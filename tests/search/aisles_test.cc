@@ -140,5 +140,31 @@ TEST(AisleTracker, KeepsIdsAsTheMapGrows) {
   EXPECT_NE(third[0].id, third[1].id);
 }
 
+TEST(AisleTracker, AnAisleSeenInPiecesKeepsItsIdAndGetsItBackWhenSeenWhole) {
+  AisleTracker tracker;
+  const std::vector<Aisle> whole = tracker.Update(TwoAisleStore(), {});
+  ASSERT_EQ(whole.size(), 2u);
+  const int upper_id = whole[1].id;
+  // A patch not yet seen across the upper aisle splits it: 3.5 m and 4.75 m pieces, the shorter
+  // at the front.
+  GridRaster split = TwoAisleStore();
+  Fill(&split, 62, 98, 130, 145, kUnknown);
+  const std::vector<Aisle> pieces = tracker.Update(split, {});
+  const Aisle* longer = nullptr;
+  int upper_pieces = 0;
+  for (const Aisle& aisle : pieces) {
+    if (std::abs((aisle.entrance_a_m.y() + aisle.entrance_b_m.y()) / 2.0 - kUpperAisleY) > 0.1) continue;
+    ++upper_pieces;
+    if (longer == nullptr || aisle.length_m > longer->length_m) longer = &aisle;
+  }
+  ASSERT_EQ(upper_pieces, 2);
+  EXPECT_EQ(longer->id, upper_id);  // the larger piece, whatever the detection's order
+  // Seen whole again, it overlaps its remembered extent more than the smaller piece's.
+  const std::vector<Aisle> again = tracker.Update(TwoAisleStore(), {});
+  ASSERT_EQ(again.size(), 2u);
+  EXPECT_EQ(again[1].id, upper_id);
+  EXPECT_EQ(again[0].id, whole[0].id);
+}
+
 }  // namespace
 }  // namespace contextslam::search
