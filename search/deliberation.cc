@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <tuple>
 
 namespace contextslam::search {
 
@@ -116,7 +117,7 @@ const AisleStatus* Deliberation::Find(const DeliberationInput& input, int aisle_
 
 int Deliberation::NearestAisle(const DeliberationInput& input, AisleFilter filter) const {
   int best = -1;
-  std::pair<int, double> best_key(std::numeric_limits<int>::max(), 0.0);
+  std::tuple<int, bool, double> best_key(std::numeric_limits<int>::max(), false, 0.0);
   for (const AisleStatus& aisle : input.aisles) {
     const int searches = Searches(aisle);
     if (searches >= options_.max_searches_per_aisle) continue;
@@ -124,7 +125,10 @@ int Deliberation::NearestAisle(const DeliberationInput& input, AisleFilter filte
     if (filter == AisleFilter::kUnsearched && searches > 0) continue;
     // An aisle of interest is searched again at once (Section 3.6.3), so only distance counts
     // among them; otherwise the least searched first, so that a second round waits for the first.
-    const std::pair<int, double> key(filter == AisleFilter::kOfInterest ? 0 : searches, aisle.travel_m);
+    // With nothing of interest left, an aisle whose signs were not read (or say nothing of
+    // categories) may still hold anything, and goes before one whose signs name other things.
+    const std::tuple<int, bool, double> key(filter == AisleFilter::kOfInterest ? 0 : searches,
+                                            filter == AisleFilter::kUnsearched && aisle.ruled_out, aisle.travel_m);
     if (best < 0 || key < best_key) best = aisle.id, best_key = key;
   }
   return best;

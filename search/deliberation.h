@@ -24,8 +24,11 @@ std::optional<SearchStrategy> ParseSearchStrategy(const std::string& name);
 struct AisleStatus {
   int id = -1;
   bool of_interest = false;  // may hold a product still wanted (context strategy)
-  int searches = 0;          // times searched so far
-  double travel_m = 0.0;     // estimated path length from the robot to its nearer entrance
+  // Its signs name categories of the catalog, none of a product still wanted: read and found
+  // to hold other things (context strategy).
+  bool ruled_out = false;
+  int searches = 0;       // times searched so far
+  double travel_m = 0.0;  // estimated path length from the robot to its nearer entrance
 };
 
 // Everything the deliberation decides on, at one step.
@@ -77,7 +80,8 @@ class Deliberation {
   static const AisleStatus* Find(const DeliberationInput& input, int aisle_id);
   enum class AisleFilter { kOfInterest, kUnsearched, kAny };
   // The nearest aisle searched fewer than max_searches_per_aisle times that passes 'filter'
-  // (for kAny and kUnsearched the least searched first), or -1.
+  // (for kAny and kUnsearched the least searched first; for kUnsearched those whose signs were not
+  // ruled out before those whose were), or -1.
   int NearestAisle(const DeliberationInput& input, AisleFilter filter) const;
   // The aisle the strategy searches next from Explore, or -1 (explore on, or finish); sets
   // next_reason_.

@@ -119,6 +119,18 @@ std::vector<std::string> LikelyCategories(const ProductCatalog& catalog, const C
   return texts;
 }
 
+std::vector<std::string> CatalogCategories(const ProductCatalog& catalog) {
+  std::vector<std::string> categories;
+  for (const CatalogProduct& product : catalog.products) {
+    for (const auto& category : product.categories) {
+      if (std::find(categories.begin(), categories.end(), category.first) == categories.end()) {
+        categories.push_back(category.first);
+      }
+    }
+  }
+  return categories;
+}
+
 // Section 3.6.2: Levenshtein distance below 2, ignoring case (OCR and catalogs disagree on it).
 bool TextMayName(const std::string& text, const std::vector<std::string>& categories) {
   for (const std::string& category : categories) {

@@ -29,6 +29,9 @@ frontend::Result<ProductCatalog> LoadProductCatalog(const std::string& path);
 // P(S) (Eq. 1): the categories of 'product' with probability ≥ phi_min, most likely first.
 std::vector<std::string> LikelyCategories(const ProductCatalog& catalog, const CatalogProduct& product);
 
+// Every category the catalog names, at any probability.
+std::vector<std::string> CatalogCategories(const ProductCatalog& catalog);
+
 // Section 3.6.2: whether 'aisle' may hold a product of one of 'categories': some context text
 // of the aisle within Levenshtein distance < 2 of a category.
 bool AisleMayHold(const Aisle& aisle, const std::vector<std::string>& categories);

@@ -48,6 +48,7 @@ SearchRobot::SearchRobot(const SearchRobotOptions& options, ProductCatalog catal
                          const std::vector<std::string>& wanted)
     : options_(options),
       catalog_(std::move(catalog)),
+      catalog_categories_(CatalogCategories(catalog_)),
       session_(std::make_unique<pipeline::SlamSession>(options.session)),
       deliberation_(options.deliberation),
       aisle_tracker_(options.aisles),
@@ -221,6 +222,7 @@ void SearchRobot::Deliberate(double time_s, const frontend::Pose2& pose, bool ac
     AisleStatus status;
     status.id = aisle.id;
     status.of_interest = MayHoldWanted(aisle);
+    status.ruled_out = !status.of_interest && AisleMayHold(aisle, catalog_categories_);
     status.searches = aisle.id < static_cast<int>(searches_per_aisle_.size()) ? searches_per_aisle_[aisle.id] : 0;
     status.travel_m = std::min(field.DistanceM(Snapped(*map_, aisle.entrance_a_m)),
                                field.DistanceM(Snapped(*map_, aisle.entrance_b_m)));

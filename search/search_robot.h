@@ -172,6 +172,7 @@ class SearchRobot {
 
   SearchRobotOptions options_;
   ProductCatalog catalog_;
+  std::vector<std::string> catalog_categories_;  // every category it names
   std::vector<const CatalogProduct*> wanted_;
   std::vector<ProductOutcome> products_;
   std::unique_ptr<pipeline::SlamSession> session_;

@@ -111,6 +111,25 @@ TEST(Deliberation, ContextSearchesAislesOfInterestNearestFirstThenTheRestBeforeF
                        });
 }
 
+// No frontier left and nothing of interest: an aisle whose signs name other categories waits
+// behind one whose signs say nothing of what it holds, though that one is farther.
+TEST(Deliberation, ContextSearchesAnAisleOfUnreadSignsBeforeOneItsSignsRuleOut) {
+  DeliberationOptions options;
+  options.strategy = SearchStrategy::kContext;
+  options.max_searches_per_aisle = 1;
+  Deliberation d(options);
+  AisleStatus frozen = Aisle(0, false, 2.0);
+  frozen.ruled_out = true;
+  const AisleStatus unread = Aisle(1, false, 9.0);
+  ExpectAction(&d, Input(0, {frozen, unread}), Kind::kExplore);  // frontiers first
+  ExpectAction(&d, Input(1, {frozen, unread}, false), Kind::kSearchAisle, 1);
+  ExpectAction(&d, Input(2, {frozen, Aisle(1, false, 0.0, 1)}, false, true), Kind::kSearchAisle, 0);
+  // The baselines read no signs: the nearest first.
+  options.strategy = SearchStrategy::kExploreAll;
+  Deliberation blind(options);
+  ExpectAction(&blind, Input(0, {frozen, unread}, false), Kind::kSearchAisle, 0);
+}
+
 TEST(Deliberation, FinishesAtOnceWhenAllProductsAreFound) {
   for (const SearchStrategy strategy :
        {SearchStrategy::kContext, SearchStrategy::kNearestAisle, SearchStrategy::kExploreAll}) {

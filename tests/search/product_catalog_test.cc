@@ -43,6 +43,14 @@ TEST(LikelyCategories, KeepsThoseAtLeastPhiMinMostLikelyFirst) {
   EXPECT_TRUE(LikelyCategories(catalog, Product({{"TEA", 0.8}})).empty());
 }
 
+TEST(CatalogCategories, NamesEveryCategoryOnceWhateverItsProbability) {
+  ProductCatalog catalog;
+  catalog.phi_min = 0.5;
+  catalog.products = {Product({{"TEA", 0.8}, {"COFFEE", 0.1}}), Product({{"COFFEE", 0.9}, {"SNACKS", 0.05}})};
+  EXPECT_EQ(CatalogCategories(catalog), (std::vector<std::string>{"TEA", "COFFEE", "SNACKS"}));
+  EXPECT_TRUE(CatalogCategories(ProductCatalog{}).empty());
+}
+
 TEST(AisleMayHold, MatchesContextWithinOneEdit) {
   EXPECT_TRUE(AisleMayHold(AisleWithTexts({"CEREA1"}), {"CEREAL"}));          // an OCR substitution
   EXPECT_TRUE(AisleMayHold(AisleWithTexts({"SALE", "cereal"}), {"CEREAL"}));  // case does not matter
