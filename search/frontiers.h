@@ -40,6 +40,8 @@ class FrontierBlacklist {
   FrontierBlacklist() : FrontierBlacklist(Options{}) {}
   void ReportFailure(const Eigen::Vector2d& goal_m, double time_s);
   bool IsBlacklisted(const Eigen::Vector2d& goal_m, double time_s) const;
+  // Forgets every failure.
+  void Clear() { failures_.clear(); }
 
  private:
   struct Failure {

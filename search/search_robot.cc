@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "search/scan_corridor.h"
 #include "search/search_robot_support.h"
@@ -211,12 +212,23 @@ void SearchRobot::Deliberate(double time_s, const frontend::Pose2& pose, bool ac
   input.at_home = (home_ && (pose.Translation() - home_->Translation()).norm() <= options_.home_tolerance_m) ||
                   (action_done && action_.kind == Action::Kind::kReturnHome && acting_ && follower_.Finished());
   input.frontier_left = false;
+  bool frontier_banned = false;
   for (const ReachableFrontier& frontier : frontiers_) {
-    if (!blacklist_.IsBlacklisted(frontier.frontier.goal_m, time_s) &&
-        std::isfinite(field.DistanceM(frontier.reach_m))) {
+    if (!std::isfinite(field.DistanceM(frontier.reach_m))) continue;
+    if (!blacklist_.IsBlacklisted(frontier.frontier.goal_m, time_s)) {
       input.frontier_left = true;
       break;
     }
+    frontier_banned = true;
+  }
+  if (!input.frontier_left && frontier_banned && !input.all_products_found &&
+      ban_lifts_ < options_.frontier_ban_lifts) {
+    // Every frontier left failed lately (a person in the way, a tight turn): rather than give
+    // up on the part of the store behind them, they get another try at once, a few times a run.
+    blacklist_.Clear();
+    ++ban_lifts_;
+    input.frontier_left = true;
+    Note("every frontier left failed lately: trying them again");
   }
   for (const Aisle& aisle : aisle_tracker_.aisles()) {
     AisleStatus status;
@@ -238,6 +250,7 @@ void SearchRobot::StartAction(const Action& action, double time_s, const fronten
   EndSearch(time_s, search_plan_ && search_plan_->entered && !action_failed_);
   action_failed_ = false;
   explore_goal_.reset();
+  reading_aisle_.reset();
   look_heading_.reset();
   action_ = action;
   acting_ = true;
@@ -267,7 +280,37 @@ void SearchRobot::StartAction(const Action& action, double time_s, const fronten
   action_failed_ = !acting_;  // could not even set off
 }
 
+bool SearchRobot::StartReadingSigns(const frontend::Pose2& pose) {
+  if (!options_.read_aisle_signs || options_.deliberation.strategy != SearchStrategy::kContext) return false;
+  const TravelDistanceField& field = *field_;
+  const Aisle* nearest = nullptr;
+  Eigen::Vector2d middle;
+  double nearest_m = std::numeric_limits<double>::infinity();
+  for (const Aisle& aisle : aisle_tracker_.aisles()) {
+    const bool searched = aisle.id < static_cast<int>(searches_per_aisle_.size()) && searches_per_aisle_[aisle.id] > 0;
+    if (searched || AisleMayHold(aisle, catalog_categories_) ||
+        std::find(read_aisles_.begin(), read_aisles_.end(), aisle.id) != read_aisles_.end()) {
+      continue;
+    }
+    const Eigen::Vector2d p = Snapped(*map_, 0.5 * (aisle.entrance_a_m + aisle.entrance_b_m));
+    const double distance = field.DistanceM(p);
+    if (distance < nearest_m) nearest = &aisle, middle = p, nearest_m = distance;
+  }
+  if (nearest == nullptr) return false;
+  read_aisles_.push_back(nearest->id);  // one try: a middle that cannot be reached is left
+  if (!DriveTo(middle, pose)) {
+    Note("explore: no path into aisle " + std::to_string(nearest->id) + " to read its signs");
+    return false;
+  }
+  reading_aisle_ = nearest->id;
+  reading_target_m_ = middle;
+  reading_retargets_ = 0;
+  Note("explore: drive to " + Point(middle) + " in aisle " + std::to_string(nearest->id) + " to read its signs");
+  return true;
+}
+
 bool SearchRobot::StartExplore(double time_s, const frontend::Pose2& pose) {
+  if (StartReadingSigns(pose)) return true;
   const TravelDistanceField& field = *field_;  // from where the robot stood at this refresh
   // The frontier of least estimated travel time: path length over speed, plus the turn to
   // set off towards it.
@@ -381,6 +424,23 @@ bool SearchRobot::FrontierStillThere() const {
 }
 
 bool SearchRobot::ActionDone(double time_s, const frontend::Pose2& pose) {
+  if (action_.kind == Action::Kind::kExplore && reading_aisle_) {
+    // Read once a sign names a category, or once in the aisle's middle. An aisle missing from
+    // one detection (the map flickers while the robot drives in) is driven on into.
+    const Aisle* aisle = FindAisle(*reading_aisle_);
+    if (aisle == nullptr) return follower_.Finished();
+    if (AisleMayHold(*aisle, catalog_categories_)) return true;
+    // An aisle found from its entrance grows as the robot drives in: on to its middle as the
+    // map shows it now (a few times at most, should the detection waver).
+    constexpr int kMaxRetargets = 4;
+    const Eigen::Vector2d middle = Snapped(*map_, 0.5 * (aisle->entrance_a_m + aisle->entrance_b_m));
+    if ((middle - reading_target_m_).norm() > options_.search_extension_m && reading_retargets_ < kMaxRetargets) {
+      ++reading_retargets_;
+      reading_target_m_ = middle;
+      return !DriveTo(middle, pose);
+    }
+    return follower_.Finished();
+  }
   if (action_.kind == Action::Kind::kExplore && explore_goal_) {
     // Explored once no frontier is left near the goal: the robot saw what it went for.
     if (!FrontierStillThere()) return true;

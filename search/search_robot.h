@@ -61,6 +61,14 @@ struct SearchRobotOptions {
   double lane_margin_m = 0.05;
   // A search under way follows its aisle's far end when the map moves it by this much.
   double search_extension_m = 0.5;
+  // Exploring with the context strategy, the robot first drives into each aisle whose signs it
+  // has not read (none names a category of the catalog), to its middle, once: a sign inside an
+  // aisle is beyond the camera's range from its entrance, and which aisle to search is what the
+  // signs are read for.
+  bool read_aisle_signs = true;
+  // When every frontier left is blacklisted and products are still wanted, the blacklist is
+  // lifted, at most this many times a run.
+  int frontier_ban_lifts = 2;
 };
 
 // A product tag seen by the robot's product camera, robot frame (x forward, y left), metres.
@@ -133,6 +141,9 @@ class SearchRobot {
   void Deliberate(double time_s, const frontend::Pose2& pose, bool action_done);
   void StartAction(const Action& action, double time_s, const frontend::Pose2& pose);
   bool StartExplore(double time_s, const frontend::Pose2& pose);
+  // Drives into the nearest aisle whose signs are unread (SearchRobotOptions::read_aisle_signs);
+  // false when there is none, or no path into it.
+  bool StartReadingSigns(const frontend::Pose2& pose);
   bool StartAisleSearch(int aisle_id, double time_s, const frontend::Pose2& pose);
   struct AisleSearchPlan {
     int aisle_id = -1;
@@ -179,6 +190,7 @@ class SearchRobot {
   Deliberation deliberation_;
   AisleTracker aisle_tracker_;
   FrontierBlacklist blacklist_;
+  int ban_lifts_ = 0;
   PathFollower follower_;
 
   std::optional<frontend::Pose2> home_;
@@ -197,6 +209,10 @@ class SearchRobot {
   Action action_;
   bool acting_ = false;
   std::optional<Eigen::Vector2d> explore_goal_;
+  std::optional<int> reading_aisle_;    // exploring: driving into this aisle to read its signs
+  Eigen::Vector2d reading_target_m_;    // the aisle's middle it drives to
+  int reading_retargets_ = 0;           // times that middle moved as the map showed more of the aisle
+  std::vector<int> read_aisles_;        // the aisles driven into for their signs (one try each)
   std::optional<double> look_heading_;  // turning on the spot to look at a frontier
   std::optional<AisleSearchPlan> search_plan_;
   std::optional<Escape> escape_;

@@ -40,13 +40,15 @@ bool SearchRobot::StartAisleSearch(int aisle_id, double time_s, const frontend::
 
 // Down one side of the aisle and back along the other, close enough to each shelf for the
 // product camera, which looks ahead, to see the tags on it: four legs, to the first lane's
-// start, along it, across, and back along the second.
+// start, along it, across, and back along the second. The first lane starts on the entrance's
+// line, not inside it: a robot that comes to it from within the aisle turns there, and the
+// camera must still have the shelf's first metre ahead of it.
 Eigen::Vector2d SearchRobot::SearchLegTarget(const AisleSearchPlan& plan, int leg) const {
   const Eigen::Vector2d along = (plan.far_m - plan.near_m).normalized();
   const Eigen::Vector2d across(-along.y(), along.x());
   const double clearance = map_->required_clearance_m() + options_.lane_margin_m;
   const double offset = std::max(0.0, 0.5 * plan.width_m - clearance);
-  const Eigen::Vector2d in = plan.near_m + clearance * along, out = plan.far_m - clearance * along;
+  const Eigen::Vector2d in = plan.near_m, out = plan.far_m - clearance * along;
   const Eigen::Vector2d targets[4] = {in + offset * across, out + offset * across, out - offset * across,
                                       in - offset * across};
   return Snapped(*map_, targets[std::clamp(leg, 0, 3)]);

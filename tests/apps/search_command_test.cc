@@ -91,10 +91,12 @@ TEST(SearchCommandTest, SearchTableRunsEveryTrialAndPrintsTheTable) {
   EXPECT_FALSE(std::filesystem::exists(dir.File("bad/trials/context-01-1")));
 }
 
-// The grocery store, seed 1: the middle aisle, which holds all four products, is found while
-// its far end's lanes lie in unmapped space, and the map shows it in two pieces for a while.
-// Entered at its other end, and kept under one id, it is searched once for all four.
-TEST(SearchCommandTest, InTheGroceryStoreEveryProductIsFoundAtItsFirstSearch) {
+// The grocery store, seed 1: all four products are in the middle aisle, whose sign hangs 4 m
+// inside it, beyond the camera's range from the entrance; a HONEY poster hangs in the dairy
+// aisle. The robot drives in to read the middle aisle's sign, and searches that aisle only.
+// (Before, it searched the dairy aisle first, then the middle one twice: once under an id the
+// map lost as it showed the aisle in two pieces, once along one lane only.)
+TEST(SearchCommandTest, InTheGroceryStoreTheRobotReadsTheSignAndSearchesOneAisleForAll) {
   testing::TempDir dir;
   const std::string out = dir.File("grocery");
   const RunResult run = RunContextslam("search " + kWorlds +
@@ -109,6 +111,12 @@ TEST(SearchCommandTest, InTheGroceryStoreEveryProductIsFoundAtItsFirstSearch) {
     EXPECT_TRUE(product["found"].get<bool>()) << product.dump();
     EXPECT_EQ(product["attempts"].get<int>(), 1) << product.dump();
   }
+  EXPECT_EQ(result["aisle_searches"].get<int>(), 1);
+  bool read_a_sign = false;
+  for (const auto& event : result["events"]) {
+    read_a_sign = read_a_sign || event["what"].get<std::string>().find("to read its signs") != std::string::npos;
+  }
+  EXPECT_TRUE(read_a_sign);
   EXPECT_EQ(result["collisions"].get<int>(), 0);
 }
 

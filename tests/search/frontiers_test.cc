@@ -104,6 +104,12 @@ TEST(FrontierBlacklist, BlacklistsAfterRepeatedFailuresNearAGoalForAWhile) {
   EXPECT_FALSE(blacklist.IsBlacklisted(goal, 81.0));  // the ban ended 60 s after it began
   blacklist.ReportFailure(goal, 90.0);
   EXPECT_FALSE(blacklist.IsBlacklisted(goal, 91.0));  // old failures do not count again
+  blacklist.ReportFailure(goal, 95.0);
+  EXPECT_TRUE(blacklist.IsBlacklisted(goal, 96.0));
+  blacklist.Clear();  // lifted: the goal is tried again, and needs two new failures
+  EXPECT_FALSE(blacklist.IsBlacklisted(goal, 96.0));
+  blacklist.ReportFailure(goal, 97.0);
+  EXPECT_FALSE(blacklist.IsBlacklisted(goal, 98.0));
 }
 
 // A wall seen at a grazing angle has one-cell gaps through which the unknown inside a shelf
