@@ -6,6 +6,7 @@
 
 #include "eval/search_picture.h"
 #include "eval/search_run.h"
+#include "eval/tag_camera.h"
 #include "eval/world_loader.h"
 #include "frontend/carmen_log_writer.h"
 #include "frontend/file_io.h"
@@ -62,6 +63,8 @@ CLI::App* AddSearchCommand(CLI::App& app, SearchCommandOptions* o) {
       ->capture_default_str();
   cmd->add_option("-o,--output", o->output_dir, "Folder for search.json, search.png and search.clf.gz")->required();
   cmd->add_option("--frames", o->frames_dir, "Folder for a PNG of the robot's map per second of robot time");
+  cmd->add_flag("--tags-from-images", o->tags_from_images,
+                "Read the product tags with the AprilTag detector from pictures of the tags in view");
   return cmd;
 }
 
@@ -91,6 +94,20 @@ int RunSearchCommand(const SearchCommandOptions& options) {
   eval::SearchRunOptions run_options =
       eval::DefaultSearchOptions(world.value(), *strategy, options.seed, options.people);
   run_options.max_time_s = options.max_time_s;
+  // Tags are small at the camera's 1.5 m: the quad search at half resolution still finds them.
+  frontend::perception::TagDetectorOptions detector_options;
+  detector_options.quad_decimate = 2.0f;
+  const frontend::perception::TagDetector detector(detector_options);
+  const eval::TagCameraOptions camera;
+  std::uint64_t pictures = 0;
+  if (options.tags_from_images) {
+    run_options.read_tags = [&](const eval::ClosedLoopWorld& sim, const std::vector<eval::ProductSighting>& in_view) {
+      if (in_view.empty()) return std::vector<search::TagSighting>{};  // no picture needed
+      const cv::Mat picture = eval::RenderShelfTags(sim.world().walls, sim.world().products, in_view, sim.true_pose(),
+                                                    camera, options.seed * 1000003 + pictures++);
+      return eval::ReadShelfTags(picture, detector, camera);
+    };
+  }
   std::optional<std::string> frame_error;
   if (!options.frames_dir.empty()) {
     run_options.every_second = [&](double time_s, search::SearchRobot& robot, const eval::ClosedLoopWorld&) {

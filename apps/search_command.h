@@ -19,6 +19,7 @@ struct SearchCommandOptions {
   std::string output_dir;
   std::string frames_dir;  // --frames: a PNG of the robot's map per second of robot time
   double max_time_s = 1800.0;
+  bool tags_from_images = false;  // --tags-from-images: products read by the AprilTag detector
 };
 
 // Adds the `search` subcommand to 'app'; when it is chosen, RunSearchCommand(*options) runs it.

@@ -46,16 +46,18 @@ contextslam_target_options(contextslam_eval)
 contextslam_add_benchmark(bench_simulator bench_simulator.cc contextslam::eval)
 contextslam_add_benchmark(bench_soak bench_soak.cc contextslam::eval)
 
-# Generated camera images with ground truth (aisle signs, AprilTags) and the vision benchmark
-# that reads them with frontend/perception.
+# Generated camera images with ground truth (aisle signs, AprilTags), the vision benchmark that
+# reads them with frontend/perception, and the tag camera of a search that reads its products
+# from images.
 add_library(contextslam_eval_vision STATIC)
 add_library(contextslam::eval_vision ALIAS contextslam_eval_vision)
 target_sources(contextslam_eval_vision PRIVATE
   sign_images.cc
+  tag_camera.cc
   tag_images.cc
   vision_benchmark.cc
 )
 target_link_libraries(contextslam_eval_vision
-  PUBLIC contextslam::perception Eigen3::Eigen opencv_core
+  PUBLIC contextslam::eval contextslam::perception Eigen3::Eigen opencv_core
   PRIVATE opencv_imgproc opencv_freetype apriltag::apriltag apriltag::apriltag-utils)
 contextslam_target_options(contextslam_eval_vision)

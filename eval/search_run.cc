@@ -54,7 +54,8 @@ SearchRun RunSearch(const World& world, const search::ProductCatalog& catalog, c
   double next_second = 0.0;
   while (sim.time_s() < options.max_time_s) {
     const StepSensors sensors = sim.Step(command.v_mps, command.w_radps, cycle_s);
-    const std::vector<search::TagSighting> tags = Tags(sensors.products);
+    const std::vector<search::TagSighting> tags =
+        options.read_tags ? options.read_tags(sim, sensors.products) : Tags(sensors.products);
     if (sensors.frames.empty()) {
       command = robot.Update(sim.time_s(), nullptr, tags);
     } else {

@@ -24,6 +24,11 @@ struct SearchRunOptions {
   search::SearchRobotOptions robot;
   ClosedLoopOptions world;
   double max_time_s = 1800.0;  // robot time after which the search is stopped unfinished
+  // What the robot reads of the product tags in view at the end of each step; empty: the
+  // product camera's sightings as they are (eval/tag_camera.h reads them from pictures).
+  std::function<std::vector<search::TagSighting>(const ClosedLoopWorld& world,
+                                                 const std::vector<ProductSighting>& in_view)>
+      read_tags;
   // Called once a second of robot time with the robot (for frames of a video); may be empty.
   std::function<void(double time_s, search::SearchRobot& robot, const ClosedLoopWorld& world)> every_second;
 };

@@ -120,6 +120,22 @@ TEST(SearchCommandTest, InTheGroceryStoreTheRobotReadsTheSignAndSearchesOneAisle
   EXPECT_EQ(result["collisions"].get<int>(), 0);
 }
 
+// Products read from pictures: the tags in view drawn on their shelves and found again by the
+// AprilTag detector, which alone tells the robot which product it sees and where.
+TEST(SearchCommandTest, WithTagsFromImagesTheDetectorFindsTheProduct) {
+  testing::TempDir dir;
+  const std::string out = dir.File("tea");
+  const RunResult run =
+      RunContextslam("search " + kWorlds + "store-like.yaml --products tea --tags-from-images -o " + out);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("tea: found, 1 attempt"));
+  const nlohmann::json result = ReadJson(out + "/search.json");
+  ASSERT_FALSE(result.is_discarded());
+  const auto& position = result["products"][0]["position_m"];
+  EXPECT_NEAR(position[0].get<double>(), 2.8, 0.3);  // where the world puts tea's tag, up to the map's error
+  EXPECT_NEAR(position[1].get<double>(), 0.42, 0.3);
+}
+
 TEST(SearchCommandTest, RejectsAProductTheCatalogDoesNotHave) {
   testing::TempDir dir;
   const RunResult run =

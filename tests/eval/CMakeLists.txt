@@ -15,7 +15,7 @@ contextslam_add_test(eval_study_summary_test SOURCES study_summary_test.cc LIBS 
 contextslam_add_test(eval_child_process_test SOURCES child_process_test.cc LIBS contextslam::eval)
 contextslam_add_test(eval_leg_dataset_test SOURCES leg_dataset_test.cc LIBS contextslam::eval)
 contextslam_add_test(eval_map_wall_fit_test SOURCES map_wall_fit_test.cc LIBS contextslam::eval)
-contextslam_add_test(eval_vision_images_test SOURCES sign_images_test.cc tag_images_test.cc
+contextslam_add_test(eval_vision_images_test SOURCES sign_images_test.cc tag_camera_test.cc tag_images_test.cc
                      LIBS contextslam::eval_vision opencv_imgproc)
 contextslam_add_test(eval_search_table_test SOURCES search_table_test.cc LIBS contextslam::eval)
 contextslam_add_test(eval_closed_loop_world_test SOURCES closed_loop_world_test.cc LIBS contextslam::eval)
