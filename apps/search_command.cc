@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "eval/search_picture.h"
@@ -94,18 +95,16 @@ int RunSearchCommand(const SearchCommandOptions& options) {
   eval::SearchRunOptions run_options =
       eval::DefaultSearchOptions(world.value(), *strategy, options.seed, options.people);
   run_options.max_time_s = options.max_time_s;
-  // Tags are small at the camera's 1.5 m: the quad search at half resolution still finds them.
-  frontend::perception::TagDetectorOptions detector_options;
-  detector_options.quad_decimate = 2.0f;
-  const frontend::perception::TagDetector detector(detector_options);
   const eval::TagCameraOptions camera;
+  std::optional<frontend::perception::TagDetector> detector;
   std::uint64_t pictures = 0;
   if (options.tags_from_images) {
+    detector.emplace(camera.detector);
     run_options.read_tags = [&](const eval::ClosedLoopWorld& sim, const std::vector<eval::ProductSighting>& in_view) {
       if (in_view.empty()) return std::vector<search::TagSighting>{};  // no picture needed
       const cv::Mat picture = eval::RenderShelfTags(sim.world().walls, sim.world().products, in_view, sim.true_pose(),
                                                     camera, options.seed * 1000003 + pictures++);
-      return eval::ReadShelfTags(picture, detector, camera);
+      return eval::ReadShelfTags(picture, *detector, camera);
     };
   }
   std::optional<std::string> frame_error;

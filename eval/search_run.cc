@@ -56,6 +56,7 @@ SearchRun RunSearch(const World& world, const search::ProductCatalog& catalog, c
     const StepSensors sensors = sim.Step(command.v_mps, command.w_radps, cycle_s);
     const std::vector<search::TagSighting> tags =
         options.read_tags ? options.read_tags(sim, sensors.products) : Tags(sensors.products);
+    if (options.read_tags) run.tags_read += tags.size();
     if (sensors.frames.empty()) {
       command = robot.Update(sim.time_s(), nullptr, tags);
     } else {
@@ -169,6 +170,7 @@ nlohmann::json SearchRunJson(const SearchRun& run, const std::string& world, con
   }
   j["plans"] = run.plans;
   j["failed_plans"] = run.failed_plans;
+  j["tags_read_from_images"] = run.tags_read;
   j["wall_s"] = run.wall_s;
   return j;
 }

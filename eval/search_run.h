@@ -49,10 +49,11 @@ struct SearchRun {
   double max_time_s = 0.0;                             // the limit it ran under
   int plans = 0;
   int failed_plans = 0;
-  double time_s = 0.0;      // robot time at the end
-  double distance_m = 0.0;  // driven, true
-  double wall_s = 0.0;      // wall time of the whole run
-  bool finished = false;    // the robot ended the search itself (else: out of time)
+  std::size_t tags_read = 0;  // sightings SearchRunOptions::read_tags gave (0 without it)
+  double time_s = 0.0;        // robot time at the end
+  double distance_m = 0.0;    // driven, true
+  double wall_s = 0.0;        // wall time of the whole run
+  bool finished = false;      // the robot ended the search itself (else: out of time)
   bool returned_home = false;
   frontend::CarmenLog log;        // the whole run, with TRUEPOS
   pipeline::SessionSnapshot map;  // the robot's final map

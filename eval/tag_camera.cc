@@ -1,8 +1,8 @@
 #include "eval/tag_camera.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
-#include <random>
 
 #include <Eigen/Geometry>
 #include <opencv2/imgproc.hpp>
@@ -12,7 +12,8 @@
 namespace contextslam::eval {
 namespace {
 
-constexpr int kCellPx = 16;  // texture pixels per tag cell
+constexpr int kCellPx = 16;     // texture pixels per tag cell
+constexpr int kTagCodes = 587;  // tag36h11's ids: 0 to 586
 
 // The unit vector out of the shelf face at 'p': the mean of the directions in which the floor
 // 0.1 m away is free, or towards 'fallback' where none or all are.
@@ -41,9 +42,15 @@ cv::Mat RenderShelfTags(const WallBitmap& walls, const std::vector<Product>& pro
   world_from_robot.translation() = Eigen::Vector3d(robot_pose.x_m, robot_pose.y_m, 0.0);
   const Eigen::Isometry3d optical_from_world = (world_from_robot * options.camera.RobotFromOptical()).inverse();
   const double height = options.camera.mounting.position_m.z();
-  for (const ProductSighting& sighting : visible) {
+  std::vector<ProductSighting> far_first = visible;
+  std::stable_sort(far_first.begin(), far_first.end(), [](const ProductSighting& a, const ProductSighting& b) {
+    return a.position_m.squaredNorm() > b.position_m.squaredNorm();
+  });
+  for (const ProductSighting& sighting : far_first) {
+    if (sighting.tag < 0 || sighting.tag >= kTagCodes) continue;
     const Eigen::Vector2d p = products[sighting.product_index].position_m;
     const Eigen::Vector2d normal = ShelfNormal(walls, p, robot_pose.Translation() - p);
+    if (normal.dot(robot_pose.Translation() - p) <= 0.0) continue;  // its back to the camera
     // The tag frame (libapriltag's: x right, y down, z into the tag) in the world.
     const Eigen::Vector3d z(-normal.x(), -normal.y(), 0.0), y(0.0, 0.0, -1.0);
     const Eigen::Vector3d x = y.cross(z);
@@ -68,7 +75,7 @@ cv::Mat RenderShelfTags(const WallBitmap& walls, const std::vector<Product>& pro
     const std::array<cv::Point2f, 4> texture_points{cv::Point2f(edge, edge), cv::Point2f(far_edge, edge),
                                                     cv::Point2f(far_edge, far_edge), cv::Point2f(edge, far_edge)};
     const cv::Mat homography = cv::getPerspectiveTransform(texture_points.data(), image_points.data());
-    cv::warpPerspective(texture, image, homography, image.size(), cv::INTER_AREA, cv::BORDER_TRANSPARENT);
+    cv::warpPerspective(texture, image, homography, image.size(), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
   }
   if (options.noise_sigma > 0.0) {
     cv::Mat noise(image.size(), CV_16SC1);

@@ -32,11 +32,18 @@ struct TagCameraOptions {
   }();
   double tag_size_m = 0.10;  // the black square's side
   double noise_sigma = 2.0;  // grey levels
+  // Tags are small at the camera's 1.5 m: the quad search at half resolution still finds them.
+  frontend::perception::TagDetectorOptions detector = [] {
+    frontend::perception::TagDetectorOptions d;
+    d.quad_decimate = 2.0f;
+    return d;
+  }();
 };
 
 // The picture the camera takes from 'robot_pose' (world frame) of the tags in 'visible' (of
 // 'products'), each facing out of its shelf: the direction from the tag to the free cells
-// around it in 'walls'. Grey background, Gaussian noise drawn from 'seed'.
+// around it in 'walls'; the farther drawn first, a tag seen from behind not at all, nor one
+// whose id tag36h11 does not have (0–586). Grey background, Gaussian noise drawn from 'seed'.
 cv::Mat RenderShelfTags(const WallBitmap& walls, const std::vector<Product>& products,
                         const std::vector<ProductSighting>& visible, const frontend::Pose2& robot_pose,
                         const TagCameraOptions& options, std::uint64_t seed);

@@ -1,6 +1,6 @@
 // The action-deliberation state machine of Figure 3 (Section 3.6). Aisle Found commits to an
-// aisle; the kSearchAisle action it asks for includes driving to the aisle's nearer entrance,
-// so Aisle Found passes to Search Aisle within the same step.
+// aisle; the kSearchAisle action it asks for includes driving to the aisle's entrance, so
+// Aisle Found passes to Search Aisle within the same step.
 #include "search/deliberation.h"
 
 #include <algorithm>

@@ -24,8 +24,8 @@ std::optional<SearchStrategy> ParseSearchStrategy(const std::string& name);
 struct AisleStatus {
   int id = -1;
   bool of_interest = false;  // may hold a product still wanted (context strategy)
-  // Its signs name categories of the catalog, none of a product still wanted: read and found
-  // to hold other things (context strategy).
+  // Its signs name categories of the catalog, but none that a product still wanted is under
+  // with probability φ_min or more: read, and found to hold other things (context strategy).
   bool ruled_out = false;
   int searches = 0;       // times searched so far
   double travel_m = 0.0;  // estimated path length from the robot to its nearer entrance

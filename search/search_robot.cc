@@ -222,7 +222,7 @@ void SearchRobot::Deliberate(double time_s, const frontend::Pose2& pose, bool ac
     frontier_banned = true;
   }
   if (!input.frontier_left && frontier_banned && !input.all_products_found &&
-      ban_lifts_ < options_.frontier_ban_lifts) {
+      deliberation_.state() == SearchState::kExplore && ban_lifts_ < options_.frontier_ban_lifts) {
     // Every frontier left failed lately (a person in the way, a tight turn): rather than give
     // up on the part of the store behind them, they get another try at once, a few times a run.
     blacklist_.Clear();

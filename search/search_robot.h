@@ -59,7 +59,8 @@ struct SearchRobotOptions {
   double look_tolerance_rad = 0.2;
   // How far from an aisle's shelves its search lanes run, beyond the robot's clearance.
   double lane_margin_m = 0.05;
-  // A search under way follows its aisle's far end when the map moves it by this much.
+  // A search under way follows its aisle's far end when the map moves it by this much (and a
+  // drive to read an aisle's signs, its middle).
   double search_extension_m = 0.5;
   // Exploring with the context strategy, the robot first drives into each aisle whose signs it
   // has not read (none names a category of the catalog), to its middle, once: a sign inside an
@@ -149,9 +150,11 @@ class SearchRobot {
     int aisle_id = -1;
     Eigen::Vector2d near_m, far_m;  // the centre line's ends, the robot entering at near
     double width_m = 0.0;
-    int leg = 0;            // 0: to the first lane, 1: along it, 2: across, 3: back along the second
-    bool entered = false;   // the robot reached the first lane: the search has begun
-    bool reversed = false;  // the first lane's start was out of reach: entering at the other end
+    int leg = 0;           // 0: to the first lane, 1: along it, 2: across, 3: back along the second
+    bool entered = false;  // the robot reached the first lane: the search has begun
+    // The first lane's start had no path: entering at the other end (once; the choice of end
+    // by path length in StartAisleSearch does not count).
+    bool reversed = false;
   };
   Eigen::Vector2d SearchLegTarget(const AisleSearchPlan& plan, int leg) const;
   bool StartSearchLeg(const frontend::Pose2& pose);

@@ -79,7 +79,8 @@ void SearchRobot::EndSearch(double time_s, bool completed) {
 }
 
 bool SearchRobot::StartSearchLeg(const frontend::Pose2& pose) {
-  // A leg that cannot be driven is skipped; the search ends when none is left.
+  // A leg that cannot be driven is skipped (the first is tried once from the aisle's other end
+  // instead); the search ends when none is left.
   for (; search_plan_->leg < 4; ++search_plan_->leg) {
     if (search_plan_->leg >= 1 && !search_plan_->entered) {
       // In the aisle: the search has begun.
@@ -125,13 +126,14 @@ void SearchRobot::ExtendSearch(const frontend::Pose2& pose) {
 bool SearchRobot::SearchNoLongerUseful(const frontend::Pose2& pose) const {
   // Only a robot that reads signs knows what an aisle holds. Until it has driven past the
   // aisle's middle, where its sign hangs, the sign may not be read whole: an aisle is searched
-  // once, so it is not given up on a sign half read.
+  // once, so it is not given up on a sign half read. A robot still on its way to the first lane
+  // (perhaps from the aisle's middle, where it read the sign) has not searched it at all.
   if (options_.deliberation.strategy != SearchStrategy::kContext) return false;
   const Aisle* aisle = FindAisle(search_plan_->aisle_id);
   if (aisle == nullptr || aisle->texts.empty() || MayHoldWanted(*aisle)) return false;
   const Eigen::Vector2d along = search_plan_->far_m - search_plan_->near_m;
   const double travelled = (pose.Translation() - search_plan_->near_m).dot(along) / along.squaredNorm();
-  return search_plan_->leg >= 2 || travelled >= 0.5;
+  return search_plan_->entered && (search_plan_->leg >= 2 || travelled >= 0.5);
 }
 
 }  // namespace contextslam::search

@@ -134,6 +134,7 @@ TEST(SearchCommandTest, WithTagsFromImagesTheDetectorFindsTheProduct) {
   const auto& position = result["products"][0]["position_m"];
   EXPECT_NEAR(position[0].get<double>(), 2.8, 0.3);  // where the world puts tea's tag, up to the map's error
   EXPECT_NEAR(position[1].get<double>(), 0.42, 0.3);
+  EXPECT_GT(result["tags_read_from_images"].get<int>(), 0);  // the detector's sightings, not the camera's
 }
 
 TEST(SearchCommandTest, RejectsAProductTheCatalogDoesNotHave) {

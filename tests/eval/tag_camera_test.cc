@@ -20,9 +20,10 @@ WallBitmap ShelfWalls() {
   return walls;
 }
 
-// Two tags on the shelf face, seen from 0.45 m off it at a slant: the detector reads each id
-// from the picture and puts it where it is, in the robot frame, to within 3 cm (the detector's
-// pose from 30-60 px tags; the picture is noised).
+// Two tags on the shelf face, seen from 0.45 m off it at a slant (the farther 36 px tall and
+// foreshortened to a third of that across): the detector, as the search runs it, reads each id
+// from the picture and puts it where it is, in the robot frame, to within 3 cm (its pose from
+// small tags in a noised picture).
 TEST(TagCameraTest, TheDetectorReadsEachTagBackAtItsPlaceInTheRobotFrame) {
   const WallBitmap walls = ShelfWalls();
   std::vector<Product> products(2);
@@ -36,9 +37,10 @@ TEST(TagCameraTest, TheDetectorReadsEachTagBackAtItsPlaceInTheRobotFrame) {
   const TagCameraOptions options;
   const cv::Mat image = RenderShelfTags(walls, products, visible, robot, options, 3);
   ASSERT_EQ(image.cols, 640);
-  const frontend::perception::TagDetector detector;
+  const frontend::perception::TagDetector detector(options.detector);
   const std::vector<search::TagSighting> read = ReadShelfTags(image, detector, options);
   ASSERT_EQ(read.size(), 2u);
+  EXPECT_NE(read[0].tag, read[1].tag);
   for (const search::TagSighting& tag : read) {
     const std::size_t i = tag.tag == 17 ? 0 : 1;
     EXPECT_EQ(tag.tag, products[i].tag);
@@ -46,6 +48,16 @@ TEST(TagCameraTest, TheDetectorReadsEachTagBackAtItsPlaceInTheRobotFrame) {
   }
   // Nothing in view, nothing read: the picture alone makes the sightings.
   EXPECT_TRUE(ReadShelfTags(RenderShelfTags(walls, products, {}, robot, options, 3), detector, options).empty());
+  // Seen from behind the shelf, or with an id tag36h11 does not have, a tag is not drawn.
+  const frontend::Pose2 behind{1.3, -0.5, 1.57};
+  std::vector<ProductSighting> from_behind = {{0, 17, behind.Inverse().TransformPoint(products[0].position_m)}};
+  EXPECT_TRUE(
+      ReadShelfTags(RenderShelfTags(walls, products, from_behind, behind, options, 3), detector, options).empty());
+  std::vector<ProductSighting> unknown_id = visible;
+  unknown_id[0].tag = 5000;
+  unknown_id.resize(1);
+  EXPECT_TRUE(
+      ReadShelfTags(RenderShelfTags(walls, products, unknown_id, robot, options, 3), detector, options).empty());
 }
 
 }  // namespace

@@ -87,7 +87,7 @@ TEST(FindFrontiers, EightConnectedCellsFormOneCluster) {
   EXPECT_EQ(frontiers[0].cells_m.size() + frontiers[1].cells_m.size(), 3u);
 }
 
-TEST(FrontierBlacklist, BlacklistsAfterRepeatedFailuresNearAGoalForAWhile) {
+TEST(FrontierBlacklist, BlacklistsAfterRepeatedFailuresNearAGoalForAWhileUntilCleared) {
   FrontierBlacklist::Options options;
   options.failures_to_blacklist = 2;
   options.radius_m = 0.5;
