@@ -54,28 +54,46 @@ void Rbpf::ResetTracking() {
   tracking_map_ = best.grid;  // shares every tile: a snapshot, not a copy of the cells
 }
 
-void Rbpf::TrackFrame(const frontend::SensorFrame& frame) {
-  const frontend::Pose2 predicted = tracked_pose_.Compose(previous_frame_odometry_.Between(frame.odometry.pose));
-  tracked_pose_ = predicted;
-  if (!options_.match_between_updates) return;
-  const PreparedScan prepared = PrepareScan(frame.scan, options_.matcher);
+std::optional<frontend::Pose2> Rbpf::TrackingMatch(const frontend::Pose2& from, const PreparedScan& prepared,
+                                                   double score_to_beat) {
   ScanMatch match;
   if (options_.threads > 1) {
     // The one match of this frame: the threads share its moves.
-    arena_.execute([&] { match = tracking_matcher_.Match(tracking_map_, predicted, prepared, true); });
+    arena_.execute([&] { match = tracking_matcher_.Match(tracking_map_, from, prepared, true); });
   } else {
-    match = tracking_matcher_.Match(tracking_map_, predicted, prepared);
+    match = tracking_matcher_.Match(tracking_map_, from, prepared);
   }
-  if (!match.ok) return;
-  const frontend::Pose2 shift = predicted.Between(match.pose);
+  if (!match.ok) return std::nullopt;
+  const frontend::Pose2 shift = from.Between(match.pose);
   const double shift_m = std::hypot(shift.x_m, shift.y_m);
   const double turn_rad = std::abs(shift.theta_rad);
-  if (shift_m > options_.max_match_shift_m || turn_rad > options_.max_match_turn_rad) return;
+  if (shift_m > options_.max_match_shift_m || turn_rad > options_.max_match_turn_rad) return std::nullopt;
   if ((shift_m > options_.small_match_shift_m || turn_rad > options_.small_match_turn_rad) &&
-      match.score < options_.large_match_score_gain * tracking_matcher_.Score(tracking_map_, predicted, prepared)) {
-    return;
+      match.score < options_.large_match_score_gain * score_to_beat) {
+    return std::nullopt;
   }
-  tracked_pose_ = match.pose;
+  return match.pose;
+}
+
+void Rbpf::TrackFrame(const frontend::SensorFrame& frame) {
+  const frontend::Pose2 step = previous_frame_odometry_.Between(frame.odometry.pose);
+  const frontend::Pose2 previous = tracked_pose_;
+  const frontend::Pose2 predicted = tracked_pose_.Compose(step);
+  tracked_pose_ = predicted;
+  if (!options_.match_between_updates) return;
+  const PreparedScan prepared = PrepareScan(frame.scan, options_.matcher);
+  const double predicted_score = tracking_matcher_.Score(tracking_map_, predicted, prepared);
+  std::optional<frontend::Pose2> matched = TrackingMatch(predicted, prepared, predicted_score);
+  if (!matched && (std::hypot(step.x_m, step.y_m) > options_.max_match_shift_m ||
+                   std::abs(step.theta_rad) > options_.max_match_turn_rad)) {
+    // An odometry step beyond what a match may correct, and no match near it: the step may be
+    // what is wrong (readings stamped in a burst put several scans' motion into one), so the
+    // scan is also matched from where the last one was, and taken if it fits clearly better.
+    matched = TrackingMatch(previous, prepared, predicted_score);
+    if (matched) ++tracked_against_odometry_;
+  }
+  if (!matched) return;
+  tracked_pose_ = *matched;
   ++tracked_matches_;
 }
 

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -128,6 +129,9 @@ class Rbpf {
   std::size_t frames() const { return frame_count_; }
   // How many between-update scans the scan-matched odometry accepted.
   std::size_t tracked_matches() const { return tracked_matches_; }
+  // Of those, how many were matched from the previous scan's pose against an odometry step
+  // too large to correct (see TrackFrame).
+  std::size_t tracked_against_odometry() const { return tracked_against_odometry_; }
   // Wall time spent matching between-update scans (the rest of the filter's time is in updates()).
   double tracking_seconds() const { return tracking_seconds_; }
   const std::vector<Particle>& particles() const { return particles_; }
@@ -153,8 +157,13 @@ class Rbpf {
   // The trajectory nodes of the best particle, oldest first: settled_ then its tree.
   std::vector<const TrajectoryNode*> BestHistory() const;
   // Moves tracked_pose_ by the odometry since the previous frame and refines it by matching
-  // 'frame' against tracking_map_.
+  // 'frame' against tracking_map_; when the odometry step is beyond the gates and no match near
+  // it passes them, also matches from the previous frame's pose (docs/tuning.md).
   void TrackFrame(const frontend::SensorFrame& frame);
+  // A between-update match from 'from', if it passes the gates above (a large correction must
+  // beat 'score_to_beat' by large_match_score_gain).
+  std::optional<frontend::Pose2> TrackingMatch(const frontend::Pose2& from, const PreparedScan& prepared,
+                                               double score_to_beat);
   void ResetTracking();
 
   RbpfOptions options_;
@@ -184,6 +193,7 @@ class Rbpf {
   frontend::Pose2 previous_frame_odometry_;
   double previous_frame_time_ = 0.0;
   std::size_t tracked_matches_ = 0;
+  std::size_t tracked_against_odometry_ = 0;
   double tracking_seconds_ = 0.0;
   std::vector<PendingObservation> pending_context_;
   std::vector<RbpfUpdateRecord> updates_;

@@ -199,5 +199,53 @@ TEST(RbpfSimulatedTest, SameSeedGivesTheSameTrajectoryWithOneOrTwoThreads) {
   EXPECT_TRUE(differs);
 }
 
+// Odometry read in a burst: for a few scans during a turn the odometry stands still (their
+// readings were taken, or stamped, before the motion), then catches up in one step, as a bag
+// whose odometry is looked up by the scans' bunched stamps gives it. The scans between keep
+// the turn; the step after them is more than a match may correct. The scan after the step is
+// matched from where the last one was, and the filter keeps its heading. (Here the update the
+// step sets off would also find the heading without that match; on the Intel bag, where such
+// steps come in the middle of fast turns, it did not: 0.49 m relation error on seed 1.)
+TEST(RbpfSimulatedTest, AnOdometryStepThatCatchesUpABurstIsMatchedFromThePreviousScan) {
+  SimulatedRun run = Simulate(60.0);
+  // The first frame turning faster than 0.05 rad a frame with six more turning after it, past the first 20 s (a map to
+  // match against).
+  std::size_t burst = 0;
+  for (std::size_t i = 200; i + 8 < run.truth.size() && burst == 0; ++i) {
+    bool turning = true;
+    for (std::size_t j = i; j < i + 7; ++j) {
+      const double turn =
+          frontend::NormalizeAngle(run.truth[j].true_pose.theta_rad - run.truth[j - 1].true_pose.theta_rad);
+      turning = turning && std::abs(turn) > 0.05;
+    }
+    if (turning) burst = i;
+  }
+  ASSERT_GT(burst, 0u) << "the route has no turn";
+  constexpr std::size_t kHeld = 6;
+  const double caught_up = frontend::NormalizeAngle(run.frames[burst + kHeld].odometry.pose.theta_rad -
+                                                    run.frames[burst - 1].odometry.pose.theta_rad);
+  ASSERT_GT(std::abs(caught_up), 0.3);  // more than the 0.2 rad a between-update match may correct
+  for (std::size_t j = burst; j < burst + kHeld; ++j) run.frames[j].odometry = run.frames[burst - 1].odometry;
+
+  mapping::RbpfOptions options;
+  options.particles = 10;
+  options.seed = 9;
+  options.threads = 1;
+  mapping::Rbpf filter(options);
+  // The pose the filter gives for each frame as it comes (what a robot acts on).
+  std::vector<frontend::Pose2> online;
+  for (const auto& frame : run.frames) {
+    filter.ProcessFrame(frame);
+    online.push_back(filter.CurrentPose());
+  }
+  EXPECT_GT(filter.tracked_against_odometry(), 0u);
+  // The heading at the step and just after it: within 0.05 rad of the truth (the untouched
+  // run's own errors are a few hundredths); the step alone would put it 0.3 rad off.
+  for (const std::size_t i : {burst + kHeld, burst + kHeld + 1, burst + kHeld + 2}) {
+    EXPECT_LT(std::abs(frontend::NormalizeAngle(online[i].theta_rad - run.truth[i].true_pose.theta_rad)), 0.05)
+        << "frame " << i;
+  }
+}
+
 }  // namespace
 }  // namespace contextslam
