@@ -55,7 +55,7 @@ void Rbpf::ResetTracking() {
 }
 
 std::optional<frontend::Pose2> Rbpf::TrackingMatch(const frontend::Pose2& from, const PreparedScan& prepared,
-                                                   double score_to_beat) {
+                                                   const frontend::Pose2& odometry_prediction) {
   ScanMatch match;
   if (options_.threads > 1) {
     // The one match of this frame: the threads share its moves.
@@ -69,7 +69,8 @@ std::optional<frontend::Pose2> Rbpf::TrackingMatch(const frontend::Pose2& from, 
   const double turn_rad = std::abs(shift.theta_rad);
   if (shift_m > options_.max_match_shift_m || turn_rad > options_.max_match_turn_rad) return std::nullopt;
   if ((shift_m > options_.small_match_shift_m || turn_rad > options_.small_match_turn_rad) &&
-      match.score < options_.large_match_score_gain * score_to_beat) {
+      match.score <
+          options_.large_match_score_gain * tracking_matcher_.Score(tracking_map_, odometry_prediction, prepared)) {
     return std::nullopt;
   }
   return match.pose;
@@ -82,14 +83,13 @@ void Rbpf::TrackFrame(const frontend::SensorFrame& frame) {
   tracked_pose_ = predicted;
   if (!options_.match_between_updates) return;
   const PreparedScan prepared = PrepareScan(frame.scan, options_.matcher);
-  const double predicted_score = tracking_matcher_.Score(tracking_map_, predicted, prepared);
-  std::optional<frontend::Pose2> matched = TrackingMatch(predicted, prepared, predicted_score);
+  std::optional<frontend::Pose2> matched = TrackingMatch(predicted, prepared, predicted);
   if (!matched && (std::hypot(step.x_m, step.y_m) > options_.max_match_shift_m ||
                    std::abs(step.theta_rad) > options_.max_match_turn_rad)) {
     // An odometry step beyond what a match may correct, and no match near it: the step may be
     // what is wrong (readings stamped in a burst put several scans' motion into one), so the
     // scan is also matched from where the last one was, and taken if it fits clearly better.
-    matched = TrackingMatch(previous, prepared, predicted_score);
+    matched = TrackingMatch(previous, prepared, predicted);
     if (matched) ++tracked_against_odometry_;
   }
   if (!matched) return;

@@ -161,9 +161,9 @@ class Rbpf {
   // it passes them, also matches from the previous frame's pose (docs/tuning.md).
   void TrackFrame(const frontend::SensorFrame& frame);
   // A between-update match from 'from', if it passes the gates above (a large correction must
-  // beat 'score_to_beat' by large_match_score_gain).
+  // beat the score at 'odometry_prediction' by large_match_score_gain; only then is it scored).
   std::optional<frontend::Pose2> TrackingMatch(const frontend::Pose2& from, const PreparedScan& prepared,
-                                               double score_to_beat);
+                                               const frontend::Pose2& odometry_prediction);
   void ResetTracking();
 
   RbpfOptions options_;
